@@ -1,0 +1,41 @@
+# ChaseRig: one library per top-level folder, dependencies flowing one way:
+# fitting <- acquisition <- stimulus <- calibration <- experiments (the chaserig program).
+cmake_minimum_required(VERSION 3.25)
+project(chaserig VERSION 0.1.0 LANGUAGES C CXX)
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE RelWithDebInfo CACHE STRING "Build type" FORCE)
+endif()
+
+option(CHASERIG_WERROR "Treat warnings as errors" ON)
+option(CHASERIG_BENCHMARKS "Build the benchmark programs" ON)
+
+# Every target of ours gets the same warnings through this interface library.
+add_library(chaserig_warnings INTERFACE)
+target_compile_options(chaserig_warnings INTERFACE -Wall -Wextra -Wpedantic -Wshadow -Wconversion
+  -Wno-sign-conversion $<$<BOOL:${CHASERIG_WERROR}>:-Werror>)
+
+find_package(Threads REQUIRED)
+find_package(nlohmann_json 3.10 REQUIRED)
+find_package(Eigen3 3.4 REQUIRED NO_MODULE)
+find_package(CLI11 REQUIRED)
+find_package(GTest REQUIRED)
+if(CHASERIG_BENCHMARKS)
+  find_package(benchmark REQUIRED)
+endif()
+
+# Headers are included by folder: #include "fitting/min_jerk.hpp".
+set(CHASERIG_SOURCE_ROOT ${CMAKE_CURRENT_SOURCE_DIR})
+
+add_subdirectory(fitting)
+add_subdirectory(acquisition)
+add_subdirectory(stimulus)
+add_subdirectory(calibration)
+add_subdirectory(experiments)
+
+enable_testing()
+add_subdirectory(tests)

@@ -1,0 +1,1 @@
+# acquisition: filled in by the foundation issue.

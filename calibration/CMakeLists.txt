@@ -1,0 +1,1 @@
+# calibration: filled in by the foundation issue.

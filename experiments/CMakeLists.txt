@@ -1,0 +1,1 @@
+# experiments: filled in by the foundation issue.

@@ -1,0 +1,10 @@
+# fitting: minimum-jerk primitives, the generative chasing model, and (issue 3) the submovement
+# decomposition. Depends on nothing of ours.
+add_library(chaserig_fitting
+  min_jerk.cpp
+  model_params.cpp
+  chasing_subject.cpp
+)
+target_include_directories(chaserig_fitting PUBLIC ${CHASERIG_SOURCE_ROOT})
+target_link_libraries(chaserig_fitting PUBLIC nlohmann_json::nlohmann_json Eigen3::Eigen
+  PRIVATE chaserig_warnings)

@@ -1,0 +1,1 @@
+# stimulus: filled in by the foundation issue.

@@ -1,0 +1,31 @@
+# Tests (GoogleTest, run by ctest) and benchmark programs (Google Benchmark), one folder per
+# library. Shared recordings are read in place from ../shared/data, never copied.
+include(GoogleTest)
+
+get_filename_component(CHASERIG_SHARED_DATA "${CHASERIG_SOURCE_ROOT}/../shared/data" ABSOLUTE)
+
+# chaserig_test(NAME SOURCES... LIBS libs...): one gtest binary, each test its own ctest entry.
+function(chaserig_test name)
+  cmake_parse_arguments(T "" "" "SOURCES;LIBS" ${ARGN})
+  add_executable(test_${name} ${T_SOURCES})
+  target_link_libraries(test_${name} PRIVATE ${T_LIBS} GTest::gtest_main GTest::gmock
+    chaserig_warnings)
+  target_compile_definitions(test_${name} PRIVATE
+    CHASERIG_SHARED_DATA="${CHASERIG_SHARED_DATA}"
+    CHASERIG_BINARY_DIR="${CMAKE_BINARY_DIR}")
+  gtest_discover_tests(test_${name} DISCOVERY_TIMEOUT 60)
+endfunction()
+
+# chaserig_benchmark(NAME SOURCES... LIBS libs...): a Google Benchmark program, not a test.
+function(chaserig_benchmark name)
+  if(NOT CHASERIG_BENCHMARKS)
+    return()
+  endif()
+  cmake_parse_arguments(B "" "" "SOURCES;LIBS" ${ARGN})
+  add_executable(bench_${name} ${B_SOURCES})
+  target_link_libraries(bench_${name} PRIVATE ${B_LIBS} benchmark::benchmark chaserig_warnings)
+  target_compile_definitions(bench_${name} PRIVATE
+    CHASERIG_SHARED_DATA="${CHASERIG_SHARED_DATA}")
+endfunction()
+
+add_subdirectory(fitting)

@@ -1,0 +1,3 @@
+chaserig_test(fitting
+  SOURCES min_jerk_test.cpp chasing_subject_test.cpp model_params_test.cpp
+  LIBS chaserig_fitting)

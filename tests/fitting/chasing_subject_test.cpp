@@ -1,0 +1,137 @@
+// Every rule of the generative model: reaction delay, a skipped target, superposition mid-reach,
+// the corrective reach, jitter bounds, and determinism by seed.
+#include "fitting/chasing_subject.hpp"
+
+#include <gtest/gtest.h>
+
+namespace chaserig::fitting {
+namespace {
+
+ModelParams no_jitter() {
+  ModelParams m;
+  m.eps_reach_s = 0.0;
+  m.eps_target_h = 0.0;
+  m.eps_target_c_m = 0.0;
+  return m;
+}
+
+TEST(ChasingSubject, ReachStartsAfterReactionTimeAndLandsOnTarget) {
+  ChasingSubject s(no_jitter(), 1, {0, 0, 0});
+  s.show_target(0, 1.0, {0.3, 0.0, 0.0});
+  EXPECT_EQ(s.position_at(1.0 + 0.155 - 1e-9)[0], 0.0);
+  const Vec3 end = s.position_at(10.0);
+  ASSERT_EQ(s.reaches().size(), 1u);
+  const auto& r = s.reaches()[0];
+  EXPECT_DOUBLE_EQ(r.onset_s, 1.155);
+  EXPECT_NEAR(r.duration_s, 0.4008 * 0.3 + 0.3637, 1e-12);
+  EXPECT_NEAR(end[0], 0.3, 1e-12);
+  EXPECT_FALSE(r.corrective);
+}
+
+TEST(ChasingSubject, TargetThatMovesBeforeReactionIsNeverReached) {
+  ChasingSubject s(no_jitter(), 1, {0, 0, 0});
+  s.show_target(0, 1.0, {0.3, 0.0, 0.0});
+  s.show_target(1, 1.1, {0.0, 0.2, 0.0});  // 0.1 s later: before the 0.155 s reaction
+  s.advance_to(5.0);
+  ASSERT_EQ(s.reaches().size(), 1u);
+  EXPECT_EQ(s.reaches()[0].target_index, 1);
+  EXPECT_DOUBLE_EQ(s.reaches()[0].onset_s, 1.1 + 0.155);
+}
+
+TEST(ChasingSubject, JumpMidReachSuperposesFromPreviousGoal) {
+  ChasingSubject s(no_jitter(), 1, {0, 0, 0});
+  s.show_target(0, 0.0, {0.3, 0.0, 0.0});
+  s.show_target(1, 0.3, {0.3, 0.2, 0.0});  // first reach runs 0.155..0.639 s
+  s.advance_to(0.5);
+  ASSERT_EQ(s.reaches().size(), 2u);
+  const auto& second = s.reaches()[1];
+  EXPECT_DOUBLE_EQ(second.onset_s, 0.455);
+  // Displacement is measured from the previous goal, not from where the hand is.
+  EXPECT_NEAR(second.start[0], 0.3, 1e-12);
+  EXPECT_NEAR(second.displacement[0], 0.0, 1e-12);
+  EXPECT_NEAR(second.displacement[1], 0.2, 1e-12);
+  // Mid-overlap the hand is the sum of both running reaches.
+  const double t = 0.55;
+  const Vec3 expected = s.reaches()[0].offset_at(t) + second.offset_at(t);
+  const Vec3 p = s.position_at(t);
+  EXPECT_NEAR(p[0], expected[0], 1e-12);
+  EXPECT_NEAR(p[1], expected[1], 1e-12);
+  EXPECT_NEAR(s.position_at(5.0)[1], 0.2, 1e-12);
+}
+
+TEST(ChasingSubject, MissedTargetGetsCorrectiveReach) {
+  ModelParams m = no_jitter();
+  m.eps_target_c_m = 0.04;  // large goal jitter beyond d: the first reach misses by up to 4 cm
+  m.eps_target_h = 0.5;
+  ChasingSubject s(m, 3, {0, 0, 0});
+  s.show_target(0, 0.0, {0.3, 0.1, 0.0});
+  s.advance_to(20.0);
+  ASSERT_GE(s.reaches().size(), 2u);
+  const auto& first = s.reaches()[0];
+  const auto& corr = s.reaches()[1];
+  EXPECT_GT(norm(first.end() - Vec3{0.3, 0.1, 0.0}), m.correction_threshold_m);
+  EXPECT_TRUE(corr.corrective);
+  EXPECT_EQ(corr.target_index, 0);
+  EXPECT_DOUBLE_EQ(corr.onset_s, first.end_s());
+  // Corrections converge: the last reach ends within the threshold.
+  EXPECT_LE(norm(s.reaches().back().end() - Vec3{0.3, 0.1, 0.0}), m.correction_threshold_m);
+  for (std::size_t i = 1; i < s.reaches().size(); ++i) EXPECT_TRUE(s.reaches()[i].corrective);
+}
+
+TEST(ChasingSubject, NoCorrectionWhenTargetAlreadyMoved) {
+  ModelParams m = no_jitter();
+  m.eps_target_c_m = 0.04;
+  ChasingSubject s(m, 3, {0, 0, 0});
+  s.show_target(0, 0.0, {0.3, 0.1, 0.0});
+  s.show_target(1, 0.5, {0.1, 0.1, 0.0});  // shown before the first reach ends
+  s.advance_to(0.5);
+  const double first_end = s.reaches()[0].end_s();
+  s.advance_to(first_end + 1e-6);
+  for (const auto& r : s.reaches()) EXPECT_FALSE(r.corrective && r.target_index == 0);
+}
+
+TEST(ChasingSubject, JitterStaysWithinModelBounds) {
+  ModelParams m;  // the paper's values
+  ChasingSubject s(m, 11, {0.4, 0.25, 0.02});
+  for (int i = 0; i < 200; ++i) s.show_target(i, i * 1.0, {0.1 + 0.003 * i, 0.1 + 0.001 * i, 0.02});
+  s.advance_to(300.0);
+  int primaries = 0;
+  for (const auto& r : s.reaches()) {
+    EXPECT_GE(r.duration_s, ChasingSubject::kMinReachDuration_s);
+    if (r.corrective) continue;
+    ++primaries;
+    const Vec3 target{0.1 + 0.003 * r.target_index, 0.1 + 0.001 * r.target_index, 0.02};
+    const double l = norm(target - r.start);
+    const double nominal = m.reach_duration_s(l);
+    EXPECT_LE(std::abs(r.duration_s - nominal), m.eps_reach_s + 1e-12);
+    for (int k = 0; k < 3; ++k) EXPECT_LE(std::abs(r.end()[k] - target[k]), m.eps_target_m(l) + 1e-12);
+  }
+  EXPECT_EQ(primaries, 200);
+}
+
+TEST(ChasingSubject, DeterministicBySeed) {
+  auto run = [](std::uint64_t seed) {
+    ChasingSubject s(ModelParams{}, seed, {0, 0, 0});
+    for (int i = 0; i < 20; ++i) s.show_target(i, 0.7 * i, {0.05 * (i % 7), 0.03 * (i % 5), 0.0});
+    s.advance_to(20.0);
+    return s.reaches();
+  };
+  const auto a = run(7), b = run(7), c = run(8);
+  ASSERT_EQ(a.size(), b.size());
+  for (std::size_t i = 0; i < a.size(); ++i) {
+    EXPECT_EQ(a[i].duration_s, b[i].duration_s);
+    EXPECT_EQ(a[i].displacement, b[i].displacement);
+  }
+  EXPECT_NE(a[0].duration_s, c[0].duration_s);
+}
+
+TEST(ChasingSubject, RejectsTimeGoingBackwards) {
+  ChasingSubject s(ModelParams{}, 1, {0, 0, 0});
+  s.advance_to(2.0);
+  EXPECT_THROW(s.advance_to(1.0), std::invalid_argument);
+  s.show_target(0, 1.0, {0, 0, 0});
+  EXPECT_THROW(s.show_target(1, 0.5, {0, 0, 0}), std::invalid_argument);
+}
+
+}  // namespace
+}  // namespace chaserig::fitting
