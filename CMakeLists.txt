@@ -1,5 +1,5 @@
 # ChaseRig: one library per top-level folder, dependencies flowing one way:
-# fitting <- acquisition <- stimulus <- calibration <- experiments (the chaserig program).
+# fitting <- acquisition <- calibration <- stimulus <- experiments (the chaserig program).
 cmake_minimum_required(VERSION 3.25)
 project(chaserig VERSION 0.1.0 LANGUAGES C CXX)
 
@@ -33,8 +33,8 @@ set(CHASERIG_SOURCE_ROOT ${CMAKE_CURRENT_SOURCE_DIR})
 
 add_subdirectory(fitting)
 add_subdirectory(acquisition)
-add_subdirectory(stimulus)
 add_subdirectory(calibration)
+add_subdirectory(stimulus)
 add_subdirectory(experiments)
 
 enable_testing()

@@ -1,1 +1,12 @@
-# experiments: filled in by the foundation issue.
+# experiments: the chaserig program; ties every library together. Commands are split out into a
+# library so the tests can drive them in-process as well as through the executable.
+add_library(chaserig_experiments
+  commands.cpp
+  command_version.cpp
+)
+target_include_directories(chaserig_experiments PUBLIC ${CHASERIG_SOURCE_ROOT})
+target_link_libraries(chaserig_experiments PUBLIC CLI11::CLI11 chaserig_fitting
+  PRIVATE chaserig_warnings)
+
+add_executable(chaserig main.cpp)
+target_link_libraries(chaserig PRIVATE chaserig_experiments chaserig_warnings)

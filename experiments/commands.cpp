@@ -1,0 +1,22 @@
+// The one explicit list of chaserig subcommands; adding a command is one file and one line here.
+#include "experiments/commands.hpp"
+
+namespace chaserig::experiments {
+
+void add_version_command(CLI::App& app);
+
+namespace {
+int g_exit_code = kExitOk;
+}
+
+void set_exit_code(int code) { g_exit_code = code; }
+int exit_code() { return g_exit_code; }
+
+const std::vector<AddCommand>& all_commands() {
+  static const std::vector<AddCommand> commands = {
+      add_version_command,
+  };
+  return commands;
+}
+
+}  // namespace chaserig::experiments

@@ -1,0 +1,33 @@
+// The chaserig program: one subcommand per file (command_*.cpp), registered in the list below.
+// Errors from any command reach here as exceptions and leave as one line and a documented code.
+#include <CLI/CLI.hpp>
+#include <exception>
+#include <iostream>
+
+#include "experiments/commands.hpp"
+
+int main(int argc, char** argv) {
+  CLI::App app{"ChaseRig: record, calibrate and analyse hand-chasing experiments"};
+  app.require_subcommand(1);
+  app.set_version_flag("--version", "chaserig 0.1.0");
+  for (const auto& add : chaserig::experiments::all_commands()) add(app);
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::CallForHelp& e) {
+    return app.exit(e);
+  } catch (const CLI::CallForAllHelp& e) {
+    return app.exit(e);
+  } catch (const CLI::CallForVersion& e) {
+    return app.exit(e);
+  } catch (const CLI::ParseError& e) {
+    std::cerr << "chaserig: error: " << e.what() << " (see chaserig --help)\n";
+    return chaserig::experiments::kExitUsage;
+  } catch (const chaserig::experiments::CommandFailed& e) {
+    std::cerr << "chaserig: error: " << e.what() << "\n";
+    return e.exit_code();
+  } catch (const std::exception& e) {
+    std::cerr << "chaserig: error: " << e.what() << "\n";
+    return chaserig::experiments::kExitInput;
+  }
+  return chaserig::experiments::exit_code();
+}
