@@ -1,1 +1,20 @@
-# acquisition: filled in by the foundation issue.
+# acquisition: the rig clock, the device interface and registry, the built-in drivers (one
+# folder each), and the Motion-BIDS session files they record into.
+add_library(chaserig_acquisition
+  clock.cpp
+  sample.cpp
+  device_uri.cpp
+  registry.cpp
+  dataset/append_file.cpp
+  dataset/bids_paths.cpp
+  dataset/file_io.cpp
+  dataset/session_format.cpp
+  dataset/session_reader.cpp
+  dataset/session_writer.cpp
+  sim/sim_source.cpp
+  sim/sim_truth.cpp
+  replay/replay_source.cpp
+)
+target_include_directories(chaserig_acquisition PUBLIC ${CHASERIG_SOURCE_ROOT})
+target_link_libraries(chaserig_acquisition PUBLIC chaserig_fitting nlohmann_json::nlohmann_json
+  Threads::Threads PRIVATE chaserig_warnings)

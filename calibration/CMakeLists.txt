@@ -1,1 +1,1 @@
-# calibration: filled in by the foundation issue.
+# calibration: filled in by the calibration issue.

@@ -2,10 +2,15 @@
 # library so the tests can drive them in-process as well as through the executable.
 add_library(chaserig_experiments
   commands.cpp
+  session_runner.cpp
+  command_demo.cpp
+  command_devices.cpp
+  command_run.cpp
   command_version.cpp
 )
 target_include_directories(chaserig_experiments PUBLIC ${CHASERIG_SOURCE_ROOT})
-target_link_libraries(chaserig_experiments PUBLIC CLI11::CLI11 chaserig_fitting
+target_link_libraries(chaserig_experiments PUBLIC CLI11::CLI11 chaserig_stimulus chaserig_acquisition
+  chaserig_fitting
   PRIVATE chaserig_warnings)
 
 add_executable(chaserig main.cpp)

@@ -1,0 +1,23 @@
+// Steady and manual rig clocks.
+#include "acquisition/clock.hpp"
+
+#include <chrono>
+#include <cmath>
+#include <thread>
+
+namespace chaserig::acquisition {
+
+TimeNs ns_from_seconds(double s) { return static_cast<TimeNs>(std::llround(s * 1e9)); }
+
+TimeNs SteadyClock::now() const {
+  return std::chrono::duration_cast<std::chrono::nanoseconds>(
+             std::chrono::steady_clock::now().time_since_epoch())
+      .count();
+}
+
+void SteadyClock::sleep_until(TimeNs t) {
+  std::this_thread::sleep_until(
+      std::chrono::steady_clock::time_point(std::chrono::nanoseconds(t)));
+}
+
+}  // namespace chaserig::acquisition

@@ -1,0 +1,72 @@
+// Motion-BIDS file naming for ChaseRig sessions.
+#include "acquisition/dataset/bids_paths.hpp"
+
+#include <cctype>
+#include <regex>
+#include <stdexcept>
+
+namespace chaserig::acquisition {
+
+namespace fs = std::filesystem;
+
+fs::path SessionPaths::session_dir() const {
+  return dataset / ("sub-" + subject) / ("ses-" + session);
+}
+fs::path SessionPaths::motion_dir() const { return session_dir() / "motion"; }
+std::string SessionPaths::prefix() const {
+  return "sub-" + subject + "_ses-" + session + "_task-" + kTaskLabel;
+}
+fs::path SessionPaths::motion_tsv() const {
+  return motion_dir() / (prefix() + "_tracksys-" + tracksys + "_motion.tsv");
+}
+fs::path SessionPaths::channels_tsv() const {
+  return motion_dir() / (prefix() + "_tracksys-" + tracksys + "_channels.tsv");
+}
+fs::path SessionPaths::motion_json() const {
+  return motion_dir() / (prefix() + "_tracksys-" + tracksys + "_motion.json");
+}
+fs::path SessionPaths::events_tsv() const { return motion_dir() / (prefix() + "_events.tsv"); }
+fs::path SessionPaths::events_json() const { return motion_dir() / (prefix() + "_events.json"); }
+fs::path SessionPaths::sim_truth_json() const {
+  return dataset / "derivatives" / "chaserig-sim" / ("sub-" + subject) / ("ses-" + session) /
+         (prefix() + "_truth.json");
+}
+
+void check_bids_label(const std::string& label, const std::string& what) {
+  bool ok = !label.empty();
+  for (char c : label) ok = ok && std::isalnum(static_cast<unsigned char>(c));
+  if (!ok) {
+    throw std::invalid_argument(what + " '" + label +
+                                "' is not a BIDS label (letters and digits only)");
+  }
+}
+
+std::string to_bids_label(const std::string& text) {
+  std::string out;
+  for (char c : text) {
+    if (std::isalnum(static_cast<unsigned char>(c))) out += c;
+  }
+  return out.empty() ? "unknown" : out;
+}
+
+SessionPaths paths_from_motion_tsv(const fs::path& motion_tsv) {
+  static const std::regex pattern(
+      R"(sub-([A-Za-z0-9]+)_ses-([A-Za-z0-9]+)_task-[A-Za-z0-9]+_tracksys-([A-Za-z0-9]+)_motion\.tsv)");
+  std::smatch m;
+  const std::string name = motion_tsv.filename().string();
+  if (!std::regex_match(name, m, pattern)) {
+    throw std::invalid_argument(
+        motion_tsv.string() +
+        ": not a session motion file (expected sub-ID_ses-ID_task-chase_tracksys-NAME_motion.tsv)");
+  }
+  SessionPaths p;
+  p.subject = m[1];
+  p.session = m[2];
+  p.tracksys = m[3];
+  // DATASET/sub-X/ses-Y/motion/file: the dataset is three folders up.
+  const fs::path abs = fs::absolute(motion_tsv);
+  p.dataset = abs.parent_path().parent_path().parent_path().parent_path();
+  return p;
+}
+
+}  // namespace chaserig::acquisition

@@ -1,0 +1,38 @@
+// Where the files of one Motion-BIDS session live: `sub-ID/ses-ID/motion/` under the dataset,
+// the simulator's ground truth under derivatives/, and the way back from a motion.tsv path.
+#pragma once
+
+#include <filesystem>
+#include <string>
+
+namespace chaserig::acquisition {
+
+inline constexpr const char* kTaskLabel = "chase";
+
+struct SessionPaths {
+  std::filesystem::path dataset;
+  std::string subject;   // BIDS label without "sub-"
+  std::string session;   // without "ses-"
+  std::string tracksys;  // without "tracksys-"
+
+  std::filesystem::path session_dir() const;  // DATASET/sub-ID/ses-ID
+  std::filesystem::path motion_dir() const;   // .../motion
+  std::string prefix() const;                 // sub-ID_ses-ID_task-chase
+  std::filesystem::path motion_tsv() const;
+  std::filesystem::path channels_tsv() const;
+  std::filesystem::path motion_json() const;
+  std::filesystem::path events_tsv() const;
+  std::filesystem::path events_json() const;
+  std::filesystem::path sim_truth_json() const;
+};
+
+// A BIDS label is letters and digits only; throws std::invalid_argument naming `what`.
+void check_bids_label(const std::string& label, const std::string& what);
+// Turns any device name into a valid label ("sim", "replay", "camera0").
+std::string to_bids_label(const std::string& text);
+
+// Recovers the paths from `.../sub-A/ses-B/motion/sub-A_ses-B_task-chase_tracksys-T_motion.tsv`;
+// throws std::invalid_argument when the name does not follow that pattern.
+SessionPaths paths_from_motion_tsv(const std::filesystem::path& motion_tsv);
+
+}  // namespace chaserig::acquisition

@@ -1,0 +1,17 @@
+// Small file helpers shared by the dataset writer and readers: whole-file reads and atomic
+// replacement (write a temporary, fsync, rename), so a crash never leaves half a JSON file.
+#pragma once
+
+#include <filesystem>
+#include <string>
+
+#include <nlohmann/json.hpp>
+
+namespace chaserig::acquisition {
+
+std::string read_text_file(const std::filesystem::path& path);  // throws naming the path
+nlohmann::json read_json_file(const std::filesystem::path& path);
+void write_file_atomically(const std::filesystem::path& path, const std::string& content);
+void write_json_atomically(const std::filesystem::path& path, const nlohmann::json& j);
+
+}  // namespace chaserig::acquisition

@@ -1,0 +1,71 @@
+// Printing the session tables; a fixed number of decimals keeps replays byte-identical.
+#include "acquisition/dataset/session_format.hpp"
+
+#include <cstdio>
+
+namespace chaserig::acquisition {
+
+const std::vector<Channel>& session_channels() {
+  static const std::vector<Channel> channels = {
+      {"latency", "n/a", "LATENCY", "n/a", "s"},
+      {"finger_x", "x", "POS", "finger", "m"},
+      {"finger_y", "y", "POS", "finger", "m"},
+      {"finger_z", "z", "POS", "finger", "m"},
+  };
+  return channels;
+}
+
+std::string channels_tsv_text() {
+  std::string out = "name\tcomponent\ttype\ttracked_point\tunits\n";
+  for (const auto& c : session_channels()) {
+    out += c.name + "\t" + c.component + "\t" + c.type + "\t" + c.tracked_point + "\t" +
+           c.units + "\n";
+  }
+  return out;
+}
+
+std::string events_header() {
+  return "onset\tduration\ttrial_type\ttarget_x\ttarget_y\ttarget_px_x\ttarget_px_y\tframe\n";
+}
+
+nlohmann::json events_sidecar() {
+  return {
+      {"onset", {{"Description", "Time the target appeared, seconds since session start "
+                                 "(the latency channel's time base)"},
+                 {"Units", "s"}}},
+      {"duration", {{"Description", "How long the target stayed at this place"}, {"Units", "s"}}},
+      {"trial_type",
+       {{"Description", "Kind of event"},
+        {"Levels", {{"target", "The chasing target appeared at a new place"}}}}},
+      {"target_x", {{"Description", "Target centre, screen frame x (right)"}, {"Units", "m"}}},
+      {"target_y", {{"Description", "Target centre, screen frame y (up)"}, {"Units", "m"}}},
+      {"target_px_x",
+       {{"Description", "Target centre in display pixels, origin top-left, u right"},
+        {"Units", "pixel"}}},
+      {"target_px_y",
+       {{"Description", "Target centre in display pixels, origin top-left, v down"},
+        {"Units", "pixel"}}},
+      {"frame",
+       {{"Description", "Presenter frame counter of the flip that showed the target; n/a for "
+                        "the headless presenter"}}},
+  };
+}
+
+std::string motion_row(double latency_s, const std::array<double, 3>& p, bool valid) {
+  char buf[128];
+  int n = valid ? std::snprintf(buf, sizeof buf, "%.6f\t%.7f\t%.7f\t%.7f\n", latency_s, p[0],
+                                p[1], p[2])
+                : std::snprintf(buf, sizeof buf, "%.6f\tn/a\tn/a\tn/a\n", latency_s);
+  return std::string(buf, static_cast<std::size_t>(n));
+}
+
+std::string event_row(const TargetEvent& e) {
+  char buf[256];
+  int n = std::snprintf(buf, sizeof buf, "%.6f\t%.6f\ttarget\t%.6f\t%.6f\t%.2f\t%.2f\t", e.onset_s,
+                        e.duration_s, e.x_m, e.y_m, e.px_x, e.px_y);
+  std::string row(buf, static_cast<std::size_t>(n));
+  row += e.frame ? std::to_string(*e.frame) : "n/a";
+  return row + "\n";
+}
+
+}  // namespace chaserig::acquisition

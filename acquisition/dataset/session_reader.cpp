@@ -1,0 +1,218 @@
+// Session reading with column lookup by name and line-numbered errors.
+// A last line without its newline is an interrupted write: dropped with a warning, not an error.
+#include "acquisition/dataset/session_reader.hpp"
+
+#include <charconv>
+#include <cmath>
+#include <fstream>
+#include <optional>
+#include <stdexcept>
+
+#include "acquisition/dataset/file_io.hpp"
+
+namespace chaserig::acquisition {
+
+namespace fs = std::filesystem;
+
+namespace {
+
+struct Lines {
+  std::vector<std::string> lines;
+  bool last_complete = true;
+};
+
+Lines read_lines(const fs::path& path) {
+  const std::string text = read_text_file(path);
+  Lines out;
+  std::size_t pos = 0;
+  while (pos < text.size()) {
+    const auto end = text.find('\n', pos);
+    if (end == std::string::npos) {
+      out.lines.push_back(text.substr(pos));
+      out.last_complete = false;
+      break;
+    }
+    std::string line = text.substr(pos, end - pos);
+    if (!line.empty() && line.back() == '\r') line.pop_back();
+    out.lines.push_back(std::move(line));
+    pos = end + 1;
+  }
+  return out;
+}
+
+[[noreturn]] void fail(const fs::path& path, std::size_t line, const std::string& what) {
+  throw std::runtime_error(path.string() + ":" + std::to_string(line) + ": " + what);
+}
+
+std::size_t column_of(const std::vector<std::string>& names, const std::string& name,
+                      const fs::path& path) {
+  for (std::size_t i = 0; i < names.size(); ++i) {
+    if (names[i] == name) return i;
+  }
+  throw std::runtime_error(path.string() + ": no column '" + name + "'");
+}
+
+}  // namespace
+
+std::vector<std::string> split_tsv(const std::string& line) {
+  std::vector<std::string> fields;
+  std::size_t pos = 0;
+  for (;;) {
+    const auto tab = line.find('\t', pos);
+    fields.push_back(line.substr(pos, tab == std::string::npos ? std::string::npos : tab - pos));
+    if (tab == std::string::npos) break;
+    pos = tab + 1;
+  }
+  return fields;
+}
+
+bool parse_double(const std::string& s, double& out) {
+  const char* begin = s.data();
+  const char* end = s.data() + s.size();
+  if (begin != end && *begin == '+') ++begin;
+  const auto [ptr, ec] = std::from_chars(begin, end, out);
+  return ec == std::errc() && ptr == end && std::isfinite(out);
+}
+
+std::vector<Channel> read_channels(const fs::path& path) {
+  const Lines file = read_lines(path);
+  if (file.lines.empty()) throw std::runtime_error(path.string() + ": empty channels file");
+  const auto header = split_tsv(file.lines[0]);
+  const std::size_t name = column_of(header, "name", path);
+  const std::size_t type = column_of(header, "type", path);
+  const std::size_t units = column_of(header, "units", path);
+  std::vector<Channel> channels;
+  for (std::size_t i = 1; i < file.lines.size(); ++i) {
+    if (file.lines[i].empty()) continue;
+    const auto f = split_tsv(file.lines[i]);
+    if (f.size() != header.size()) {
+      fail(path, i + 1, "expected " + std::to_string(header.size()) + " columns, got " +
+                            std::to_string(f.size()));
+    }
+    Channel c;
+    c.name = f[name];
+    c.type = f[type];
+    c.units = f[units];
+    for (std::size_t k = 0; k < header.size(); ++k) {
+      if (header[k] == "component") c.component = f[k];
+      if (header[k] == "tracked_point") c.tracked_point = f[k];
+    }
+    channels.push_back(c);
+  }
+  return channels;
+}
+
+MotionRecording read_motion(const fs::path& motion_tsv) {
+  MotionRecording rec;
+  rec.paths = paths_from_motion_tsv(motion_tsv);
+  rec.channels = read_channels(rec.paths.channels_tsv());
+  if (fs::exists(rec.paths.motion_json())) rec.sidecar = read_json_file(rec.paths.motion_json());
+
+  std::vector<std::string> names;
+  for (const auto& c : rec.channels) names.push_back(c.name);
+  const fs::path& ch = rec.paths.channels_tsv();
+  const std::size_t lat = column_of(names, "latency", ch);
+  const std::array<std::size_t, 3> pos = {column_of(names, "finger_x", ch),
+                                          column_of(names, "finger_y", ch),
+                                          column_of(names, "finger_z", ch)};
+  for (std::size_t k = 0; k < 3; ++k) {
+    const std::string& u = rec.channels[pos[k]].units;
+    if (u != "m") {
+      throw std::runtime_error(ch.string() + ": channel '" + names[pos[k]] +
+                               "' has units '" + u + "', expected m");
+    }
+  }
+
+  const Lines file = read_lines(motion_tsv);
+  for (std::size_t i = 0; i < file.lines.size(); ++i) {
+    const std::size_t line_no = i + 1;
+    const bool last = i + 1 == file.lines.size();
+    if (file.lines[i].empty()) continue;
+    const auto f = split_tsv(file.lines[i]);
+    try {
+      if (f.size() != names.size()) {
+        fail(motion_tsv, line_no, "expected " + std::to_string(names.size()) +
+                                      " columns (as in channels.tsv), got " +
+                                      std::to_string(f.size()));
+      }
+      double t = 0.0;
+      if (!parse_double(f[lat], t)) fail(motion_tsv, line_no, "bad latency '" + f[lat] + "'");
+      if (!rec.latency_s.empty() && t < rec.latency_s.back()) {
+        fail(motion_tsv, line_no, "latency goes backwards (" + f[lat] + " after " +
+                                      std::to_string(rec.latency_s.back()) + ")");
+      }
+      std::array<double, 3> p{};
+      bool valid = true;
+      for (std::size_t k = 0; k < 3; ++k) {
+        const std::string& s = f[pos[k]];
+        if (s == "n/a") {
+          valid = false;
+        } else if (!parse_double(s, p[k])) {
+          fail(motion_tsv, line_no, "bad value '" + s + "' in column " + names[pos[k]]);
+        }
+      }
+      rec.latency_s.push_back(t);
+      rec.finger_m.push_back(valid ? p : std::array<double, 3>{});
+      rec.valid.push_back(valid);
+    } catch (const std::runtime_error& e) {
+      if (!(last && !file.last_complete)) throw;
+      rec.warnings.push_back(motion_tsv.string() + ":" + std::to_string(line_no) +
+                             ": truncated last row ignored (interrupted recording)");
+    }
+  }
+  return rec;
+}
+
+std::vector<TargetEvent> read_events(const fs::path& path) {
+  const Lines file = read_lines(path);
+  if (file.lines.empty()) throw std::runtime_error(path.string() + ": empty events file");
+  const auto header = split_tsv(file.lines[0]);
+  const std::size_t onset = column_of(header, "onset", path);
+  const std::size_t duration = column_of(header, "duration", path);
+  const std::size_t type = column_of(header, "trial_type", path);
+  const std::size_t x = column_of(header, "target_x", path);
+  const std::size_t y = column_of(header, "target_y", path);
+  std::optional<std::size_t> px, py, frame;
+  for (std::size_t k = 0; k < header.size(); ++k) {
+    if (header[k] == "target_px_x") px = k;
+    if (header[k] == "target_px_y") py = k;
+    if (header[k] == "frame") frame = k;
+  }
+  std::vector<TargetEvent> events;
+  for (std::size_t i = 1; i < file.lines.size(); ++i) {
+    if (file.lines[i].empty()) continue;
+    const bool truncated = i + 1 == file.lines.size() && !file.last_complete;
+    const auto f = split_tsv(file.lines[i]);
+    if (f.size() != header.size()) {
+      if (truncated) break;
+      fail(path, i + 1, "expected " + std::to_string(header.size()) + " columns, got " +
+                            std::to_string(f.size()));
+    }
+    if (f[type] != "target") continue;
+    TargetEvent e;
+    e.index = static_cast<int>(events.size());
+    auto number = [&](std::size_t col, double& out) {
+      if (!parse_double(f[col], out)) {
+        fail(path, i + 1, "bad value '" + f[col] + "' in column " + header[col]);
+      }
+    };
+    number(onset, e.onset_s);
+    if (f[duration] != "n/a") number(duration, e.duration_s);
+    number(x, e.x_m);
+    number(y, e.y_m);
+    if (px && f[*px] != "n/a") number(*px, e.px_x);
+    if (py && f[*py] != "n/a") number(*py, e.px_y);
+    if (frame && f[*frame] != "n/a") {
+      double v = 0;
+      number(*frame, v);
+      e.frame = static_cast<std::int64_t>(v);
+    }
+    if (!events.empty() && e.onset_s < events.back().onset_s) {
+      fail(path, i + 1, "onset goes backwards");
+    }
+    events.push_back(e);
+  }
+  return events;
+}
+
+}  // namespace chaserig::acquisition

@@ -1,0 +1,38 @@
+// Reads a recorded session back: channels.tsv tells which motion.tsv column is which (never by
+// position), n/a rows become invalid samples, and every error names the file and line.
+#pragma once
+
+#include <array>
+#include <filesystem>
+#include <string>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+#include "acquisition/dataset/bids_paths.hpp"
+#include "acquisition/dataset/session_format.hpp"
+#include "acquisition/dataset/target_event.hpp"
+
+namespace chaserig::acquisition {
+
+struct MotionRecording {
+  SessionPaths paths;
+  std::vector<Channel> channels;
+  nlohmann::json sidecar;  // _motion.json, or null when missing
+  std::vector<double> latency_s;
+  std::vector<std::array<double, 3>> finger_m;
+  std::vector<bool> valid;
+  std::vector<std::string> warnings;  // e.g. a truncated last row from an interrupted run
+};
+
+// Throws std::runtime_error "FILE:LINE: ..." on a malformed file. Latency must not decrease.
+MotionRecording read_motion(const std::filesystem::path& motion_tsv);
+std::vector<Channel> read_channels(const std::filesystem::path& channels_tsv);
+std::vector<TargetEvent> read_events(const std::filesystem::path& events_tsv);
+
+// Splits one TSV line at tabs.
+std::vector<std::string> split_tsv(const std::string& line);
+// Parses a finite double; false on anything else (n/a, nan, text).
+bool parse_double(const std::string& s, double& out);
+
+}  // namespace chaserig::acquisition

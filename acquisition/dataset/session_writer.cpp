@@ -1,0 +1,182 @@
+// Motion-BIDS session writing: file layout, channels, sidecars and incremental rows.
+// Numbers are printed with fixed decimals so that a replayed session reprints the same text.
+#include "acquisition/dataset/session_writer.hpp"
+
+#include <cmath>
+#include <cstdio>
+#include <fstream>
+#include <stdexcept>
+
+#include "acquisition/dataset/file_io.hpp"
+#include "acquisition/dataset/session_format.hpp"
+
+namespace chaserig::acquisition {
+
+namespace fs = std::filesystem;
+
+double SessionTotals::effective_rate_hz() const {
+  const double span = last_latency_s - first_latency_s;
+  const std::uint64_t n = samples + dropped;
+  return (n > 1 && span > 0.0) ? static_cast<double>(n - 1) / span : 0.0;
+}
+
+void ensure_dataset_files(const fs::path& dataset, const std::string& subject) {
+  fs::create_directories(dataset);
+  const fs::path description = dataset / "dataset_description.json";
+  if (!fs::exists(description)) {
+    write_json_atomically(description,
+                          {{"Name", "ChaseRig hand-chasing sessions"},
+                           {"BIDSVersion", "1.9.0"},
+                           {"DatasetType", "raw"},
+                           {"GeneratedBy", {{{"Name", "ChaseRig"}, {"Version", "0.1.0"}}}}});
+  }
+  const fs::path readme = dataset / "README";
+  if (!fs::exists(readme)) {
+    write_file_atomically(readme,
+                          "Hand-chasing sessions recorded with ChaseRig: a target jumps on a "
+                          "monitor and the subject chases it with the index fingertip.\n"
+                          "Positions are in the screen frame (metres, origin at the bottom-left "
+                          "corner of the active area, x right, y up, z toward the subject).\n");
+  }
+  const fs::path participants = dataset / "participants.tsv";
+  std::string table = fs::exists(participants) ? read_text_file(participants)
+                                               : std::string("participant_id\n");
+  const std::string row = "sub-" + subject;
+  bool present = false;
+  std::size_t pos = 0;
+  while (pos < table.size()) {
+    const auto end = table.find('\n', pos);
+    const std::string line = table.substr(pos, end - pos);
+    present = present || line.substr(0, line.find('\t')) == row;
+    if (end == std::string::npos) break;
+    pos = end + 1;
+  }
+  if (!present) {
+    if (!table.empty() && table.back() != '\n') table += '\n';
+    write_file_atomically(participants, table + row + "\n");
+  }
+}
+
+SessionWriter::SessionWriter(SessionPaths paths, SessionMetadata metadata)
+    : paths_(std::move(paths)), metadata_(std::move(metadata)) {
+  check_bids_label(paths_.subject, "subject");
+  check_bids_label(paths_.session, "session");
+  check_bids_label(paths_.tracksys, "tracking system");
+  if (fs::exists(paths_.motion_tsv()) || fs::exists(paths_.events_tsv())) {
+    throw std::runtime_error(paths_.session_dir().string() +
+                             ": session already recorded; choose another --session or remove it");
+  }
+  ensure_dataset_files(paths_.dataset, paths_.subject);
+  fs::create_directories(paths_.motion_dir());
+
+  write_file_atomically(paths_.channels_tsv(), channels_tsv_text());
+  write_json_atomically(paths_.events_json(), events_sidecar_with_run());
+  write_json_atomically(paths_.motion_json(), motion_sidecar());
+  motion_ = std::make_unique<AppendFile>(paths_.motion_tsv());
+  events_ = std::make_unique<AppendFile>(paths_.events_tsv());
+  events_->append(events_header());
+  events_->sync();
+  last_flush_ = last_sync_ = std::chrono::steady_clock::now();
+}
+
+SessionWriter::~SessionWriter() {
+  try {
+    close();
+  } catch (...) {
+    // close() reports errors when called explicitly; a destructor must not throw.
+  }
+}
+
+void SessionWriter::write_sample(double latency_s, const std::array<double, 3>& p, bool valid) {
+  valid = valid && std::isfinite(p[0]) && std::isfinite(p[1]) && std::isfinite(p[2]);
+  motion_->append(motion_row(latency_s, p, valid));
+  if (totals_.samples == 0) totals_.first_latency_s = latency_s;
+  totals_.last_latency_s = latency_s;
+  ++totals_.samples;
+  if (!valid) ++totals_.invalid;
+}
+
+void SessionWriter::write_event(const TargetEvent& e) {
+  events_->append(event_row(e));
+  events_->flush();
+  ++totals_.events;
+}
+
+void SessionWriter::checkpoint() {
+  const auto now = std::chrono::steady_clock::now();
+  if (now - last_flush_ >= kFlushInterval) {
+    motion_->flush();
+    last_flush_ = now;
+  }
+  if (now - last_sync_ >= kSyncInterval) {
+    motion_->sync();
+    last_sync_ = now;
+  }
+}
+
+nlohmann::json SessionWriter::motion_sidecar() const {
+  std::string description =
+      "A circle jumps to a random place after a random interval; the subject chases its centre "
+      "with the index fingertip. Positions in the screen frame: metres from the bottom-left "
+      "corner of the display's active area, x right, y up, z toward the subject.";
+  if (metadata_.display.is_object()) {
+    description += " Display " + metadata_.display.value("width_px", nlohmann::json()).dump() +
+                   "x" + metadata_.display.value("height_px", nlohmann::json()).dump() + " px, " +
+                   metadata_.display.value("width_m", nlohmann::json()).dump() + " m x " +
+                   metadata_.display.value("height_m", nlohmann::json()).dump() + " m.";
+  }
+  nlohmann::json j = {
+      {"TaskName", kTaskLabel},
+      {"TaskDescription", description},
+      {"SamplingFrequency", metadata_.nominal_rate_hz > 0 ? metadata_.nominal_rate_hz : 0.0},
+      {"SamplingFrequencyEffective",
+       totals_.samples > 1 ? totals_.effective_rate_hz() : metadata_.nominal_rate_hz},
+      {"TrackingSystemName", metadata_.tracking_system_name},
+      {"Manufacturer", metadata_.manufacturer.empty() ? "n/a" : metadata_.manufacturer},
+      {"SoftwareVersions", "ChaseRig 0.1.0"},
+      {"RecordingType", "continuous"},
+      {"MotionChannelCount", 4},
+      {"POSChannelCount", 3},
+      {"LATENCYChannelCount", 1},
+      {"TrackedPointsCount", 1},
+      {"RecordingDuration", totals_.last_latency_s},
+      {"MissingValues", "n/a"},
+  };
+  if (!metadata_.model.empty()) j["ManufacturersModelName"] = metadata_.model;
+  return j;
+}
+
+nlohmann::json SessionWriter::events_sidecar_with_run() const {
+  nlohmann::json j = events_sidecar();
+  nlohmann::json rig = metadata_.chaserig.is_null() ? nlohmann::json::object()
+                                                    : metadata_.chaserig;
+  if (metadata_.display.is_object()) {
+    j["StimulusPresentation"] = {
+        {"SoftwareName", "ChaseRig"},
+        {"SoftwareVersion", "0.1.0"},
+        {"ScreenResolution", {metadata_.display["width_px"], metadata_.display["height_px"]}},
+        {"ScreenSize", {metadata_.display["width_m"], metadata_.display["height_m"]}}};
+    rig["Display"] = metadata_.display;
+  }
+  rig["Samples"] = totals_.samples;
+  rig["InvalidSamples"] = totals_.invalid;
+  rig["DroppedSamples"] = totals_.dropped;
+  rig["Events"] = totals_.events;
+  j["ChaseRig"] = rig;
+  return j;
+}
+
+void SessionWriter::close(const nlohmann::json& extra) {
+  if (closed_) return;
+  closed_ = true;
+  motion_->close();
+  events_->close();
+  if (extra.is_object()) {
+    if (metadata_.chaserig.is_null()) metadata_.chaserig = nlohmann::json::object();
+    metadata_.chaserig.update(extra);
+  }
+  write_json_atomically(paths_.motion_json(), motion_sidecar());
+  write_json_atomically(paths_.events_json(), events_sidecar_with_run());
+}
+
+}  // namespace chaserig::acquisition

@@ -1,0 +1,77 @@
+// Writes one Motion-BIDS session incrementally: dataset files and sidecars at open, motion rows
+// and events as they come (flushed often, fsynced on a wall-clock cadence), final metadata at close.
+#pragma once
+
+#include <array>
+#include <chrono>
+#include <cstdint>
+#include <memory>
+#include <string>
+
+#include <nlohmann/json.hpp>
+
+#include "acquisition/dataset/append_file.hpp"
+#include "acquisition/dataset/bids_paths.hpp"
+#include "acquisition/dataset/target_event.hpp"
+
+namespace chaserig::acquisition {
+
+// The BIDS schema forbids keys of our own in _motion.json, so the display geometry and the run
+// facts go into _events.json: the standard StimulusPresentation object and a "ChaseRig" object.
+struct SessionMetadata {
+  std::string tracking_system_name;  // human-readable, e.g. "ChaseRig simulated subject"
+  std::string manufacturer;
+  std::string model;
+  double nominal_rate_hz = 0.0;
+  nlohmann::json display;   // {"width_px", "height_px", "width_m", "height_m"}
+  nlohmann::json chaserig;  // run facts (device URI, seed, schedule)
+};
+
+struct SessionTotals {
+  std::uint64_t samples = 0;        // rows written
+  std::uint64_t invalid = 0;        // rows with n/a positions
+  std::uint64_t dropped = 0;        // sequence gaps
+  std::uint64_t events = 0;
+  double first_latency_s = 0.0, last_latency_s = 0.0;
+  double effective_rate_hz() const;
+};
+
+class SessionWriter {
+ public:
+  // Refuses to touch a session whose motion file already exists.
+  SessionWriter(SessionPaths paths, SessionMetadata metadata);
+  ~SessionWriter();
+
+  void write_sample(double latency_s, const std::array<double, 3>& position_m, bool valid);
+  void count_dropped(std::uint64_t n) { totals_.dropped += n; }
+  void write_event(const TargetEvent& e);
+  // Call after every sample: hands rows to the kernel every kFlushInterval of wall time (so a
+  // killed process loses at most that) and fsyncs every kSyncInterval (so a power cut does).
+  void checkpoint();
+  // Final flush and the sidecars with the measured rate and the totals; `extra` merges into
+  // the "ChaseRig" object of _events.json (stop reason, device faults).
+  void close(const nlohmann::json& extra = {});
+
+  const SessionPaths& paths() const { return paths_; }
+  const SessionTotals& totals() const { return totals_; }
+
+  static constexpr std::chrono::milliseconds kFlushInterval{50};
+  static constexpr std::chrono::milliseconds kSyncInterval{200};
+
+ private:
+  nlohmann::json motion_sidecar() const;
+  nlohmann::json events_sidecar_with_run() const;
+
+  SessionPaths paths_;
+  SessionMetadata metadata_;
+  std::unique_ptr<AppendFile> motion_;
+  std::unique_ptr<AppendFile> events_;
+  SessionTotals totals_;
+  std::chrono::steady_clock::time_point last_flush_, last_sync_;
+  bool closed_ = false;
+};
+
+// The BIDS files a dataset needs once (dataset_description.json, README, participants.tsv).
+void ensure_dataset_files(const std::filesystem::path& dataset, const std::string& subject);
+
+}  // namespace chaserig::acquisition

@@ -1,0 +1,168 @@
+// The simulated subject: the fitting library's ChasingSubject drives the fingertip; this adds
+// sampling on the rig clock, sensor noise, occlusions and transport drops, and the ground truth.
+#include "acquisition/sim/sim_source.hpp"
+
+#include <random>
+
+#include "acquisition/dataset/file_io.hpp"
+#include "acquisition/sim/sim_truth.hpp"
+#include "fitting/chasing_subject.hpp"
+
+namespace chaserig::acquisition {
+namespace {
+
+struct SimOptions {
+  double rate_hz = 240.0;
+  double noise_mm = 0.5;
+  std::uint64_t seed = 1;
+  std::string model_path;
+  double hover_mm = 20.0;
+  double dropout = 0.0;  // chance per sample that an occlusion (n/a samples) starts
+  double dropout_ms = 20.0;
+  double drop = 0.0;  // chance per sample of a transport drop (a sequence gap)
+};
+
+class SimSource final : public Source {
+ public:
+  SimSource(const DeviceUri& uri, const SourceContext& ctx, SimOptions o)
+      : ctx_(ctx),
+        opt_(std::move(o)),
+        params_(opt_.model_path.empty() ? fitting::ModelParams{}
+                                        : fitting::load_model(opt_.model_path)),
+        subject_(params_, opt_.seed, hand_start(ctx, opt_)),
+        noise_rng_(opt_.seed ^ 0x9e3779b97f4a7c15ULL),
+        noise_(0.0, opt_.noise_mm * 1e-3) {
+    info_.uri = uri.text();
+    info_.scheme = "sim";
+    info_.tracking_system = "sim";
+    info_.manufacturer = "ChaseRig";
+    info_.model = "simulated subject (Shimizu-Mitake-Hasegawa chasing model)";
+    info_.nominal_rate_hz = opt_.rate_hz;
+    info_.live = false;
+  }
+  ~SimSource() override {
+    try {
+      stop();
+    } catch (...) {
+      // stop() reports a failed truth write when called explicitly.
+    }
+  }
+
+  const SourceInfo& info() const override { return info_; }
+
+  void start() override {
+    t0_ = ctx_.clock->now();
+    k_ = 0;
+    started_ = true;
+  }
+
+  ReadStatus read(Sample& out, TimeNs timeout_ns) override {
+    if (!started_) return ReadStatus::Error;
+    for (;;) {
+      const TimeNs t = t0_ + ns_from_seconds(static_cast<double>(k_) / opt_.rate_hz);
+      const TimeNs now = ctx_.clock->now();
+      if (t > now + timeout_ns) {
+        ctx_.clock->sleep_until(now + timeout_ns);
+        return ReadStatus::Timeout;
+      }
+      ctx_.clock->sleep_until(t);
+      const std::uint64_t seq = k_++;
+      const double t_s = seconds_from_ns(t - t0_);
+      watch_targets(t);
+      const fitting::Vec3 p = subject_.position_at(t_s);
+      // Every random draw happens for every sample, so options change only what they govern.
+      const double n0 = noise_(noise_rng_), n1 = noise_(noise_rng_), n2 = noise_(noise_rng_);
+      const double u_drop = unit_(noise_rng_), u_occl = unit_(noise_rng_);
+      if (u_drop < opt_.drop) continue;
+      if (t_s >= occluded_until_s_ && u_occl < opt_.dropout) {
+        occluded_until_s_ = t_s + opt_.dropout_ms * 1e-3;
+      }
+      out.host_time_ns = t;
+      out.device_time_ns = std::nullopt;
+      out.sequence = seq;
+      out.valid = t_s >= occluded_until_s_;
+      out.position_m = {p[0] + n0, p[1] + n1, p[2] + n2};
+      return ReadStatus::Ok;
+    }
+  }
+
+  void stop() override {
+    if (!started_ || stopped_) return;
+    stopped_ = true;
+    if (ctx_.output) {
+      SessionPaths paths{ctx_.output->dataset, ctx_.output->subject, ctx_.output->session, "sim"};
+      write_sim_truth(paths, subject_, targets_seen_, SimTruthInfo{opt_.seed, opt_.rate_hz,
+                                                                   opt_.noise_mm, opt_.hover_mm});
+    }
+  }
+
+ private:
+  static fitting::Vec3 hand_start(const SourceContext& ctx, const SimOptions& o) {
+    return {ctx.rest_position_m[0], ctx.rest_position_m[1], o.hover_mm * 1e-3};
+  }
+
+  void watch_targets(TimeNs t) {
+    if (!ctx_.targets) return;
+    pending_.clear();
+    ctx_.targets->targets_shown_until(t, pending_);
+    for (const auto& g : pending_) {
+      const fitting::Vec3 pos{g.position_m[0], g.position_m[1], opt_.hover_mm * 1e-3};
+      const double onset_s = seconds_from_ns(g.onset_ns - t0_);
+      subject_.show_target(g.index, onset_s, pos);
+      targets_seen_.push_back({g.index, onset_s, pos});
+    }
+  }
+
+  SourceContext ctx_;
+  SimOptions opt_;
+  SourceInfo info_;
+  fitting::ModelParams params_;
+  fitting::ChasingSubject subject_;
+  std::mt19937_64 noise_rng_;
+  std::normal_distribution<double> noise_;
+  std::uniform_real_distribution<double> unit_{0.0, 1.0};
+  std::vector<ShownTarget> pending_;
+  std::vector<SimTruthTarget> targets_seen_;
+  TimeNs t0_ = 0;
+  std::uint64_t k_ = 0;
+  double occluded_until_s_ = -1.0;
+  bool started_ = false, stopped_ = false;
+};
+
+}  // namespace
+
+DeviceScheme sim_scheme() {
+  DeviceScheme s;
+  s.scheme = "sim";
+  s.summary = "simulated subject chasing the presenter's targets (generative model)";
+  s.example = "sim:?rate=240&noise_mm=0.5&seed=7";
+  s.options = {
+      {"rate", "240", "sampling rate, Hz"},
+      {"noise_mm", "0.5", "Gaussian sensor noise per axis, mm (standard deviation)"},
+      {"seed", "the run's --seed", "random seed of the subject and the noise"},
+      {"model", "the paper's", "model JSON file (chaserig model fit writes one)"},
+      {"hover_mm", "20", "fingertip distance in front of the screen, mm"},
+      {"dropout", "0", "chance per sample that the marker is lost (n/a samples)"},
+      {"dropout_ms", "20", "how long a marker loss lasts, ms"},
+      {"drop", "0", "chance per sample of a transport drop (a sequence gap)"},
+  };
+  s.open = [](const DeviceUri& uri, const SourceContext& ctx) -> std::unique_ptr<Source> {
+    SimOptions o;
+    o.rate_hz = uri.get_double("rate", 240.0, 1.0, 10000.0);
+    o.noise_mm = uri.get_double("noise_mm", 0.5, 0.0, 100.0);
+    o.seed = static_cast<std::uint64_t>(
+        uri.get_int("seed", static_cast<std::int64_t>(ctx.seed), 0, INT64_MAX));
+    o.model_path = uri.get_string("model", "");
+    o.hover_mm = uri.get_double("hover_mm", 20.0, 0.0, 1000.0);
+    o.dropout = uri.get_double("dropout", 0.0, 0.0, 1.0);
+    o.dropout_ms = uri.get_double("dropout_ms", 20.0, 0.0, 10000.0);
+    o.drop = uri.get_double("drop", 0.0, 0.0, 0.99);
+    if (!ctx.clock) throw std::invalid_argument("sim: needs a rig clock");
+    return std::make_unique<SimSource>(uri, ctx, o);
+  };
+  s.discover = [] { return std::vector<std::string>{"sim:"}; };
+  s.paced_by_world = [](const DeviceUri&) { return false; };
+  return s;
+}
+
+}  // namespace chaserig::acquisition

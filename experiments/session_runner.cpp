@@ -1,0 +1,236 @@
+// The experiment loop: clock choice (manual when nothing real sets the pace), schedule (generated,
+// or a replayed session's events), event durations from successive onsets, clean stop on signals.
+#include "experiments/session_runner.hpp"
+
+#include <atomic>
+#include <csignal>
+#include <memory>
+#include <ostream>
+#include <stdexcept>
+
+#include "acquisition/clock.hpp"
+#include "acquisition/dataset/file_io.hpp"
+#include "acquisition/dataset/session_reader.hpp"
+#include "acquisition/registry.hpp"
+#include "stimulus/headless_presenter.hpp"
+
+namespace chaserig::experiments {
+
+namespace acq = acquisition;
+namespace fs = std::filesystem;
+
+namespace {
+
+std::atomic<bool> g_stop_requested{false};
+extern "C" void request_stop(int) { g_stop_requested = true; }
+
+// Installs SIGINT/SIGTERM handlers for the loop's lifetime, so Ctrl-C ends a session cleanly.
+class StopSignals {
+ public:
+  StopSignals() {
+    g_stop_requested = false;
+    old_int_ = std::signal(SIGINT, request_stop);
+    old_term_ = std::signal(SIGTERM, request_stop);
+  }
+  ~StopSignals() {
+    std::signal(SIGINT, old_int_);
+    std::signal(SIGTERM, old_term_);
+  }
+
+ private:
+  void (*old_int_)(int);
+  void (*old_term_)(int);
+};
+
+struct ReplayStimulus {
+  std::vector<stimulus::ScheduledTarget> schedule;
+  std::optional<stimulus::DisplayGeometry> display;
+};
+
+// A replayed session brings its own schedule (its events) and display geometry.
+ReplayStimulus replay_stimulus(const acq::DeviceUri& uri) {
+  ReplayStimulus r;
+  const acq::SessionPaths original = acq::paths_from_motion_tsv(uri.path());
+  if (fs::exists(original.events_tsv())) {
+    for (const auto& e : acq::read_events(original.events_tsv())) {
+      r.schedule.push_back({e.index, e.onset_s, e.duration_s, e.x_m, e.y_m});
+    }
+  }
+  if (fs::exists(original.events_json())) {
+    const auto sidecar = acq::read_json_file(original.events_json());
+    if (sidecar.contains("ChaseRig") && sidecar["ChaseRig"].contains("Display")) {
+      r.display = stimulus::display_from_json(sidecar["ChaseRig"]["Display"],
+                                              original.events_json().string() + " ChaseRig.Display");
+    }
+  }
+  return r;
+}
+
+acq::TargetEvent to_event(const stimulus::Onset& o, acq::TimeNs t0, acq::TimeNs until) {
+  acq::TargetEvent e;
+  e.index = o.index;
+  e.onset_s = acq::seconds_from_ns(o.time_ns - t0);
+  e.duration_s = acq::seconds_from_ns(until - o.time_ns);
+  e.x_m = o.x_m;
+  e.y_m = o.y_m;
+  e.px_x = o.px_x;
+  e.px_y = o.px_y;
+  e.frame = o.frame;
+  return e;
+}
+
+}  // namespace
+
+RunResult run_session(const RunRequest& req) {
+  const acq::DeviceUri uri = acq::DeviceUri::parse(req.device_uri);
+  const acq::DeviceScheme& scheme = acq::find_scheme(uri);
+  uri.check_known(acq::option_names(scheme));
+  const bool is_replay = uri.scheme() == "replay";
+
+  ReplayStimulus replay;
+  if (is_replay) replay = replay_stimulus(uri);
+  stimulus::DisplayGeometry display;
+  if (req.display_file) {
+    display = stimulus::load_display(*req.display_file);
+  } else if (replay.display) {
+    display = *replay.display;
+  }
+
+  std::optional<double> end_s = req.duration_s;
+  std::vector<stimulus::ScheduledTarget> schedule;
+  if (is_replay) {
+    schedule = replay.schedule;
+  } else {
+    stimulus::ScheduleOptions so = req.schedule;
+    so.seed = req.seed;
+    if (!req.jumps && !end_s) end_s = kDefaultDuration_s;
+    schedule = stimulus::generate_schedule(so, display, req.jumps,
+                                           req.jumps ? std::nullopt : end_s);
+    if (req.jumps) end_s = stimulus::schedule_end_s(schedule);
+  }
+
+  const bool realtime = req.realtime || scheme.paced_by_world(uri);
+  std::unique_ptr<acq::Clock> clock;
+  if (realtime) {
+    clock = std::make_unique<acq::SteadyClock>();
+  } else {
+    clock = std::make_unique<acq::ManualClock>();
+  }
+
+  stimulus::HeadlessPresenter presenter(schedule, display);
+  acq::SourceContext ctx;
+  ctx.clock = clock.get();
+  ctx.targets = &presenter;
+  ctx.output = acq::SessionOutput{req.dataset, req.subject, req.session};
+  const auto centre = display.centre_m();
+  ctx.rest_position_m = {centre[0], centre[1], 0.0};
+  ctx.seed = req.seed;
+  acq::check_bids_label(req.subject, "subject");
+  acq::check_bids_label(req.session, "session");
+  std::unique_ptr<acq::Source> source = scheme.open(uri, ctx);
+  const acq::SourceInfo& info = source->info();
+
+  acq::SessionPaths paths{req.dataset, req.subject, req.session,
+                          acq::to_bids_label(info.tracking_system)};
+  acq::SessionMetadata meta;
+  meta.tracking_system_name = info.model.empty() ? info.scheme : info.model;
+  meta.manufacturer = info.manufacturer;
+  meta.model = info.model;
+  meta.nominal_rate_hz = info.nominal_rate_hz;
+  meta.display = stimulus::display_to_json(display);
+  meta.chaserig = {{"Device", req.device_uri},
+                   {"Seed", req.seed},
+                   {"Presenter", "headless"},
+                   {"Pacing", realtime ? "realtime" : "asap"},
+                   {"Schedule",
+                    {{"MinInterval_s", req.schedule.min_interval_s},
+                     {"MaxInterval_s", req.schedule.max_interval_s},
+                     {"Margin_m", req.schedule.margin_m},
+                     {"Targets", schedule.size()}}}};
+  acq::SessionWriter writer(paths, meta);
+
+  RunResult result;
+  result.paths = paths;
+  StopSignals signals;
+  const acq::TimeNs t0 = clock->now();
+  presenter.start(t0);
+  source->start();
+
+  std::optional<stimulus::Onset> pending;  // the target shown now; written when it changes
+  auto log_onsets = [&] {
+    for (const auto& o : presenter.take_onsets()) {
+      if (pending) writer.write_event(to_event(*pending, t0, o.time_ns));
+      pending = o;
+    }
+  };
+
+  constexpr acq::TimeNs kReadTimeout = 100'000'000;  // 0.1 s: the loop stays responsive
+  const acq::TimeNs end_ns = end_s ? t0 + acq::ns_from_seconds(*end_s) : INT64_MAX;
+  std::optional<std::uint64_t> last_sequence;
+  acq::TimeNs stop_ns = t0;
+  acq::Sample s;
+  for (;;) {
+    if (g_stop_requested) {
+      result.stop_reason = "interrupted by signal";
+      stop_ns = clock->now();
+      break;
+    }
+    const acq::ReadStatus st = source->read(s, kReadTimeout);
+    if (st == acq::ReadStatus::Ok) {
+      if (s.host_time_ns >= end_ns) {
+        result.stop_reason = "duration reached";
+        stop_ns = end_ns;
+        break;
+      }
+      presenter.update(s.host_time_ns);
+      log_onsets();
+      if (last_sequence && s.sequence > *last_sequence + 1) {
+        writer.count_dropped(s.sequence - *last_sequence - 1);
+      }
+      last_sequence = s.sequence;
+      writer.write_sample(acq::seconds_from_ns(s.host_time_ns - t0), s.position_m, s.valid);
+      writer.checkpoint();
+      stop_ns = s.host_time_ns;
+    } else if (st == acq::ReadStatus::Timeout) {
+      if (clock->now() >= end_ns) {
+        result.stop_reason = "duration reached";
+        stop_ns = end_ns;
+        break;
+      }
+    } else if (st == acq::ReadStatus::EndOfStream) {
+      result.stop_reason = "end of stream";
+      // A replay ends at its last sample, but its last target was shown until the original end.
+      stop_ns = std::max(stop_ns, t0 + acq::ns_from_seconds(schedule_end_s(schedule)));
+      stop_ns = std::min(stop_ns, end_ns);
+      break;
+    } else {
+      result.stop_reason = "device error: " + source->error();
+      result.exit_code = 4;
+      stop_ns = clock->now();
+      break;
+    }
+  }
+  source->stop();
+  presenter.update(stop_ns - 1);
+  log_onsets();
+  if (pending) writer.write_event(to_event(*pending, t0, stop_ns));
+  writer.close({{"StopReason", result.stop_reason}});
+
+  result.totals = writer.totals();
+  result.duration_s = acq::seconds_from_ns(stop_ns - t0);
+  if (uri.scheme() == "sim") result.truth = paths.sim_truth_json();
+  return result;
+}
+
+void print_run_summary(const RunResult& r, std::ostream& out) {
+  out << "session   " << r.paths.session_dir().string() << "\n"
+      << "motion    " << r.paths.motion_tsv().string() << "\n"
+      << "events    " << r.paths.events_tsv().string() << "\n";
+  if (r.truth) out << "truth     " << r.truth->string() << "\n";
+  out << "recorded  " << r.totals.samples << " samples over " << r.duration_s << " s ("
+      << r.totals.effective_rate_hz() << " Hz effective), " << r.totals.events << " targets, "
+      << r.totals.dropped << " dropped, " << r.totals.invalid << " invalid\n"
+      << "stopped   " << r.stop_reason << "\n";
+}
+
+}  // namespace chaserig::experiments

@@ -1,0 +1,47 @@
+// The experiment loop behind `chaserig run` and `chaserig demo`: one presenter, one source and
+// one session writer stepped together on the rig clock until the session ends.
+#pragma once
+
+#include <cstdint>
+#include <filesystem>
+#include <iosfwd>
+#include <optional>
+#include <string>
+
+#include "acquisition/dataset/bids_paths.hpp"
+#include "acquisition/dataset/session_writer.hpp"
+#include "stimulus/schedule.hpp"
+
+namespace chaserig::experiments {
+
+struct RunRequest {
+  std::string device_uri;
+  std::filesystem::path dataset;
+  std::string subject = "01";
+  std::string session = "01";
+  std::optional<double> duration_s;  // neither: a replay runs to its end, others for 60 s
+  std::optional<int> jumps;
+  std::uint64_t seed = 1;
+  std::optional<std::filesystem::path> display_file;
+  stimulus::ScheduleOptions schedule;
+  bool realtime = false;
+};
+
+struct RunResult {
+  acquisition::SessionPaths paths;
+  acquisition::SessionTotals totals;
+  std::string stop_reason;
+  double duration_s = 0.0;
+  std::optional<std::filesystem::path> truth;  // the simulator's ground truth, when there is one
+  int exit_code = 0;                           // non-zero when the device failed
+};
+
+inline constexpr double kDefaultDuration_s = 60.0;
+
+// Throws std::runtime_error / std::invalid_argument with a clear message before recording starts
+// (bad device, display, existing session); once recording, device faults end the session cleanly.
+RunResult run_session(const RunRequest& request);
+
+void print_run_summary(const RunResult& result, std::ostream& out);
+
+}  // namespace chaserig::experiments

@@ -1,0 +1,68 @@
+// Display geometry: pixel/metre mapping and its validated JSON file.
+#include "stimulus/display_geometry.hpp"
+
+#include <cmath>
+#include <fstream>
+#include <stdexcept>
+
+#include <nlohmann/json.hpp>
+
+namespace chaserig::stimulus {
+
+std::array<double, 2> DisplayGeometry::px_from_m(double x_m, double y_m) const {
+  return {x_m / width_m * width_px, (1.0 - y_m / height_m) * height_px};
+}
+
+std::array<double, 2> DisplayGeometry::m_from_px(double u_px, double v_px) const {
+  return {u_px / width_px * width_m, (1.0 - v_px / height_px) * height_m};
+}
+
+DisplayGeometry display_from_json(const nlohmann::json& j, const std::string& where) {
+  if (!j.is_object()) throw std::runtime_error(where + ": a display must be a JSON object");
+  DisplayGeometry d;
+  auto pixels = [&](const char* key, int& out) {
+    if (!j.contains(key)) return;
+    const auto& v = j.at(key);
+    if (!v.is_number_integer() || v.get<long long>() < 1 || v.get<long long>() > 100000) {
+      throw std::runtime_error(where + ": field '" + key + "' must be a whole number of pixels " +
+                               "in [1, 100000], got " + v.dump());
+    }
+    out = v.get<int>();
+  };
+  auto metres = [&](const char* key, double& out) {
+    if (!j.contains(key)) return;
+    const auto& v = j.at(key);
+    if (!v.is_number() || !std::isfinite(v.get<double>()) || v.get<double>() <= 0.0 ||
+        v.get<double>() > 100.0) {
+      throw std::runtime_error(where + ": field '" + key + "' must be a length in metres in " +
+                               "(0, 100], got " + v.dump());
+    }
+    out = v.get<double>();
+  };
+  pixels("width_px", d.width_px);
+  pixels("height_px", d.height_px);
+  metres("width_m", d.width_m);
+  metres("height_m", d.height_m);
+  return d;
+}
+
+nlohmann::json display_to_json(const DisplayGeometry& d) {
+  return {{"width_px", d.width_px},
+          {"height_px", d.height_px},
+          {"width_m", d.width_m},
+          {"height_m", d.height_m}};
+}
+
+DisplayGeometry load_display(const std::filesystem::path& path) {
+  std::ifstream in(path);
+  if (!in) throw std::runtime_error(path.string() + ": cannot open display file");
+  nlohmann::json j;
+  try {
+    in >> j;
+  } catch (const nlohmann::json::parse_error& e) {
+    throw std::runtime_error(path.string() + ": not valid JSON (" + e.what() + ")");
+  }
+  return display_from_json(j, path.string());
+}
+
+}  // namespace chaserig::stimulus

@@ -1,0 +1,33 @@
+// The stimulus display in physical units: its active area in pixels and metres, and the mapping
+// between the screen frame (metres, origin bottom-left, y up) and pixels (origin top-left, v down).
+#pragma once
+
+#include <array>
+#include <filesystem>
+#include <string>
+
+#include <nlohmann/json_fwd.hpp>
+
+namespace chaserig::stimulus {
+
+// Defaults: the paper's 40-inch 16:9 panel (Sony KDL-40V2500).
+struct DisplayGeometry {
+  int width_px = 1920;
+  int height_px = 1080;
+  double width_m = 0.8856;
+  double height_m = 0.4981;
+
+  // Pixel coordinates are continuous: (0, 0) is the top-left corner of the top-left pixel, so
+  // that pixel's centre is (0.5, 0.5).
+  std::array<double, 2> px_from_m(double x_m, double y_m) const;
+  std::array<double, 2> m_from_px(double u_px, double v_px) const;
+  std::array<double, 2> centre_m() const { return {width_m / 2, height_m / 2}; }
+};
+
+// JSON: {"width_px", "height_px", "width_m", "height_m"}; missing keys keep the defaults, bad
+// values throw std::runtime_error naming `where` and the field.
+DisplayGeometry display_from_json(const nlohmann::json& j, const std::string& where);
+nlohmann::json display_to_json(const DisplayGeometry& d);
+DisplayGeometry load_display(const std::filesystem::path& path);
+
+}  // namespace chaserig::stimulus

@@ -1,0 +1,27 @@
+// The headless presenter: "shows" each scheduled target at exactly its scheduled time on the rig
+// clock, with no window. Used for simulation, replay, tests, and machines without a display.
+#pragma once
+
+#include "stimulus/presenter.hpp"
+
+namespace chaserig::stimulus {
+
+class HeadlessPresenter final : public Presenter {
+ public:
+  HeadlessPresenter(std::vector<ScheduledTarget> schedule, DisplayGeometry display);
+
+  void start(TimeNs session_start_ns) override;
+  void update(TimeNs now) override;
+  std::vector<Onset> take_onsets() override;
+  void targets_shown_until(TimeNs t, std::vector<acquisition::ShownTarget>& out) override;
+
+ private:
+  std::vector<ScheduledTarget> schedule_;
+  DisplayGeometry display_;
+  std::vector<Onset> shown_;
+  TimeNs start_ns_ = 0;
+  std::size_t taken_ = 0;  // onsets handed to take_onsets()
+  std::size_t fed_ = 0;    // onsets handed to the target feed
+};
+
+}  // namespace chaserig::stimulus
