@@ -1,5 +1,6 @@
 // `chaserig run`: record one session from a device into a Motion-BIDS dataset.
 #include <CLI/CLI.hpp>
+#include <cctype>
 #include <iostream>
 
 #include "experiments/commands.hpp"
@@ -16,8 +17,21 @@ void add_run_command(CLI::App& app) {
   auto margin_mm = std::make_shared<double>(50.0);
   cmd->add_option("--device", req->device_uri, "Device URI (see chaserig devices)")->required();
   cmd->add_option("--out", req->dataset, "Dataset folder (created if missing)")->required();
-  cmd->add_option("--subject", req->subject, "Subject label (letters and digits)")->required();
-  cmd->add_option("--session", req->session, "Session label (letters and digits)")->required();
+  const auto label = CLI::Validator(
+      [](std::string& v) {
+        for (char c : v) {
+          if (!std::isalnum(static_cast<unsigned char>(c)))
+            return std::string("'") + v + "' is not a BIDS label (letters and digits only)";
+        }
+        return v.empty() ? std::string("empty label") : std::string();
+      },
+      "LABEL");
+  cmd->add_option("--subject", req->subject, "Subject label (letters and digits)")
+      ->required()
+      ->check(label);
+  cmd->add_option("--session", req->session, "Session label (letters and digits)")
+      ->required()
+      ->check(label);
   auto* dur = cmd->add_option("--duration", *duration, "Session length, s (default 60)")
                   ->check(CLI::Range(0.001, 7 * 24 * 3600.0));
   auto* jmp = cmd->add_option("--jumps", *jumps, "Number of targets to show")

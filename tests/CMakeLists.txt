@@ -29,3 +29,7 @@ function(chaserig_benchmark name)
 endfunction()
 
 add_subdirectory(fitting)
+add_subdirectory(acquisition)
+add_subdirectory(stimulus)
+add_subdirectory(experiments)
+add_subdirectory(benchmarks)

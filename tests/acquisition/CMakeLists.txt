@@ -1,0 +1,3 @@
+chaserig_test(acquisition
+  SOURCES clock_test.cpp device_uri_test.cpp session_files_test.cpp sim_source_test.cpp
+  LIBS chaserig_acquisition)

@@ -1,0 +1,7 @@
+chaserig_test(experiments
+  SOURCES run_session_test.cpp cli_test.cpp
+  LIBS chaserig_experiments)
+add_dependencies(test_experiments chaserig)
+target_compile_definitions(test_experiments PRIVATE
+  CHASERIG_EXE="$<TARGET_FILE:chaserig>"
+  CHASERIG_TOOLS="$ENV{CHASERIG_TOOLS}")

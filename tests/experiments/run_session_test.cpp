@@ -1,0 +1,109 @@
+// The experiment loop end to end on the manual clock: a sim session, its ground truth, the
+// replay round trip giving the same samples, and the official BIDS validator on the dataset.
+#include "experiments/session_runner.hpp"
+
+#include <gtest/gtest.h>
+
+#include <cstdlib>
+
+#include "acquisition/dataset/file_io.hpp"
+#include "acquisition/dataset/session_reader.hpp"
+#include "test_support.hpp"
+
+namespace chaserig::experiments {
+namespace {
+
+namespace fs = std::filesystem;
+
+RunRequest sim_request(const fs::path& dataset, const std::string& session) {
+  RunRequest r;
+  r.device_uri = "sim:?rate=240&noise_mm=0.5&dropout=0.002";
+  r.dataset = dataset;
+  r.subject = "01";
+  r.session = session;
+  r.duration_s = 20.0;
+  r.seed = 11;
+  return r;
+}
+
+TEST(RunSession, RecordsASimSessionWithGroundTruth) {
+  testing_support::TempDir dir("run_sim");
+  const RunResult r = run_session(sim_request(dir.path(), "a"));
+  EXPECT_EQ(r.stop_reason, "duration reached");
+  EXPECT_EQ(r.totals.samples, 4800u);
+  EXPECT_GT(r.totals.invalid, 0u);
+  const auto rec = acquisition::read_motion(r.paths.motion_tsv());
+  EXPECT_EQ(rec.latency_s.size(), 4800u);
+  EXPECT_LT(rec.latency_s.back(), 20.0);
+  const auto events = acquisition::read_events(r.paths.events_tsv());
+  ASSERT_GT(events.size(), 10u);
+  EXPECT_NEAR(events.back().onset_s + events.back().duration_s, 20.0, 1e-6);
+  ASSERT_TRUE(r.truth.has_value());
+  const auto truth = acquisition::read_json_file(*r.truth);
+  ASSERT_GT(truth["reaches"].size(), 5u);
+  const auto& reach = truth["reaches"][0];
+  for (const char* key : {"onset", "duration", "start", "displacement", "target"}) {
+    EXPECT_TRUE(reach.contains(key)) << key;
+  }
+  // The first reach serves a shown target and starts one reaction time after it.
+  const int target = reach["target"];
+  EXPECT_NEAR(reach["onset"].get<double>(), events[static_cast<std::size_t>(target)].onset_s + 0.155,
+              1e-6);
+}
+
+TEST(RunSession, SameSeedSameSession) {
+  testing_support::TempDir dir("run_seed");
+  const RunResult a = run_session(sim_request(dir.path(), "a"));
+  const RunResult b = run_session(sim_request(dir.path(), "b"));
+  EXPECT_EQ(acquisition::read_text_file(a.paths.motion_tsv()),
+            acquisition::read_text_file(b.paths.motion_tsv()));
+  auto c_req = sim_request(dir.path(), "c");
+  c_req.seed = 12;
+  const RunResult c = run_session(c_req);
+  EXPECT_NE(acquisition::read_text_file(a.paths.motion_tsv()),
+            acquisition::read_text_file(c.paths.motion_tsv()));
+}
+
+TEST(RunSession, ReplayOfARecordingGivesTheSameSamplesAndEvents) {
+  testing_support::TempDir dir("run_replay");
+  const RunResult original = run_session(sim_request(dir.path(), "orig"));
+  RunRequest replay;
+  replay.device_uri = "replay:" + original.paths.motion_tsv().string();
+  replay.dataset = dir.path();
+  replay.subject = "01";
+  replay.session = "replay";
+  const RunResult again = run_session(replay);
+  EXPECT_EQ(again.stop_reason, "end of stream");
+  EXPECT_EQ(again.paths.tracksys, "sim");
+  EXPECT_EQ(acquisition::read_text_file(original.paths.motion_tsv()),
+            acquisition::read_text_file(again.paths.motion_tsv()));
+  EXPECT_EQ(acquisition::read_text_file(original.paths.events_tsv()),
+            acquisition::read_text_file(again.paths.events_tsv()));
+}
+
+TEST(RunSession, JumpsSetTheNumberOfTargets) {
+  testing_support::TempDir dir("run_jumps");
+  auto req = sim_request(dir.path(), "j");
+  req.duration_s.reset();
+  req.jumps = 12;
+  const RunResult r = run_session(req);
+  EXPECT_EQ(r.totals.events, 12u);
+}
+
+TEST(RunSession, BidsValidatorReportsNoErrorsOnDemoDataset) {
+  testing_support::TempDir dir("run_bids");
+  auto req = sim_request(dir.path(), "01");
+  req.duration_s = 60.0;
+  run_session(req);
+  const std::string validator = testing_support::bids_validator();
+  ASSERT_FALSE(validator.empty())
+      << "bids-validator not found: run scripts/setup (it installs it into /opt/chaserig-tools)";
+  const auto out = testing_support::run_command(validator + " --json " + dir.path().string());
+  const auto report = nlohmann::json::parse(out.output.substr(out.output.find('{')));
+  std::string errors;
+  for (const auto& e : report["issues"]["errors"]) errors += e["key"].get<std::string>() + " ";
+  EXPECT_TRUE(report["issues"]["errors"].empty()) << errors;
+}
+
+}  // namespace
+}  // namespace chaserig::experiments

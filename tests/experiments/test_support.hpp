@@ -1,0 +1,57 @@
+// Test helpers for the experiments tests: a temporary folder removed afterwards, running a
+// command and capturing its output and exit code, and locating the BIDS validator.
+#pragma once
+
+#include <sys/wait.h>
+
+#include <array>
+#include <cstdio>
+#include <cstdlib>
+#include <filesystem>
+#include <string>
+#include <unistd.h>
+
+namespace chaserig::testing_support {
+
+class TempDir {
+ public:
+  explicit TempDir(const std::string& name)
+      : path_(std::filesystem::temp_directory_path() /
+              ("chaserig_" + name + "_" + std::to_string(::getpid()))) {
+    std::filesystem::remove_all(path_);
+    std::filesystem::create_directories(path_);
+  }
+  ~TempDir() { std::filesystem::remove_all(path_); }
+  const std::filesystem::path& path() const { return path_; }
+
+ private:
+  std::filesystem::path path_;
+};
+
+struct CommandResult {
+  int exit_code = -1;
+  std::string output;  // stdout and stderr together
+};
+
+inline CommandResult run_command(const std::string& command) {
+  CommandResult r;
+  FILE* pipe = ::popen((command + " 2>&1").c_str(), "r");
+  if (!pipe) return r;
+  std::array<char, 4096> buf;
+  std::size_t n;
+  while ((n = std::fread(buf.data(), 1, buf.size(), pipe)) > 0) r.output.append(buf.data(), n);
+  const int status = ::pclose(pipe);
+  r.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+  return r;
+}
+
+inline std::string bids_validator() {
+  for (std::string dir : {std::string(CHASERIG_TOOLS), std::string("/opt/chaserig-tools")}) {
+    if (dir.empty()) continue;
+    const auto exe = std::filesystem::path(dir) / "node_modules" / ".bin" / "bids-validator";
+    if (std::filesystem::exists(exe)) return exe.string();
+  }
+  return {};
+}
+
+}  // namespace chaserig::testing_support
