@@ -7,6 +7,7 @@ add_library(chaserig_acquisition
   registry.cpp
   dataset/append_file.cpp
   dataset/bids_paths.cpp
+  dataset/csv_import.cpp
   dataset/file_io.cpp
   dataset/session_format.cpp
   dataset/session_reader.cpp

@@ -16,8 +16,7 @@ TimeNs SteadyClock::now() const {
 }
 
 void SteadyClock::sleep_until(TimeNs t) {
-  std::this_thread::sleep_until(
-      std::chrono::steady_clock::time_point(std::chrono::nanoseconds(t)));
+  std::this_thread::sleep_until(std::chrono::steady_clock::time_point(std::chrono::nanoseconds(t)));
 }
 
 }  // namespace chaserig::acquisition

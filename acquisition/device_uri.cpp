@@ -31,15 +31,15 @@ DeviceUri DeviceUri::parse(const std::string& text) {
     }
   }
   const auto query = text.find('?', colon + 1);
-  uri.path_ = text.substr(colon + 1, query == std::string::npos ? std::string::npos
-                                                                 : query - colon - 1);
+  uri.path_ =
+      text.substr(colon + 1, query == std::string::npos ? std::string::npos : query - colon - 1);
   if (query == std::string::npos) return uri;
   std::string rest = text.substr(query + 1);
   std::size_t pos = 0;
   while (pos <= rest.size()) {
     const auto amp = rest.find('&', pos);
-    const std::string item = rest.substr(pos, amp == std::string::npos ? std::string::npos
-                                                                       : amp - pos);
+    const std::string item =
+        rest.substr(pos, amp == std::string::npos ? std::string::npos : amp - pos);
     if (!item.empty()) {
       const auto eq = item.find('=');
       if (eq == std::string::npos || eq == 0) {
@@ -76,8 +76,8 @@ double DeviceUri::get_double(const std::string& key, double fallback, double min
   }
   if (v < min || v > max) {
     throw std::invalid_argument("device '" + text_ + "': option '" + key + "' = " + s +
-                                " is outside [" + std::to_string(min) + ", " +
-                                std::to_string(max) + "]");
+                                " is outside [" + std::to_string(min) + ", " + std::to_string(max) +
+                                "]");
   }
   return v;
 }
@@ -95,8 +95,8 @@ std::int64_t DeviceUri::get_int(const std::string& key, std::int64_t fallback, s
   }
   if (v < min || v > max) {
     throw std::invalid_argument("device '" + text_ + "': option '" + key + "' = " + s +
-                                " is outside [" + std::to_string(min) + ", " +
-                                std::to_string(max) + "]");
+                                " is outside [" + std::to_string(min) + ", " + std::to_string(max) +
+                                "]");
   }
   return v;
 }
@@ -116,8 +116,8 @@ void DeviceUri::check_known(const std::vector<std::string>& known) const {
     bool ok = false;
     for (const auto& k : known) ok = ok || k == key;
     if (!ok) {
-      throw std::invalid_argument("device '" + text_ + "': unknown option '" + key +
-                                  "' for " + scheme_ + ": (known: " + join(known) + ")");
+      throw std::invalid_argument("device '" + text_ + "': unknown option '" + key + "' for " +
+                                  scheme_ + ": (known: " + join(known) + ")");
     }
   }
 }

@@ -11,11 +11,11 @@
 namespace chaserig::acquisition {
 
 struct Sample {
-  TimeNs host_time_ns = 0;                  // rig clock when the sample reached the host
-  std::optional<TimeNs> device_time_ns;     // the device's own timestamp, where it has one
-  std::uint64_t sequence = 0;               // per-source, +1 per sample: a gap is a drop
-  std::array<double, 3> position_m{};       // fingertip
-  bool valid = false;                       // false: the device reported no position (occluded)
+  TimeNs host_time_ns = 0;               // rig clock when the sample reached the host
+  std::optional<TimeNs> device_time_ns;  // the device's own timestamp, where it has one
+  std::uint64_t sequence = 0;            // per-source, +1 per sample: a gap is a drop
+  std::array<double, 3> position_m{};    // fingertip
+  bool valid = false;                    // false: the device reported no position (occluded)
 };
 
 enum class ReadStatus {

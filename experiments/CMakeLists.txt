@@ -5,6 +5,7 @@ add_library(chaserig_experiments
   session_runner.cpp
   command_demo.cpp
   command_devices.cpp
+  command_import.cpp
   command_run.cpp
   command_version.cpp
 )

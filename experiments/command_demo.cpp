@@ -30,8 +30,10 @@ void add_demo_command(CLI::App& app) {
   auto seed = std::make_shared<std::uint64_t>(7);
   auto duration = std::make_shared<double>(kDefaultDuration_s);
   cmd->add_option("--out", *out, "Dataset folder")->capture_default_str();
-  cmd->add_option("--seed", *seed, "Seed of the schedule and the simulated subject")->capture_default_str();
-  cmd->add_option("--duration", *duration, "Session length, s")->capture_default_str()
+  cmd->add_option("--seed", *seed, "Seed of the schedule and the simulated subject")
+      ->capture_default_str();
+  cmd->add_option("--duration", *duration, "Session length, s")
+      ->capture_default_str()
       ->check(CLI::Range(1.0, 24 * 3600.0));
   cmd->callback([=] {
     RunRequest r;

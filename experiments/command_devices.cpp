@@ -8,7 +8,8 @@
 namespace chaserig::experiments {
 
 void add_devices_command(CLI::App& app) {
-  auto* cmd = app.add_subcommand("devices", "List device schemes, their options, and devices found");
+  auto* cmd =
+      app.add_subcommand("devices", "List device schemes, their options, and devices found");
   cmd->callback([] {
     for (const auto& s : acquisition::builtin_schemes()) {
       std::cout << s.scheme << ":  " << s.summary << "\n  example: " << s.example << "\n";

@@ -6,6 +6,7 @@ namespace chaserig::experiments {
 void add_run_command(CLI::App& app);
 void add_demo_command(CLI::App& app);
 void add_devices_command(CLI::App& app);
+void add_import_command(CLI::App& app);
 void add_version_command(CLI::App& app);
 
 namespace {
@@ -17,10 +18,8 @@ int exit_code() { return g_exit_code; }
 
 const std::vector<AddCommand>& all_commands() {
   static const std::vector<AddCommand> commands = {
-      add_run_command,
-      add_demo_command,
-      add_devices_command,
-      add_version_command,
+      add_run_command,    add_demo_command,    add_devices_command,
+      add_import_command, add_version_command,
   };
   return commands;
 }

@@ -59,8 +59,8 @@ ReplayStimulus replay_stimulus(const acq::DeviceUri& uri) {
   if (fs::exists(original.events_json())) {
     const auto sidecar = acq::read_json_file(original.events_json());
     if (sidecar.contains("ChaseRig") && sidecar["ChaseRig"].contains("Display")) {
-      r.display = stimulus::display_from_json(sidecar["ChaseRig"]["Display"],
-                                              original.events_json().string() + " ChaseRig.Display");
+      r.display = stimulus::display_from_json(
+          sidecar["ChaseRig"]["Display"], original.events_json().string() + " ChaseRig.Display");
     }
   }
   return r;
@@ -104,8 +104,8 @@ RunResult run_session(const RunRequest& req) {
     stimulus::ScheduleOptions so = req.schedule;
     so.seed = req.seed;
     if (!req.jumps && !end_s) end_s = kDefaultDuration_s;
-    schedule = stimulus::generate_schedule(so, display, req.jumps,
-                                           req.jumps ? std::nullopt : end_s);
+    schedule =
+        stimulus::generate_schedule(so, display, req.jumps, req.jumps ? std::nullopt : end_s);
     if (req.jumps) end_s = stimulus::schedule_end_s(schedule);
   }
 

@@ -75,8 +75,8 @@ void ChasingSubject::advance_to(double t_s) {
     }
 
     const Target& target = targets_[next_activation_++];
-    const bool moved_first = next_activation_ < targets_.size() &&
-                             targets_[next_activation_].onset_s < activation;
+    const bool moved_first =
+        next_activation_ < targets_.size() && targets_[next_activation_].onset_s < activation;
     if (moved_first) continue;  // the target moved before the subject reacted: never reached
     corrections_for_target_ = 0;
     plan_reach(activation, target, false);

@@ -4,9 +4,8 @@
 
 #include <cmath>
 #include <fstream>
-#include <stdexcept>
-
 #include <nlohmann/json.hpp>
+#include <stdexcept>
 
 namespace chaserig::fitting {
 namespace {

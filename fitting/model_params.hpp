@@ -3,14 +3,13 @@
 #pragma once
 
 #include <filesystem>
-#include <string>
-
 #include <nlohmann/json_fwd.hpp>
+#include <string>
 
 namespace chaserig::fitting {
 
 struct ModelParams {
-  double t_reaction_s = 0.155;  // a target enters the reach list this long after it appears
+  double t_reaction_s = 0.155;      // a target enters the reach list this long after it appears
   double reach_a_s_per_m = 0.4008;  // T_reach(l) = a l + b
   double reach_b_s = 0.3637;
   double eps_reach_s = 0.13;  // duration jitter: + eps_reach * U(-1, 1)

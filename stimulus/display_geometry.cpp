@@ -3,9 +3,8 @@
 
 #include <cmath>
 #include <fstream>
-#include <stdexcept>
-
 #include <nlohmann/json.hpp>
+#include <stdexcept>
 
 namespace chaserig::stimulus {
 

@@ -4,9 +4,8 @@
 
 #include <array>
 #include <filesystem>
-#include <string>
-
 #include <nlohmann/json_fwd.hpp>
+#include <string>
 
 namespace chaserig::stimulus {
 

@@ -6,8 +6,7 @@
 
 namespace chaserig::stimulus {
 
-HeadlessPresenter::HeadlessPresenter(std::vector<ScheduledTarget> schedule,
-                                     DisplayGeometry display)
+HeadlessPresenter::HeadlessPresenter(std::vector<ScheduledTarget> schedule, DisplayGeometry display)
     : schedule_(std::move(schedule)), display_(display) {}
 
 void HeadlessPresenter::start(TimeNs session_start_ns) {
@@ -32,8 +31,7 @@ std::vector<Onset> HeadlessPresenter::take_onsets() {
   return out;
 }
 
-void HeadlessPresenter::targets_shown_until(TimeNs t,
-                                            std::vector<acquisition::ShownTarget>& out) {
+void HeadlessPresenter::targets_shown_until(TimeNs t, std::vector<acquisition::ShownTarget>& out) {
   update(t);
   for (; fed_ < shown_.size() && shown_[fed_].time_ns <= t; ++fed_) {
     out.push_back({shown_[fed_].index, shown_[fed_].time_ns, {shown_[fed_].x_m, shown_[fed_].y_m}});

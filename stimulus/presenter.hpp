@@ -16,7 +16,7 @@ using acquisition::TimeNs;
 
 struct Onset {
   int index = 0;
-  TimeNs time_ns = 0;                // rig clock of the flip (headless: the scheduled time)
+  TimeNs time_ns = 0;                 // rig clock of the flip (headless: the scheduled time)
   std::optional<std::int64_t> frame;  // presenter frame counter, where there are frames
   double x_m = 0.0, y_m = 0.0;
   double px_x = 0.0, px_y = 0.0;

@@ -18,8 +18,8 @@ const std::vector<Channel>& session_channels() {
 std::string channels_tsv_text() {
   std::string out = "name\tcomponent\ttype\ttracked_point\tunits\n";
   for (const auto& c : session_channels()) {
-    out += c.name + "\t" + c.component + "\t" + c.type + "\t" + c.tracked_point + "\t" +
-           c.units + "\n";
+    out += c.name + "\t" + c.component + "\t" + c.type + "\t" + c.tracked_point + "\t" + c.units +
+           "\n";
   }
   return out;
 }
@@ -30,9 +30,11 @@ std::string events_header() {
 
 nlohmann::json events_sidecar() {
   return {
-      {"onset", {{"Description", "Time the target appeared, seconds since session start "
-                                 "(the latency channel's time base)"},
-                 {"Units", "s"}}},
+      {"onset",
+       {{"Description",
+         "Time the target appeared, seconds since session start "
+         "(the latency channel's time base)"},
+        {"Units", "s"}}},
       {"duration", {{"Description", "How long the target stayed at this place"}, {"Units", "s"}}},
       {"trial_type",
        {{"Description", "Kind of event"},
@@ -46,15 +48,16 @@ nlohmann::json events_sidecar() {
        {{"Description", "Target centre in display pixels, origin top-left, v down"},
         {"Units", "pixel"}}},
       {"frame",
-       {{"Description", "Presenter frame counter of the flip that showed the target; n/a for "
-                        "the headless presenter"}}},
+       {{"Description",
+         "Presenter frame counter of the flip that showed the target; n/a for "
+         "the headless presenter"}}},
   };
 }
 
 std::string motion_row(double latency_s, const std::array<double, 3>& p, bool valid) {
   char buf[128];
-  int n = valid ? std::snprintf(buf, sizeof buf, "%.6f\t%.7f\t%.7f\t%.7f\n", latency_s, p[0],
-                                p[1], p[2])
+  int n = valid ? std::snprintf(buf, sizeof buf, "%.6f\t%.7f\t%.7f\t%.7f\n", latency_s, p[0], p[1],
+                                p[2])
                 : std::snprintf(buf, sizeof buf, "%.6f\tn/a\tn/a\tn/a\n", latency_s);
   return std::string(buf, static_cast<std::size_t>(n));
 }

@@ -86,8 +86,9 @@ std::vector<Channel> read_channels(const fs::path& path) {
     if (file.lines[i].empty()) continue;
     const auto f = split_tsv(file.lines[i]);
     if (f.size() != header.size()) {
-      fail(path, i + 1, "expected " + std::to_string(header.size()) + " columns, got " +
-                            std::to_string(f.size()));
+      fail(path, i + 1,
+           "expected " + std::to_string(header.size()) + " columns, got " +
+               std::to_string(f.size()));
     }
     Channel c;
     c.name = f[name];
@@ -118,8 +119,8 @@ MotionRecording read_motion(const fs::path& motion_tsv) {
   for (std::size_t k = 0; k < 3; ++k) {
     const std::string& u = rec.channels[pos[k]].units;
     if (u != "m") {
-      throw std::runtime_error(ch.string() + ": channel '" + names[pos[k]] +
-                               "' has units '" + u + "', expected m");
+      throw std::runtime_error(ch.string() + ": channel '" + names[pos[k]] + "' has units '" + u +
+                               "', expected m");
     }
   }
 
@@ -131,15 +132,16 @@ MotionRecording read_motion(const fs::path& motion_tsv) {
     const auto f = split_tsv(file.lines[i]);
     try {
       if (f.size() != names.size()) {
-        fail(motion_tsv, line_no, "expected " + std::to_string(names.size()) +
-                                      " columns (as in channels.tsv), got " +
-                                      std::to_string(f.size()));
+        fail(motion_tsv, line_no,
+             "expected " + std::to_string(names.size()) + " columns (as in channels.tsv), got " +
+                 std::to_string(f.size()));
       }
       double t = 0.0;
       if (!parse_double(f[lat], t)) fail(motion_tsv, line_no, "bad latency '" + f[lat] + "'");
       if (!rec.latency_s.empty() && t < rec.latency_s.back()) {
-        fail(motion_tsv, line_no, "latency goes backwards (" + f[lat] + " after " +
-                                      std::to_string(rec.latency_s.back()) + ")");
+        fail(motion_tsv, line_no,
+             "latency goes backwards (" + f[lat] + " after " +
+                 std::to_string(rec.latency_s.back()) + ")");
       }
       std::array<double, 3> p{};
       bool valid = true;
@@ -185,8 +187,9 @@ std::vector<TargetEvent> read_events(const fs::path& path) {
     const auto f = split_tsv(file.lines[i]);
     if (f.size() != header.size()) {
       if (truncated) break;
-      fail(path, i + 1, "expected " + std::to_string(header.size()) + " columns, got " +
-                            std::to_string(f.size()));
+      fail(path, i + 1,
+           "expected " + std::to_string(header.size()) + " columns, got " +
+               std::to_string(f.size()));
     }
     if (f[type] != "target") continue;
     TargetEvent e;

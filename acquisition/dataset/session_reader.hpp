@@ -4,10 +4,9 @@
 
 #include <array>
 #include <filesystem>
+#include <nlohmann/json.hpp>
 #include <string>
 #include <vector>
-
-#include <nlohmann/json.hpp>
 
 #include "acquisition/dataset/bids_paths.hpp"
 #include "acquisition/dataset/session_format.hpp"

@@ -39,8 +39,8 @@ void ensure_dataset_files(const fs::path& dataset, const std::string& subject) {
                           "corner of the active area, x right, y up, z toward the subject).\n");
   }
   const fs::path participants = dataset / "participants.tsv";
-  std::string table = fs::exists(participants) ? read_text_file(participants)
-                                               : std::string("participant_id\n");
+  std::string table =
+      fs::exists(participants) ? read_text_file(participants) : std::string("participant_id\n");
   const std::string row = "sub-" + subject;
   bool present = false;
   std::size_t pos = 0;
@@ -148,8 +148,7 @@ nlohmann::json SessionWriter::motion_sidecar() const {
 
 nlohmann::json SessionWriter::events_sidecar_with_run() const {
   nlohmann::json j = events_sidecar();
-  nlohmann::json rig = metadata_.chaserig.is_null() ? nlohmann::json::object()
-                                                    : metadata_.chaserig;
+  nlohmann::json rig = metadata_.chaserig.is_null() ? nlohmann::json::object() : metadata_.chaserig;
   if (metadata_.display.is_object()) {
     j["StimulusPresentation"] = {
         {"SoftwareName", "ChaseRig"},

@@ -1,14 +1,14 @@
 // Writes one Motion-BIDS session incrementally: dataset files and sidecars at open, motion rows
-// and events as they come (flushed often, fsynced on a wall-clock cadence), final metadata at close.
+// and events as they come (flushed often, fsynced on a wall-clock cadence), final metadata at
+// close.
 #pragma once
 
 #include <array>
 #include <chrono>
 #include <cstdint>
 #include <memory>
-#include <string>
-
 #include <nlohmann/json.hpp>
+#include <string>
 
 #include "acquisition/dataset/append_file.hpp"
 #include "acquisition/dataset/bids_paths.hpp"
@@ -28,9 +28,9 @@ struct SessionMetadata {
 };
 
 struct SessionTotals {
-  std::uint64_t samples = 0;        // rows written
-  std::uint64_t invalid = 0;        // rows with n/a positions
-  std::uint64_t dropped = 0;        // sequence gaps
+  std::uint64_t samples = 0;  // rows written
+  std::uint64_t invalid = 0;  // rows with n/a positions
+  std::uint64_t dropped = 0;  // sequence gaps
   std::uint64_t events = 0;
   double first_latency_s = 0.0, last_latency_s = 0.0;
   double effective_rate_hz() const;

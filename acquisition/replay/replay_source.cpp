@@ -67,7 +67,8 @@ DeviceScheme replay_scheme() {
   DeviceScheme s;
   s.scheme = "replay";
   s.summary = "replays a recorded session's motion.tsv; its events drive the presenter";
-  s.example = "replay:DATASET/sub-01/ses-01/motion/sub-01_ses-01_task-chase_tracksys-sim_motion.tsv";
+  s.example =
+      "replay:DATASET/sub-01/ses-01/motion/sub-01_ses-01_task-chase_tracksys-sim_motion.tsv";
   s.options = {{"pace", "asap", "asap: as fast as possible; realtime: at the recorded pace"}};
   s.open = [](const DeviceUri& uri, const SourceContext& ctx) -> std::unique_ptr<Source> {
     uri.get_choice("pace", {"asap", "realtime"});

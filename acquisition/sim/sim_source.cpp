@@ -91,8 +91,8 @@ class SimSource final : public Source {
     stopped_ = true;
     if (ctx_.output) {
       SessionPaths paths{ctx_.output->dataset, ctx_.output->subject, ctx_.output->session, "sim"};
-      write_sim_truth(paths, subject_, targets_seen_, SimTruthInfo{opt_.seed, opt_.rate_hz,
-                                                                   opt_.noise_mm, opt_.hover_mm});
+      write_sim_truth(paths, subject_, targets_seen_,
+                      SimTruthInfo{opt_.seed, opt_.rate_hz, opt_.noise_mm, opt_.hover_mm});
     }
   }
 

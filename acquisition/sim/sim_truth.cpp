@@ -8,7 +8,8 @@
 namespace chaserig::acquisition {
 
 nlohmann::json sim_truth_json(const fitting::ChasingSubject& subject,
-                              const std::vector<SimTruthTarget>& targets, const SimTruthInfo& info) {
+                              const std::vector<SimTruthTarget>& targets,
+                              const SimTruthInfo& info) {
   nlohmann::json reaches = nlohmann::json::array();
   for (const auto& r : subject.reaches()) {
     reaches.push_back({{"onset", r.onset_s},

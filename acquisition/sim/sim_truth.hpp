@@ -3,9 +3,8 @@
 #pragma once
 
 #include <cstdint>
-#include <vector>
-
 #include <nlohmann/json.hpp>
+#include <vector>
 
 #include "acquisition/dataset/bids_paths.hpp"
 #include "fitting/chasing_subject.hpp"

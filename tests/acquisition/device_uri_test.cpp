@@ -39,7 +39,9 @@ TEST(DeviceUri, MalformedInputNamesTheProblem) {
             std::string::npos);
   EXPECT_NE(error_of([&] { u.get_int("n", 1, 0, 10); }).find("integer"), std::string::npos);
   EXPECT_NE(error_of([&] { u.get_int("k", 1, 0, 10); }).find("outside"), std::string::npos);
-  EXPECT_NE(error_of([&] { u.check_known({"rate", "n"}); }).find("unknown option 'k'"),
+  EXPECT_NE(error_of([&] {
+              u.check_known({"rate", "n"});
+            }).find("unknown option 'k'"),
             std::string::npos);
 }
 

@@ -17,9 +17,8 @@ class SessionFiles : public ::testing::Test {
  protected:
   void SetUp() override {
     root_ = fs::temp_directory_path() /
-            ("chaserig_session_" + std::string(::testing::UnitTest::GetInstance()
-                                                   ->current_test_info()
-                                                   ->name()));
+            ("chaserig_session_" +
+             std::string(::testing::UnitTest::GetInstance()->current_test_info()->name()));
     fs::remove_all(root_);
   }
   void TearDown() override { fs::remove_all(root_); }
@@ -58,8 +57,8 @@ TEST_F(SessionFiles, WritesAndReadsBack) {
   EXPECT_EQ(split_tsv(first.substr(0, first.find('\n'))).size(), rec.channels.size());
 
   const auto j = read_json_file(paths().motion_json());
-  for (const char* key : {"TaskName", "SamplingFrequency", "TrackingSystemName",
-                          "SamplingFrequencyEffective"}) {
+  for (const char* key :
+       {"TaskName", "SamplingFrequency", "TrackingSystemName", "SamplingFrequencyEffective"}) {
     EXPECT_TRUE(j.contains(key)) << key;
   }
   EXPECT_NEAR(j["SamplingFrequencyEffective"].get<double>(), 100.0, 1e-9);

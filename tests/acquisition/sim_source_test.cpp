@@ -46,7 +46,7 @@ TEST(SimSource, SamplesAtItsRateOnTheRigClock) {
     EXPECT_EQ(s[i].host_time_ns, static_cast<TimeNs>(i) * 10'000'000);
     EXPECT_EQ(s[i].sequence, i);
     EXPECT_TRUE(s[i].valid);
-    EXPECT_DOUBLE_EQ(s[i].position_m[0], 0.4);  // at rest: no target shown
+    EXPECT_DOUBLE_EQ(s[i].position_m[0], 0.4);   // at rest: no target shown
     EXPECT_DOUBLE_EQ(s[i].position_m[2], 0.02);  // hovering 20 mm in front of the screen
   }
 }

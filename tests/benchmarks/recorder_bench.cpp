@@ -1,21 +1,21 @@
 // Throughput of sim: and replay: through the full recorder (presenter, source, session writer,
 // fsync cadence) on the manual clock: samples per second of CPU on one core.
 #include <benchmark/benchmark.h>
+#include <unistd.h>
 
 #include <filesystem>
-#include <unistd.h>
 
 #include "experiments/session_runner.hpp"
 
 namespace {
 
 namespace fs = std::filesystem;
-using chaserig::experiments::RunRequest;
 using chaserig::experiments::run_session;
+using chaserig::experiments::RunRequest;
 
 fs::path scratch(const std::string& name) {
-  const fs::path p = fs::temp_directory_path() /
-                     ("chaserig_bench_" + name + "_" + std::to_string(::getpid()));
+  const fs::path p =
+      fs::temp_directory_path() / ("chaserig_bench_" + name + "_" + std::to_string(::getpid()));
   fs::remove_all(p);
   return p;
 }
@@ -60,7 +60,10 @@ void BM_ReplayThroughRecorder(benchmark::State& state) {
       benchmark::Counter(static_cast<double>(samples), benchmark::Counter::kIsRate);
   fs::remove_all(dir);
 }
-BENCHMARK(BM_ReplayThroughRecorder)->Arg(600)->Unit(benchmark::kMillisecond)->MeasureProcessCPUTime();
+BENCHMARK(BM_ReplayThroughRecorder)
+    ->Arg(600)
+    ->Unit(benchmark::kMillisecond)
+    ->MeasureProcessCPUTime();
 
 }  // namespace
 

@@ -36,10 +36,11 @@ TEST(Cli, MalformedSessionFileNamesFileAndLine) {
   testing_support::TempDir dir("cli_bad");
   const std::string base = kExe + " run --out " + dir.path().string() + " --subject 1 ";
   ASSERT_EQ(run_command(base + "--session a --device sim: --duration 2").exit_code, 0);
-  const auto motion = dir.path() / "sub-1/ses-a/motion/sub-1_ses-a_task-chase_tracksys-sim_motion.tsv";
+  const auto motion =
+      dir.path() / "sub-1/ses-a/motion/sub-1_ses-a_task-chase_tracksys-sim_motion.tsv";
   ASSERT_EQ(run_command("sed -i '3s/.*/0.5\\tbad\\t1\\t2/' " + motion.string()).exit_code, 0);
-  expect_error("run --out " + dir.path().string() + " --subject 1 --session b --device replay:" +
-                   motion.string(),
+  expect_error("run --out " + dir.path().string() +
+                   " --subject 1 --session b --device replay:" + motion.string(),
                3, "_motion.tsv:3: bad value 'bad'");
 }
 

@@ -1,13 +1,12 @@
 // The experiment loop end to end on the manual clock: a sim session, its ground truth, the
 // replay round trip giving the same samples, and the official BIDS validator on the dataset.
-#include "experiments/session_runner.hpp"
-
 #include <gtest/gtest.h>
 
 #include <cstdlib>
 
 #include "acquisition/dataset/file_io.hpp"
 #include "acquisition/dataset/session_reader.hpp"
+#include "experiments/session_runner.hpp"
 #include "test_support.hpp"
 
 namespace chaserig::experiments {
@@ -47,8 +46,8 @@ TEST(RunSession, RecordsASimSessionWithGroundTruth) {
   }
   // The first reach serves a shown target and starts one reaction time after it.
   const int target = reach["target"];
-  EXPECT_NEAR(reach["onset"].get<double>(), events[static_cast<std::size_t>(target)].onset_s + 0.155,
-              1e-6);
+  EXPECT_NEAR(reach["onset"].get<double>(),
+              events[static_cast<std::size_t>(target)].onset_s + 0.155, 1e-6);
 }
 
 TEST(RunSession, SameSeedSameSession) {

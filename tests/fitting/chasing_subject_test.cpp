@@ -104,7 +104,8 @@ TEST(ChasingSubject, JitterStaysWithinModelBounds) {
     const double l = norm(target - r.start);
     const double nominal = m.reach_duration_s(l);
     EXPECT_LE(std::abs(r.duration_s - nominal), m.eps_reach_s + 1e-12);
-    for (int k = 0; k < 3; ++k) EXPECT_LE(std::abs(r.end()[k] - target[k]), m.eps_target_m(l) + 1e-12);
+    for (int k = 0; k < 3; ++k)
+      EXPECT_LE(std::abs(r.end()[k] - target[k]), m.eps_target_m(l) + 1e-12);
   }
   EXPECT_EQ(primaries, 200);
 }

@@ -12,7 +12,8 @@ TEST(MinJerk, SpeedPulseAreaIsDistance) {
   const int n = 20000;
   double area = 0.0;
   const double dt = duration / n;
-  for (int i = 0; i < n; ++i) area += min_jerk_speed(onset + (i + 0.5) * dt, onset, duration, amplitude) * dt;
+  for (int i = 0; i < n; ++i)
+    area += min_jerk_speed(onset + (i + 0.5) * dt, onset, duration, amplitude) * dt;
   EXPECT_NEAR(area, amplitude, 1e-9);
 }
 

@@ -31,8 +31,8 @@ TEST(DisplayGeometry, ScreenFrameToPixels) {
 }
 
 TEST(DisplayGeometry, FileFieldsAreChecked) {
-  const auto d = display_from_json(nlohmann::json::parse(R"({"width_px": 800, "width_m": 0.3})"),
-                                   "d.json");
+  const auto d =
+      display_from_json(nlohmann::json::parse(R"({"width_px": 800, "width_m": 0.3})"), "d.json");
   EXPECT_EQ(d.width_px, 800);
   EXPECT_EQ(d.height_px, 1080);
   EXPECT_THROW(display_from_json(nlohmann::json::parse(R"({"width_px": 0})"), "d"),

@@ -8,8 +8,8 @@ namespace chaserig::stimulus {
 namespace {
 
 TEST(HeadlessPresenter, ShowsTargetsAtScheduledTimes) {
-  std::vector<ScheduledTarget> s = {{0, 0.0, 0.5, 0.1, 0.1}, {1, 0.5, 0.7, 0.2, 0.3},
-                                    {2, 1.2, 0.3, 0.4, 0.2}};
+  std::vector<ScheduledTarget> s = {
+      {0, 0.0, 0.5, 0.1, 0.1}, {1, 0.5, 0.7, 0.2, 0.3}, {2, 1.2, 0.3, 0.4, 0.2}};
   HeadlessPresenter p(s, DisplayGeometry{});
   const TimeNs t0 = 1'000'000'000;
   p.start(t0);

@@ -1,0 +1,60 @@
+// `chaserig import csv` on the real li-square tracker recordings and on malformed files.
+#include <gtest/gtest.h>
+
+#include <fstream>
+
+#include "acquisition/dataset/session_reader.hpp"
+#include "test_support.hpp"
+
+namespace chaserig {
+namespace {
+
+using testing_support::run_command;
+namespace fs = std::filesystem;
+
+const std::string kExe = CHASERIG_EXE;
+const fs::path kLiSquare = fs::path(CHASERIG_SHARED_DATA) / "real" / "li-square";
+
+TEST(ImportCsv, RealTrackerRecordingBecomesASession) {
+  testing_support::TempDir dir("import_real");
+  const auto r =
+      run_command(kExe + " import csv " + (kLiSquare / "li_square_left_10_16.csv").string() +
+                  " --time-col 8 --pos-cols 2,3,4 --pos-unit cm --out " + dir.path().string() +
+                  " --subject li --session a");
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  const auto rec = acquisition::read_motion(
+      dir.path() / "sub-li/ses-a/motion/sub-li_ses-a_task-chase_tracksys-imported_motion.tsv");
+  ASSERT_EQ(rec.latency_s.size(), 633u);
+  EXPECT_EQ(rec.latency_s[0], 0.0);
+  EXPECT_NEAR(rec.finger_m[0][0], 0.30235247, 1e-7);  // 30.235247 cm
+  EXPECT_NEAR(rec.latency_s.back(), 5516.4439 - 5513.8121, 1e-4);
+}
+
+TEST(ImportCsv, BadFilesGiveFileAndLine) {
+  testing_support::TempDir dir("import_bad");
+  const fs::path f = dir.path() / "x.csv";
+  auto import = [&](const std::string& text, const std::string& extra = "") {
+    std::ofstream(f) << text;
+    static int n = 0;
+    return run_command(kExe + " import csv " + f.string() + " --time-col 1 --pos-cols 2,3 --out " +
+                       dir.path().string() + " --subject a --session s" + std::to_string(++n) +
+                       extra);
+  };
+  auto r = import("t,x,y\n0.0,1,2\n0.1,1,2\n0.05,1,2\n");
+  EXPECT_EQ(r.exit_code, 3);
+  EXPECT_NE(r.output.find("x.csv:4: time goes backwards"), std::string::npos) << r.output;
+  r = import("0.0,1,2\n0.1,1\n");
+  EXPECT_NE(r.output.find("x.csv:2: has 2 columns"), std::string::npos) << r.output;
+  r = import("0.0,1,2\nabc,1,2\n");
+  EXPECT_NE(r.output.find("x.csv:2: time column 1 is not a number"), std::string::npos) << r.output;
+  r = import("0.0,1,2\n0.004,nan,2\n0.008,1,2\n");
+  EXPECT_EQ(r.exit_code, 0) << r.output;
+  EXPECT_NE(r.output.find("1 invalid"), std::string::npos) << r.output;
+  r = import("0,1,2\n4,1,2\n8,1,2\n", " --pos-unit mm");
+  EXPECT_NE(r.output.find("check --time-unit"), std::string::npos) << r.output;
+  r = import("0.0,1,2\n0.1,1,2\n", " --pos-unit km");
+  EXPECT_EQ(r.exit_code, 2) << r.output;
+}
+
+}  // namespace
+}  // namespace chaserig
