@@ -5,6 +5,7 @@ add_library(chaserig_acquisition
   sample.cpp
   device_uri.cpp
   registry.cpp
+  sample_guard.cpp
   dataset/append_file.cpp
   dataset/bids_paths.cpp
   dataset/csv_import.cpp
@@ -15,6 +16,7 @@ add_library(chaserig_acquisition
   sim/sim_source.cpp
   sim/sim_truth.cpp
   replay/replay_source.cpp
+  fault/fault_source.cpp
 )
 target_include_directories(chaserig_acquisition PUBLIC ${CHASERIG_SOURCE_ROOT})
 target_link_libraries(chaserig_acquisition PUBLIC chaserig_fitting nlohmann_json::nlohmann_json

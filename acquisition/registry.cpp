@@ -3,6 +3,7 @@
 
 #include <stdexcept>
 
+#include "acquisition/fault/fault_source.hpp"
 #include "acquisition/replay/replay_source.hpp"
 #include "acquisition/sim/sim_source.hpp"
 
@@ -12,6 +13,7 @@ const std::vector<DeviceScheme>& builtin_schemes() {
   static const std::vector<DeviceScheme> schemes = {
       sim_scheme(),
       replay_scheme(),
+      fault_scheme(),
   };
   return schemes;
 }

@@ -4,6 +4,7 @@
 
 #include <atomic>
 #include <csignal>
+#include <iostream>
 #include <memory>
 #include <ostream>
 #include <stdexcept>
@@ -12,6 +13,8 @@
 #include "acquisition/dataset/file_io.hpp"
 #include "acquisition/dataset/session_reader.hpp"
 #include "acquisition/registry.hpp"
+#include "acquisition/sample_guard.hpp"
+#include "experiments/commands.hpp"
 #include "stimulus/headless_presenter.hpp"
 
 namespace chaserig::experiments {
@@ -66,17 +69,34 @@ ReplayStimulus replay_stimulus(const acq::DeviceUri& uri) {
   return r;
 }
 
-acq::TargetEvent to_event(const stimulus::Onset& o, acq::TimeNs t0, acq::TimeNs until) {
+acq::TargetEvent to_event(const stimulus::Onset& o, acq::TimeNs t0, double planned_duration_s) {
   acq::TargetEvent e;
   e.index = o.index;
   e.onset_s = acq::seconds_from_ns(o.time_ns - t0);
-  e.duration_s = acq::seconds_from_ns(until - o.time_ns);
+  e.duration_s = planned_duration_s;
   e.x_m = o.x_m;
   e.y_m = o.y_m;
   e.px_x = o.px_x;
   e.px_y = o.px_y;
   e.frame = o.frame;
   return e;
+}
+
+constexpr int kMaxReconnects = 3;
+
+// Reopens a device after an error, where it allows; false when it cannot be reopened.
+bool reconnect(acq::Source& source, int& attempts_left) {
+  while (attempts_left-- > 0) {
+    try {
+      source.stop();
+      source.start();
+      std::cerr << "chaserig: warning: device reopened\n";
+      return true;
+    } catch (const std::exception& e) {
+      std::cerr << "chaserig: warning: reopening failed: " << e.what() << "\n";
+    }
+  }
+  return false;
 }
 
 }  // namespace
@@ -146,7 +166,8 @@ RunResult run_session(const RunRequest& req) {
                     {{"MinInterval_s", req.schedule.min_interval_s},
                      {"MaxInterval_s", req.schedule.max_interval_s},
                      {"Margin_m", req.schedule.margin_m},
-                     {"Targets", schedule.size()}}}};
+                     {"Targets", schedule.size()}}},
+                   {"StopReason", "recording (interrupted if this remains)"}};
   acq::SessionWriter writer(paths, meta);
 
   RunResult result;
@@ -156,17 +177,18 @@ RunResult run_session(const RunRequest& req) {
   presenter.start(t0);
   source->start();
 
-  std::optional<stimulus::Onset> pending;  // the target shown now; written when it changes
   auto log_onsets = [&] {
     for (const auto& o : presenter.take_onsets()) {
-      if (pending) writer.write_event(to_event(*pending, t0, o.time_ns));
-      pending = o;
+      writer.finish_last_event(acq::seconds_from_ns(o.time_ns - t0));
+      const auto i = static_cast<std::size_t>(o.index);
+      writer.write_event(to_event(o, t0, i < schedule.size() ? schedule[i].duration_s : 0.0));
     }
   };
 
   constexpr acq::TimeNs kReadTimeout = 100'000'000;  // 0.1 s: the loop stays responsive
   const acq::TimeNs end_ns = end_s ? t0 + acq::ns_from_seconds(*end_s) : INT64_MAX;
-  std::optional<std::uint64_t> last_sequence;
+  acq::SampleGuard guard;
+  int reconnects_left = kMaxReconnects;
   acq::TimeNs stop_ns = t0;
   acq::Sample s;
   for (;;) {
@@ -182,16 +204,15 @@ RunResult run_session(const RunRequest& req) {
         stop_ns = end_ns;
         break;
       }
+      if (!guard.admit(s)) continue;
       presenter.update(s.host_time_ns);
       log_onsets();
-      if (last_sequence && s.sequence > *last_sequence + 1) {
-        writer.count_dropped(s.sequence - *last_sequence - 1);
-      }
-      last_sequence = s.sequence;
+      writer.count_dropped(guard.dropped_before_last());
       writer.write_sample(acq::seconds_from_ns(s.host_time_ns - t0), s.position_m, s.valid);
       writer.checkpoint();
       stop_ns = s.host_time_ns;
     } else if (st == acq::ReadStatus::Timeout) {
+      guard.note_silence(clock->now());
       if (clock->now() >= end_ns) {
         result.stop_reason = "duration reached";
         stop_ns = end_ns;
@@ -204,8 +225,15 @@ RunResult run_session(const RunRequest& req) {
       stop_ns = std::min(stop_ns, end_ns);
       break;
     } else {
-      result.stop_reason = "device error: " + source->error();
-      result.exit_code = 4;
+      guard.note_disconnect();
+      const std::string why = source->error();
+      std::cerr << "chaserig: warning: device error: " << why << "\n";
+      if (reconnect(*source, reconnects_left)) {
+        guard.note_reconnect();
+        continue;
+      }
+      result.stop_reason = "device error: " + why;
+      result.exit_code = kExitDevice;
       stop_ns = clock->now();
       break;
     }
@@ -213,8 +241,9 @@ RunResult run_session(const RunRequest& req) {
   source->stop();
   presenter.update(stop_ns - 1);
   log_onsets();
-  if (pending) writer.write_event(to_event(*pending, t0, stop_ns));
-  writer.close({{"StopReason", result.stop_reason}});
+  writer.finish_last_event(acq::seconds_from_ns(stop_ns - t0));
+  result.faults = guard.faults();
+  writer.close({{"StopReason", result.stop_reason}, {"DeviceFaults", result.faults.to_json()}});
 
   result.totals = writer.totals();
   result.duration_s = acq::seconds_from_ns(stop_ns - t0);
@@ -229,8 +258,9 @@ void print_run_summary(const RunResult& r, std::ostream& out) {
   if (r.truth) out << "truth     " << r.truth->string() << "\n";
   out << "recorded  " << r.totals.samples << " samples over " << r.duration_s << " s ("
       << r.totals.effective_rate_hz() << " Hz effective), " << r.totals.events << " targets, "
-      << r.totals.dropped << " dropped, " << r.totals.invalid << " invalid\n"
-      << "stopped   " << r.stop_reason << "\n";
+      << r.totals.dropped << " dropped, " << r.totals.invalid << " invalid\n";
+  if (r.faults.any()) out << "faults    " << r.faults.to_json().dump() << "\n";
+  out << "stopped   " << r.stop_reason << "\n";
 }
 
 }  // namespace chaserig::experiments

@@ -10,6 +10,8 @@
 
 #include "acquisition/dataset/bids_paths.hpp"
 #include "acquisition/dataset/session_writer.hpp"
+#include "acquisition/sample_guard.hpp"
+#include "experiments/commands.hpp"
 #include "stimulus/schedule.hpp"
 
 namespace chaserig::experiments {
@@ -33,7 +35,8 @@ struct RunResult {
   std::string stop_reason;
   double duration_s = 0.0;
   std::optional<std::filesystem::path> truth;  // the simulator's ground truth, when there is one
-  int exit_code = 0;                           // non-zero when the device failed
+  acquisition::DeviceFaults faults;
+  int exit_code = 0;  // non-zero when the device failed
 };
 
 inline constexpr double kDefaultDuration_s = 60.0;

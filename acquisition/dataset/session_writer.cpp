@@ -99,7 +99,19 @@ void SessionWriter::write_sample(double latency_s, const std::array<double, 3>& 
 void SessionWriter::write_event(const TargetEvent& e) {
   events_->append(event_row(e));
   events_->flush();
+  events_written_.push_back(e);
   ++totals_.events;
+}
+
+void SessionWriter::finish_last_event(double end_s) {
+  if (events_written_.empty()) return;
+  TargetEvent& e = events_written_.back();
+  const double measured = end_s - e.onset_s;
+  if (event_row(e) !=
+      event_row({e.index, e.onset_s, measured, e.x_m, e.y_m, e.px_x, e.px_y, e.frame})) {
+    events_changed_ = true;
+  }
+  e.duration_s = measured;
 }
 
 void SessionWriter::checkpoint() {
@@ -170,6 +182,11 @@ void SessionWriter::close(const nlohmann::json& extra) {
   closed_ = true;
   motion_->close();
   events_->close();
+  if (events_changed_) {
+    std::string table = events_header();
+    for (const auto& e : events_written_) table += event_row(e);
+    write_file_atomically(paths_.events_tsv(), table);
+  }
   if (extra.is_object()) {
     if (metadata_.chaserig.is_null()) metadata_.chaserig = nlohmann::json::object();
     metadata_.chaserig.update(extra);

@@ -9,6 +9,7 @@
 #include <memory>
 #include <nlohmann/json.hpp>
 #include <string>
+#include <vector>
 
 #include "acquisition/dataset/append_file.hpp"
 #include "acquisition/dataset/bids_paths.hpp"
@@ -44,7 +45,10 @@ class SessionWriter {
 
   void write_sample(double latency_s, const std::array<double, 3>& position_m, bool valid);
   void count_dropped(std::uint64_t n) { totals_.dropped += n; }
+  // Events are appended at onset with their planned duration, so a killed run keeps every
+  // target shown; finish_last_event() records the measured one, and close() rewrites the file.
   void write_event(const TargetEvent& e);
+  void finish_last_event(double end_s);
   // Call after every sample: hands rows to the kernel every kFlushInterval of wall time (so a
   // killed process loses at most that) and fsyncs every kSyncInterval (so a power cut does).
   void checkpoint();
@@ -67,6 +71,8 @@ class SessionWriter {
   std::unique_ptr<AppendFile> motion_;
   std::unique_ptr<AppendFile> events_;
   SessionTotals totals_;
+  std::vector<TargetEvent> events_written_;
+  bool events_changed_ = false;
   std::chrono::steady_clock::time_point last_flush_, last_sync_;
   bool closed_ = false;
 };
