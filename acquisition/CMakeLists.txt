@@ -12,6 +12,7 @@ add_library(chaserig_acquisition
   dataset/file_io.cpp
   dataset/session_format.cpp
   dataset/session_reader.cpp
+  dataset/session_recovery.cpp
   dataset/session_writer.cpp
   sim/sim_source.cpp
   sim/sim_truth.cpp

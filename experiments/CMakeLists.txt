@@ -6,6 +6,7 @@ add_library(chaserig_experiments
   command_demo.cpp
   command_devices.cpp
   command_import.cpp
+  command_recover.cpp
   command_run.cpp
   command_version.cpp
 )

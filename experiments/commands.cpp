@@ -7,6 +7,7 @@ void add_run_command(CLI::App& app);
 void add_demo_command(CLI::App& app);
 void add_devices_command(CLI::App& app);
 void add_import_command(CLI::App& app);
+void add_recover_command(CLI::App& app);
 void add_version_command(CLI::App& app);
 
 namespace {
@@ -19,7 +20,7 @@ int exit_code() { return g_exit_code; }
 const std::vector<AddCommand>& all_commands() {
   static const std::vector<AddCommand> commands = {
       add_run_command,    add_demo_command,    add_devices_command,
-      add_import_command, add_version_command,
+      add_import_command, add_recover_command, add_version_command,
   };
   return commands;
 }

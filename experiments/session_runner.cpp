@@ -3,6 +3,7 @@
 #include "experiments/session_runner.hpp"
 
 #include <atomic>
+#include <chrono>
 #include <csignal>
 #include <iostream>
 #include <memory>
@@ -158,16 +159,19 @@ RunResult run_session(const RunRequest& req) {
   meta.model = info.model;
   meta.nominal_rate_hz = info.nominal_rate_hz;
   meta.display = stimulus::display_to_json(display);
-  meta.chaserig = {{"Device", req.device_uri},
-                   {"Seed", req.seed},
-                   {"Presenter", "headless"},
-                   {"Pacing", realtime ? "realtime" : "asap"},
-                   {"Schedule",
-                    {{"MinInterval_s", req.schedule.min_interval_s},
-                     {"MaxInterval_s", req.schedule.max_interval_s},
-                     {"Margin_m", req.schedule.margin_m},
-                     {"Targets", schedule.size()}}},
-                   {"StopReason", "recording (interrupted if this remains)"}};
+  meta.chaserig = {
+      {"Device", req.device_uri},
+      {"Seed", req.seed},
+      {"Presenter", "headless"},
+      {"Pacing", realtime ? "realtime" : "asap"},
+      {"Schedule",
+       {{"MinInterval_s", req.schedule.min_interval_s},
+        {"MaxInterval_s", req.schedule.max_interval_s},
+        {"Margin_m", req.schedule.margin_m},
+        {"Targets", schedule.size()}}},
+      {"StopReason", "recording (interrupted if this remains)"},
+      {"StartedAtUnix_s",
+       std::chrono::duration<double>(std::chrono::system_clock::now().time_since_epoch()).count()}};
   acq::SessionWriter writer(paths, meta);
 
   RunResult result;

@@ -94,14 +94,8 @@ TEST(RunSession, BidsValidatorReportsNoErrorsOnDemoDataset) {
   auto req = sim_request(dir.path(), "01");
   req.duration_s = 60.0;
   run_session(req);
-  const std::string validator = testing_support::bids_validator();
-  ASSERT_FALSE(validator.empty())
-      << "bids-validator not found: run scripts/setup (it installs it into /opt/chaserig-tools)";
-  const auto out = testing_support::run_command(validator + " --json " + dir.path().string());
-  const auto report = nlohmann::json::parse(out.output.substr(out.output.find('{')));
-  std::string errors;
-  for (const auto& e : report["issues"]["errors"]) errors += e["key"].get<std::string>() + " ";
-  EXPECT_TRUE(report["issues"]["errors"].empty()) << errors;
+  const auto errors = testing_support::bids_validator_errors(dir.path());
+  EXPECT_TRUE(errors.empty()) << errors.dump();
 }
 
 }  // namespace

@@ -9,6 +9,7 @@
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
+#include <nlohmann/json.hpp>
 #include <string>
 
 namespace chaserig::testing_support {
@@ -33,9 +34,10 @@ struct CommandResult {
   std::string output;  // stdout and stderr together
 };
 
-inline CommandResult run_command(const std::string& command) {
+// Runs `command` through the shell; `merge_stderr` false drops stderr (for parsing stdout).
+inline CommandResult run_command(const std::string& command, bool merge_stderr = true) {
   CommandResult r;
-  FILE* pipe = ::popen((command + " 2>&1").c_str(), "r");
+  FILE* pipe = ::popen((command + (merge_stderr ? " 2>&1" : " 2>/dev/null")).c_str(), "r");
   if (!pipe) return r;
   std::array<char, 4096> buf;
   std::size_t n;
@@ -52,6 +54,19 @@ inline std::string bids_validator() {
     if (std::filesystem::exists(exe)) return exe.string();
   }
   return {};
+}
+
+// The official validator's errors on `dataset` (an empty array when it is valid); the
+// validator's absence is itself an error, since scripts/setup installs it.
+inline nlohmann::json bids_validator_errors(const std::filesystem::path& dataset) {
+  const std::string validator = bids_validator();
+  if (validator.empty()) {
+    return nlohmann::json::array({"bids-validator not found: run scripts/setup"});
+  }
+  const auto out = run_command(validator + " --json " + dataset.string(), false);
+  const auto begin = out.output.find('{');
+  if (begin == std::string::npos) return nlohmann::json::array({"no report: " + out.output});
+  return nlohmann::json::parse(out.output.substr(begin))["issues"]["errors"];
 }
 
 }  // namespace chaserig::testing_support

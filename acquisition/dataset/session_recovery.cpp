@@ -1,0 +1,117 @@
+// Recovery of interrupted sessions. A session is interrupted when its _events.json still says
+// the recording is in progress (the writer sets the real stop reason only when it closes).
+#include "acquisition/dataset/session_recovery.hpp"
+
+#include <algorithm>
+#include <chrono>
+#include <ctime>
+#include <stdexcept>
+
+#include "acquisition/dataset/bids_paths.hpp"
+#include "acquisition/dataset/file_io.hpp"
+#include "acquisition/dataset/session_format.hpp"
+#include "acquisition/dataset/session_reader.hpp"
+
+namespace chaserig::acquisition {
+
+namespace fs = std::filesystem;
+
+namespace {
+
+std::string utc_now_iso() {
+  const std::time_t now = std::chrono::system_clock::to_time_t(std::chrono::system_clock::now());
+  std::tm tm{};
+  gmtime_r(&now, &tm);
+  char buf[32];
+  std::strftime(buf, sizeof buf, "%Y-%m-%dT%H:%M:%SZ", &tm);
+  return buf;
+}
+
+bool in_progress(const nlohmann::json& events_sidecar) {
+  const auto rig = events_sidecar.find("ChaseRig");
+  if (rig == events_sidecar.end() || !rig->contains("StopReason")) return true;
+  const auto& reason = (*rig)["StopReason"];
+  return !reason.is_string() || reason.get<std::string>().rfind("recording", 0) == 0;
+}
+
+}  // namespace
+
+RecoveryReport recover_session(const fs::path& session_dir) {
+  const fs::path motion_dir = session_dir / "motion";
+  if (!fs::is_directory(motion_dir)) {
+    throw std::runtime_error(session_dir.string() +
+                             ": not a session folder (expected sub-ID/ses-ID with motion/ inside)");
+  }
+  RecoveryReport report;
+  for (const auto& entry : fs::directory_iterator(motion_dir)) {
+    const std::string name = entry.path().filename().string();
+    if (name.size() > 11 && name.substr(name.size() - 11) == "_motion.tsv") {
+      report.motion_files.push_back(entry.path());
+    }
+  }
+  if (report.motion_files.empty()) {
+    throw std::runtime_error(motion_dir.string() + ": no _motion.tsv file to recover");
+  }
+  std::sort(report.motion_files.begin(), report.motion_files.end());
+  const SessionPaths paths = paths_from_motion_tsv(report.motion_files.front());
+  if (!fs::exists(paths.events_json())) {
+    throw std::runtime_error(paths.events_json().string() + ": missing; cannot tell the state");
+  }
+  nlohmann::json events_sidecar = read_json_file(paths.events_json());
+  if (!in_progress(events_sidecar)) {
+    report.was_complete = true;
+    return report;
+  }
+
+  for (const auto& motion : report.motion_files) {
+    // Cut a torn last row: everything after the last newline is a half-written sample.
+    const std::string text = read_text_file(motion);
+    const auto last_newline = text.rfind('\n');
+    const std::size_t keep = last_newline == std::string::npos ? 0 : last_newline + 1;
+    if (keep < text.size()) {
+      report.truncated_bytes += text.size() - keep;
+      write_file_atomically(motion, text.substr(0, keep));
+    }
+    const MotionRecording rec = read_motion(motion);
+    report.samples += rec.latency_s.size();
+    if (!rec.latency_s.empty()) {
+      report.last_latency_s = std::max(report.last_latency_s, rec.latency_s.back());
+    }
+    const SessionPaths p = paths_from_motion_tsv(motion);
+    nlohmann::json sidecar =
+        fs::exists(p.motion_json()) ? read_json_file(p.motion_json()) : nlohmann::json::object();
+    const double span = rec.latency_s.empty() ? 0.0 : rec.latency_s.back() - rec.latency_s.front();
+    if (!sidecar.contains("TaskName")) sidecar["TaskName"] = kTaskLabel;
+    if (!sidecar.contains("SamplingFrequency")) sidecar["SamplingFrequency"] = 0.0;
+    sidecar["RecordingDuration"] = rec.latency_s.empty() ? 0.0 : rec.latency_s.back();
+    if (rec.latency_s.size() > 1 && span > 0) {
+      sidecar["SamplingFrequencyEffective"] = static_cast<double>(rec.latency_s.size() - 1) / span;
+    }
+    write_json_atomically(p.motion_json(), sidecar);
+  }
+
+  std::vector<TargetEvent> events =
+      fs::exists(paths.events_tsv()) ? read_events(paths.events_tsv()) : std::vector<TargetEvent>{};
+  std::string table = events_header();
+  for (auto& e : events) {
+    e.duration_s = std::max(0.0, std::min(e.duration_s, report.last_latency_s - e.onset_s));
+    table += event_row(e);
+  }
+  write_file_atomically(paths.events_tsv(), table);
+  report.events = events.size();
+
+  auto& rig = events_sidecar["ChaseRig"];
+  rig["StopReason"] = "interrupted; closed by chaserig recover";
+  rig["Samples"] = report.samples;
+  rig["Events"] = report.events;
+  rig["Interruption"] = {{"RecoveredAt", utc_now_iso()},
+                         {"LastSample_s", report.last_latency_s},
+                         {"TruncatedBytes", report.truncated_bytes},
+                         {"Note",
+                          "The recording stopped without closing; every sample that reached the "
+                          "disk is kept. Event durations end at the last sample."}};
+  write_json_atomically(paths.events_json(), events_sidecar);
+  return report;
+}
+
+}  // namespace chaserig::acquisition

@@ -1,0 +1,29 @@
+// `chaserig recover SESSION_DIR`: close a session whose recording was interrupted.
+#include <CLI/CLI.hpp>
+#include <iostream>
+
+#include "acquisition/dataset/session_recovery.hpp"
+#include "experiments/commands.hpp"
+
+namespace chaserig::experiments {
+
+void add_recover_command(CLI::App& app) {
+  auto* cmd =
+      app.add_subcommand("recover", "Close an interrupted session (the sub-ID/ses-ID folder)");
+  auto dir = std::make_shared<std::string>();
+  cmd->add_option("SESSION_DIR", *dir, "The sub-ID/ses-ID folder")
+      ->required()
+      ->check(CLI::ExistingDirectory);
+  cmd->callback([dir] {
+    const auto r = acquisition::recover_session(*dir);
+    if (r.was_complete) {
+      std::cout << *dir << ": session was closed normally; nothing to recover\n";
+      return;
+    }
+    std::cout << "recovered " << *dir << ": " << r.samples << " samples up to " << r.last_latency_s
+              << " s, " << r.events << " events, " << r.truncated_bytes
+              << " bytes of a torn last row cut\n";
+  });
+}
+
+}  // namespace chaserig::experiments

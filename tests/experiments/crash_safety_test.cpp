@@ -1,0 +1,83 @@
+// Crash safety: `chaserig run --realtime` killed with SIGKILL at seeded random moments keeps
+// every sample up to at most 0.25 s before the kill, and `chaserig recover` closes the session
+// so that it reads back and passes the BIDS validator.
+#include <gtest/gtest.h>
+#include <signal.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <chrono>
+#include <random>
+#include <thread>
+
+#include "acquisition/dataset/file_io.hpp"
+#include "acquisition/dataset/session_reader.hpp"
+#include "test_support.hpp"
+
+namespace chaserig {
+namespace {
+
+namespace fs = std::filesystem;
+using testing_support::run_command;
+
+double unix_now_s() {
+  return std::chrono::duration<double>(std::chrono::system_clock::now().time_since_epoch()).count();
+}
+
+TEST(CrashSafety, SigkillLosesAtMostAQuarterSecondAndRecoverCloses) {
+  testing_support::TempDir dir("crash");
+  std::mt19937 rng(2026);
+  std::uniform_int_distribution<int> kill_after_ms(300, 1500);
+  for (int trial = 0; trial < 3; ++trial) {
+    const std::string session = "k" + std::to_string(trial);
+    const pid_t pid = ::fork();
+    ASSERT_GE(pid, 0);
+    if (pid == 0) {
+      const std::string out = dir.path().string();
+      ::execl(CHASERIG_EXE, CHASERIG_EXE, "run", "--realtime", "--device", "sim:?rate=240", "--out",
+              out.c_str(), "--subject", "01", "--session", session.c_str(), "--duration", "60",
+              static_cast<char*>(nullptr));
+      ::_exit(127);
+    }
+    // The moment of the kill is what is random; nothing is asserted about how long this takes.
+    std::this_thread::sleep_for(std::chrono::milliseconds(kill_after_ms(rng)));
+    const double killed_at = unix_now_s();
+    ::kill(pid, SIGKILL);
+    int status = 0;
+    ::waitpid(pid, &status, 0);
+    ASSERT_TRUE(WIFSIGNALED(status));
+
+    const fs::path ses = dir.path() / "sub-01" / ("ses-" + session);
+    const fs::path motion =
+        ses / "motion" / ("sub-01_ses-" + session + "_task-chase_tracksys-sim_motion.tsv");
+    ASSERT_TRUE(fs::exists(motion)) << "killed before the session was created";
+    const auto events_json = ses / "motion" / ("sub-01_ses-" + session + "_task-chase_events.json");
+    const double started_at =
+        acquisition::read_json_file(events_json)["ChaseRig"]["StartedAtUnix_s"].get<double>();
+
+    const auto r = run_command(std::string(CHASERIG_EXE) + " recover " + ses.string());
+    ASSERT_EQ(r.exit_code, 0) << r.output;
+    const auto rec = acquisition::read_motion(motion);
+    ASSERT_FALSE(rec.latency_s.empty());
+    EXPECT_GE(rec.latency_s.back(), killed_at - started_at - 0.25)
+        << "trial " << trial << ": lost more than 0.25 s of samples";
+    // Every sample up to the last one is there, at the device's rate.
+    EXPECT_NEAR(static_cast<double>(rec.latency_s.size()), rec.latency_s.back() * 240.0 + 1, 1.0);
+    const auto sidecar = acquisition::read_json_file(events_json);
+    EXPECT_TRUE(sidecar["ChaseRig"].contains("Interruption"));
+    const auto again = run_command(std::string(CHASERIG_EXE) + " recover " + ses.string());
+    EXPECT_NE(again.output.find("nothing to recover"), std::string::npos) << again.output;
+  }
+  const auto errors = testing_support::bids_validator_errors(dir.path());
+  EXPECT_TRUE(errors.empty()) << errors.dump();
+}
+
+TEST(CrashSafety, RecoverRefusesWhatIsNotASession) {
+  testing_support::TempDir dir("recover_bad");
+  const auto r = run_command(std::string(CHASERIG_EXE) + " recover " + dir.path().string());
+  EXPECT_EQ(r.exit_code, 3);
+  EXPECT_NE(r.output.find("not a session folder"), std::string::npos) << r.output;
+}
+
+}  // namespace
+}  // namespace chaserig
