@@ -4,7 +4,11 @@ add_library(chaserig_fitting
   min_jerk.cpp
   model_params.cpp
   chasing_subject.cpp
+  butterworth.cpp
+  preprocess.cpp
+  pulse_fit.cpp
+  decompose.cpp
 )
 target_include_directories(chaserig_fitting PUBLIC ${CHASERIG_SOURCE_ROOT})
 target_link_libraries(chaserig_fitting PUBLIC nlohmann_json::nlohmann_json Eigen3::Eigen
-  PRIVATE chaserig_warnings)
+  PRIVATE chaserig_warnings Threads::Threads)

@@ -1,0 +1,426 @@
+// Greedy windowed decomposition: per window, pulses are seeded where the residual is largest and
+// refined jointly (pulse_fit), then refined against the positions and committed in time order.
+#include "fitting/decompose.hpp"
+
+#include <algorithm>
+#include <atomic>
+#include <cmath>
+#include <limits>
+#include <sstream>
+#include <stdexcept>
+#include <thread>
+
+#include "fitting/min_jerk.hpp"
+#include "fitting/pulse_fit.hpp"
+
+namespace chaserig::fitting {
+namespace {
+
+struct FitPulse {
+  double onset_s = 0.0;
+  double duration_s = 0.0;
+  double speed_area_m = 0.0;  // the bell's area in the speed fit (the paper's A_n)
+  Vec3 displacement_m{};
+};
+
+struct SegmentFit {
+  std::vector<FitPulse> pulses;
+  Vec3 start_m{};
+  double error = 0.0;  // E of eq. 6 (integral of the squared error), this segment
+};
+
+std::string fmt(double v) {
+  std::ostringstream s;
+  s << v;
+  return s.str();
+}
+
+double bell(double t_s, double onset_s, double duration_s) {
+  return min_jerk_velocity_shape((t_s - onset_s) / duration_s) / duration_s;
+}
+
+class SegmentDecomposer {
+ public:
+  SegmentDecomposer(const Segment& seg, const DecomposeOptions& o, double peak_speed,
+                    double min_gain)
+      : seg_(seg),
+        o_(o),
+        vector_(o.method == Method::Vector),
+        channels_(vector_ ? 3 : 1),
+        peak2_(peak_speed * peak_speed),
+        min_gain_(min_gain) {}
+
+  SegmentFit run() {
+    const std::size_t n = seg_.size();
+    const double dt = seg_.dt_s;
+    const auto window = static_cast<std::size_t>(std::lround(o_.window_s / dt)) + 1;
+    const auto stride =
+        std::max<std::size_t>(1, static_cast<std::size_t>(std::lround(o_.commit_s / dt)));
+    std::vector<Pulse> carry;
+    std::vector<double> carry_area;
+    bool first = true;
+    for (std::size_t i0 = 0; i0 < n; i0 += stride) {
+      const bool last = seg_.end_s() - seg_.time_at(i0) <= o_.window_s + 0.5 * o_.commit_s;
+      const std::size_t i1 = last ? n : std::min(n, i0 + window);
+      fit_window(i0, i1, first, last, carry);
+      first = false;
+      if (last) break;
+    }
+    // A window may keep a pulse starting a little before the previous window's last one.
+    std::stable_sort(out_.pulses.begin(), out_.pulses.end(),
+                     [](const FitPulse& a, const FitPulse& b) { return a.onset_s < b.onset_s; });
+    out_.error = total_error();
+    return out_;
+  }
+
+ private:
+  PulseFitConfig config(PulseBasis basis, int channels, bool constant) const {
+    PulseFitConfig c;
+    c.basis = basis;
+    c.channels = channels;
+    c.constant_term = constant;
+    c.min_duration_s = o_.min_duration_s;
+    c.max_duration_s = o_.max_duration_s;
+    c.min_spacing_s = o_.min_onset_spacing_s;
+    c.max_iterations = o_.max_iterations;
+    return c;
+  }
+
+  // Committed pulses that may still move at or after t (onset order; durations are bounded).
+  template <typename F>
+  void for_recent(double t_s, F&& f) const {
+    for (std::size_t k = out_.pulses.size(); k-- > 0;) {
+      if (out_.pulses[k].onset_s + o_.max_duration_s < t_s) break;
+      f(out_.pulses[k]);
+    }
+  }
+
+  std::vector<double> velocity_data(std::size_t i0, std::size_t i1) const {
+    std::vector<double> y;
+    y.reserve((i1 - i0) * static_cast<std::size_t>(channels_));
+    for (std::size_t i = i0; i < i1; ++i) {
+      const double t = seg_.time_at(i);
+      if (vector_) {
+        Vec3 v = seg_.velocity_mps[i];
+        for_recent(t, [&](const FitPulse& p) {
+          v = v - bell(t, p.onset_s, p.duration_s) * p.displacement_m;
+        });
+        y.insert(y.end(), v.begin(), v.end());
+      } else {
+        double s = seg_.speed_mps[i];
+        for_recent(
+            t, [&](const FitPulse& p) { s -= p.speed_area_m * bell(t, p.onset_s, p.duration_s); });
+        y.push_back(s);
+      }
+    }
+    return y;
+  }
+
+  std::vector<double> position_data(std::size_t i0, std::size_t i1) const {
+    std::vector<double> y;
+    y.reserve((i1 - i0) * 3);
+    const double t0 = seg_.time_at(i0);
+    Vec3 settled{};  // committed pulses over before the window: a constant the offset absorbs
+    std::vector<const FitPulse*> running;
+    for (const FitPulse& p : out_.pulses) {
+      if (p.onset_s + p.duration_s < t0) {
+        settled = settled + p.displacement_m;
+      } else {
+        running.push_back(&p);
+      }
+    }
+    for (std::size_t i = i0; i < i1; ++i) {
+      const double t = seg_.time_at(i);
+      Vec3 x = seg_.position_m[i] - settled;
+      for (const FitPulse* p : running) {
+        x = x - min_jerk_position_shape((t - p->onset_s) / p->duration_s) * p->displacement_m;
+      }
+      y.insert(y.end(), x.begin(), x.end());
+    }
+    return y;
+  }
+
+  // A new pulse centred on the largest residual, as wide as the residual's half-maximum span.
+  bool seed(const PulseFit& fit, const std::vector<bool>& excluded, Pulse& p) const {
+    const std::vector<double> r = fit.residual();
+    const std::size_t n = fit.size();
+    const auto c = static_cast<std::size_t>(channels_);
+    std::size_t best = n;
+    double best_v = 0.0;
+    for (std::size_t i = 0; i < n; ++i) {
+      if (excluded[i]) continue;
+      double v = 0.0;
+      if (vector_) {
+        for (std::size_t k = 0; k < c; ++k) v += r[i * c + k] * r[i * c + k];
+      } else {
+        v = r[i] > 0.0 ? r[i] * r[i] : 0.0;  // a speed bell can only add speed
+      }
+      if (v > best_v) {
+        best_v = v;
+        best = i;
+      }
+    }
+    if (best == n) return false;
+    const double peak = std::sqrt(best_v);
+    const auto along = [&](std::size_t i) {
+      double v = 0.0;
+      for (std::size_t k = 0; k < c; ++k) v += r[i * c + k] * r[best * c + k];
+      return v / peak;
+    };
+    std::size_t lo = best, hi = best;
+    while (lo > 0 && along(lo - 1) > 0.5 * peak) --lo;
+    while (hi + 1 < n && along(hi + 1) > 0.5 * peak) ++hi;
+    // A minimum-jerk bell is above half its peak for 0.541 of its duration.
+    const double fwhm = static_cast<double>(hi - lo + 1) * seg_.dt_s;
+    p.duration_s = std::clamp(fwhm / 0.541, o_.min_duration_s, o_.max_duration_s);
+    p.onset_s = std::clamp(fit.time_at(best) - 0.5 * p.duration_s, p.onset_min_s, p.onset_max_s);
+    return true;
+  }
+
+  double objective(const PulseFit& fit, double sse) const {
+    return vector_ ? sse + o_.cancellation_weight * fit.cancellation() : sse;
+  }
+
+  void fit_window(std::size_t i0, std::size_t i1, bool first, bool last,
+                  std::vector<Pulse>& carry) {
+    const double t0 = seg_.time_at(i0), t1 = seg_.time_at(i1 - 1);
+    const double onset_min = first ? t0 - 0.5 * o_.max_duration_s : t0 - 0.1;
+    const double onset_max = t1 - 0.05;
+    PulseFit fit(t0, seg_.dt_s, velocity_data(i0, i1),
+                 config(PulseBasis::Velocity, channels_, false));
+    std::vector<Pulse> pulses = carry;
+    for (Pulse& p : pulses) {
+      p.onset_min_s = onset_min;
+      p.onset_max_s = onset_max;
+    }
+    double sse = fit.refine(pulses);
+    double obj = objective(fit, sse);
+    // E_normalized of this window: sum of squares * dt / (length * peak^2).
+    const double scale = static_cast<double>(i1 - i0) * peak2_;
+    std::vector<bool> excluded(i1 - i0, false);
+    int rejected = 0, added = 0;
+    while (added < o_.max_pulses_per_window && rejected < 3) {
+      if (sse / scale <= o_.threshold) break;
+      Pulse s;
+      s.onset_min_s = onset_min;
+      s.onset_max_s = onset_max;
+      if (!seed(fit, excluded, s)) break;
+      std::vector<Pulse> cand = pulses;
+      cand.push_back(s);
+      double cand_sse = fit.refine(cand, s.onset_s - o_.local_refine_s,
+                                   s.onset_s + s.duration_s + o_.local_refine_s);
+      if (!vector_) cand_sse = drop_negative(fit, cand, cand_sse);
+      const double cand_obj = objective(fit, cand_sse);
+      if (obj - cand_obj < min_gain_ || cand.size() <= pulses.size()) {
+        // Not worth a pulse here: look elsewhere once more, then stop.
+        const auto a =
+            static_cast<std::size_t>(std::max(0.0, std::floor((s.onset_s - t0) / seg_.dt_s)));
+        const auto b = static_cast<std::size_t>(
+            std::max(0.0, std::ceil((s.onset_s + s.duration_s - t0) / seg_.dt_s)));
+        for (std::size_t i = a; i < std::min(b, excluded.size()); ++i) excluded[i] = true;
+        ++rejected;
+        fit.solve(pulses);
+        continue;
+      }
+      pulses = std::move(cand);
+      sse = cand_sse;
+      obj = cand_obj;
+      rejected = 0;
+      ++added;
+    }
+    if (added > 0) {  // the greedy steps moved neighbourhoods; now everything together
+      sse = fit.refine(pulses);
+      if (!vector_) drop_negative(fit, pulses, sse);
+    }
+
+    std::vector<double> area(pulses.size());
+    for (std::size_t k = 0; k < pulses.size(); ++k) area[k] = pulses[k].coef[0];
+    if (!pulses.empty() || first) {
+      PulseFit pos(t0, seg_.dt_s, position_data(i0, i1), config(PulseBasis::Position, 3, true));
+      if (vector_ && o_.refine_positions) {
+        pos.refine(pulses);
+      } else if (!vector_) {
+        pos.solve(pulses);  // eq. 8-9: displacements for the speed fit's timings
+      }
+      if (first) out_.start_m = {pos.constant()[0], pos.constant()[1], pos.constant()[2]};
+    }
+    const double commit_before = last ? std::numeric_limits<double>::infinity() : t0 + o_.commit_s;
+    carry.clear();
+    for (std::size_t k = 0; k < pulses.size(); ++k) {
+      const Pulse& p = pulses[k];
+      if (p.onset_s >= commit_before) {
+        carry.push_back(p);
+        continue;
+      }
+      FitPulse f;
+      f.onset_s = p.onset_s;
+      f.duration_s = p.duration_s;
+      f.displacement_m = {p.coef[0], p.coef[1], p.coef[2]};
+      f.speed_area_m = vector_ ? norm(f.displacement_m) : area[k];
+      out_.pulses.push_back(f);
+    }
+  }
+
+  // Speed bells have positive areas; one that turned negative is removed and the rest refitted.
+  double drop_negative(PulseFit& fit, std::vector<Pulse>& pulses, double sse) const {
+    for (int round = 0; round < 4; ++round) {
+      const auto bad = std::remove_if(pulses.begin(), pulses.end(),
+                                      [](const Pulse& p) { return p.coef[0] <= 0.0; });
+      if (bad == pulses.end()) break;
+      pulses.erase(bad, pulses.end());
+      sse = fit.refine(pulses);
+    }
+    return sse;
+  }
+
+  double total_error() const {
+    double sum = 0.0;
+    std::size_t k0 = 0;
+    for (std::size_t i = 0; i < seg_.size(); ++i) {
+      const double t = seg_.time_at(i);
+      while (k0 < out_.pulses.size() && out_.pulses[k0].onset_s + o_.max_duration_s < t) {
+        ++k0;
+      }
+      Vec3 v{};
+      double s = 0.0;
+      for (std::size_t k = k0; k < out_.pulses.size() && out_.pulses[k].onset_s < t; ++k) {
+        const FitPulse& p = out_.pulses[k];
+        const double b = bell(t, p.onset_s, p.duration_s);
+        v = v + b * p.displacement_m;
+        s += b * p.speed_area_m;
+      }
+      const double e = vector_ ? std::pow(norm(seg_.velocity_mps[i] - v), 2)
+                               : std::pow(seg_.speed_mps[i] - s, 2);
+      sum += e;
+    }
+    return sum * seg_.dt_s;
+  }
+
+  const Segment& seg_;
+  const DecomposeOptions& o_;
+  bool vector_;
+  int channels_;
+  double peak2_;
+  double min_gain_;
+  SegmentFit out_;
+};
+
+void check(const DecomposeOptions& o) {
+  const bool ok = o.min_duration_s > 0.0 && o.max_duration_s >= o.min_duration_s &&
+                  o.min_onset_spacing_s >= 0.0 && o.commit_s > 0.0 &&
+                  o.window_s >= o.commit_s + o.max_duration_s * 0.5 && o.threshold >= 0.0 &&
+                  o.max_pulses_per_window >= 1 && o.max_iterations >= 1 &&
+                  o.noise_gain_factor >= 0.0 && o.cancellation_weight >= 0.0;
+  if (!ok) {
+    throw std::invalid_argument(
+        "decompose: options need 0 < min_duration_s <= max_duration_s, commit_s > 0, window_s >= "
+        "commit_s + max_duration_s / 2, and non-negative threshold, spacing and weights");
+  }
+}
+
+}  // namespace
+
+Decomposition decompose(const RawTrajectory& raw, const DecomposeOptions& options) {
+  check(options);
+  Preprocessed pre = preprocess(raw, options.preprocess);
+  Decomposition d;
+  d.method = options.method;
+  d.threshold = options.threshold;
+  d.warnings = std::move(pre.warnings);
+  const double gain = velocity_noise_gain(options.preprocess, pre.sample_rate_hz);
+  // Fitting m parameters to low-passed noise removes about m correlation lengths of its energy.
+  const double correlation = pre.sample_rate_hz / (2.0 * options.preprocess.cutoff_hz);
+  const int params = options.method == Method::Vector ? 5 : 3;
+
+  double peak = 0.0;
+  for (const Segment& s : pre.segments) {
+    for (double v : s.speed_mps) peak = std::max(peak, v);
+  }
+  double error = 0.0, length = 0.0, noise2 = 0.0;
+  std::size_t moving = 0;
+  for (const Segment& s : pre.segments) {
+    const double seg_peak = *std::max_element(s.speed_mps.begin(), s.speed_mps.end());
+    const double sigma = std::max(estimate_position_noise_m(s), 1e-6);
+    noise2 += sigma * sigma;
+    length += static_cast<double>(s.size()) * s.dt_s;
+    if (seg_peak < options.min_peak_speed_mps) {
+      for (double v : s.speed_mps) error += v * v * s.dt_s;
+      continue;
+    }
+    ++moving;
+    const double min_gain = options.noise_gain_factor * params * sigma * sigma * gain * correlation;
+    SegmentFit fit = SegmentDecomposer(s, options, peak, min_gain).run();
+    error += fit.error;
+    Vec3 at = fit.start_m;
+    for (const FitPulse& p : fit.pulses) {
+      Submovement m;
+      m.onset_s = p.onset_s;
+      m.duration_s = p.duration_s;
+      m.displacement_m = p.displacement_m;
+      m.amplitude_m = norm(p.displacement_m);
+      m.peak_speed_mps = 1.875 * m.amplitude_m / m.duration_s;
+      m.start_m = at;
+      at = at + p.displacement_m;
+      d.submovements.push_back(m);
+    }
+  }
+  if (moving == 0) {
+    throw std::runtime_error("decompose: no movement: the peak speed " + fmt(peak) +
+                             " m/s is below min_peak_speed_mps " + fmt(options.min_peak_speed_mps));
+  }
+  if (moving < pre.segments.size()) {
+    d.warnings.push_back(std::to_string(pre.segments.size() - moving) +
+                         " segments without movement left unfitted");
+  }
+  d.position_noise_m = std::sqrt(noise2 / static_cast<double>(pre.segments.size()));
+  d.e_normalized = error / (length * peak * peak);
+  if (d.e_normalized > options.threshold) {
+    d.warnings.push_back("E_normalized " + fmt(d.e_normalized) + " is above the threshold " +
+                         fmt(options.threshold));
+  }
+  d.targets = reach_targets(d.submovements);
+  d.segments = std::move(pre.segments);
+  return d;
+}
+
+std::vector<BatchItem> decompose_batch(const std::vector<RawTrajectory>& raws,
+                                       const DecomposeOptions& options, unsigned threads) {
+  std::vector<BatchItem> out(raws.size());
+  if (threads == 0) threads = std::max(1u, std::thread::hardware_concurrency());
+  threads =
+      std::min<unsigned>(threads, static_cast<unsigned>(std::max<std::size_t>(1, raws.size())));
+  std::atomic<std::size_t> next{0};
+  const auto work = [&] {
+    for (std::size_t i; (i = next.fetch_add(1)) < raws.size();) {
+      try {
+        out[i].result = decompose(raws[i], options);
+      } catch (const std::exception& e) {
+        out[i].error = e.what();
+      }
+    }
+  };
+  std::vector<std::thread> pool;
+  for (unsigned t = 1; t < threads; ++t) pool.emplace_back(work);
+  work();
+  for (std::thread& t : pool) t.join();
+  return out;
+}
+
+std::vector<ReachTarget> reach_targets(const std::vector<Submovement>& submovements) {
+  std::vector<ReachTarget> targets;
+  targets.reserve(submovements.size());
+  for (const Submovement& m : submovements) targets.push_back({m.end_s(), m.end_m()});
+  return targets;
+}
+
+Vec3 submovement_velocity(const std::vector<Submovement>& submovements, double t_s) {
+  Vec3 v{};
+  for (const Submovement& m : submovements) {
+    v = v + bell(t_s, m.onset_s, m.duration_s) * m.displacement_m;
+  }
+  return v;
+}
+
+const char* method_name(Method m) { return m == Method::Paper ? "paper" : "vector"; }
+
+}  // namespace chaserig::fitting

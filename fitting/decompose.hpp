@@ -1,0 +1,86 @@
+// Submovement decomposition of a recorded trajectory (paper section 3.2 and the vector method):
+// from raw positions to minimum-jerk submovements, their reach targets and the fit error.
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "fitting/preprocess.hpp"
+#include "fitting/submovement.hpp"
+
+namespace chaserig::fitting {
+
+enum class Method {
+  Paper,   // tangential speed as a sum of speed bells (eq. 5), then displacements (eq. 8-9)
+  Vector,  // the velocity vector as superposed minimum-jerk displacements (the default)
+};
+
+struct DecomposeOptions {
+  Method method = Method::Vector;
+  PreprocessOptions preprocess;
+  // Stop adding pulses to a window once its E_normalized is at or below this. 1e-3 is a mean
+  // squared error of 0.1% of the squared peak speed (an RMS error ~3% of the peak): well above the
+  // noise floor of a good tracker (~5e-5 at 240 Hz, 0.5 mm) so noise is never chased, and low
+  // enough that any submovement of 1 cm or more still leaves a residual the greedy step sees.
+  double threshold = 1e-3;
+  double min_duration_s = 0.1;
+  double max_duration_s = 1.5;
+  double min_onset_spacing_s = 0.02;
+  // Long segments are fitted in windows of window_s; pulses starting in the first commit_s of a
+  // window are kept, the rest seed the next window, so cost grows linearly with length.
+  double window_s = 3.0;
+  double commit_s = 2.0;
+  int max_pulses_per_window = 30;
+  int max_iterations = 40;  // Levenberg-Marquardt iterations per refinement
+  // After adding a pulse only pulses within this of it are refined; all are refined together
+  // once per window.
+  double local_refine_s = 0.5;
+  // A new pulse must lower the squared error by this many times what fitting its parameters to
+  // pure noise would (noise estimated from the positions), else adding pulses "no longer helps".
+  double noise_gain_factor = 4.0;
+  // Vector method: weight of the speed term, sum_t (sum_k |v_k| - |sum_k v_k|)^2, which counts
+  // the path speed of pulses that cancel each other, against the squared velocity error.
+  double cancellation_weight = 0.05;
+  bool refine_positions = true;  // vector method: last refinement against the unfiltered positions
+  double min_peak_speed_mps = 0.02;  // a segment slower than this everywhere has no movement
+};
+
+struct ReachTarget {
+  double time_s = 0.0;  // the end of the submovement that aims at it
+  Vec3 position_m{};
+};
+
+struct Decomposition {
+  Method method = Method::Vector;
+  double threshold = 0.0;
+  // Eq. 7 made dimensionless: E / ((tf - t0) * max|v|^2), with E = integral of |v - v_model|^2 dt
+  // (eq. 6) over all segments, tf - t0 their total length and max|v| the peak observed speed.
+  // v is the tangential speed for Method::Paper and the velocity vector for Method::Vector (then
+  // |v - v_model| is a vector norm, a stricter error than the speed's).
+  double e_normalized = 0.0;
+  std::vector<Submovement> submovements;  // by onset; start = previous target
+  std::vector<ReachTarget> targets;       // one per submovement, at its end
+  std::vector<std::string> warnings;
+  std::vector<Segment> segments;  // the preprocessed input
+  double position_noise_m = 0.0;  // estimated white noise per axis
+};
+
+// Throws what preprocess() throws, and std::runtime_error when no segment shows movement.
+Decomposition decompose(const RawTrajectory& raw, const DecomposeOptions& options = {});
+
+struct BatchItem {
+  Decomposition result;
+  std::string error;  // empty on success, else the exception's message
+};
+// Decomposes each trajectory on its own thread, using up to `threads` cores (0 = all).
+std::vector<BatchItem> decompose_batch(const std::vector<RawTrajectory>& raws,
+                                       const DecomposeOptions& options = {}, unsigned threads = 0);
+
+// The reach target sequence: each submovement's end time and end point.
+std::vector<ReachTarget> reach_targets(const std::vector<Submovement>& submovements);
+// Velocity of the superposed submovements at t.
+Vec3 submovement_velocity(const std::vector<Submovement>& submovements, double t_s);
+
+const char* method_name(Method m);
+
+}  // namespace chaserig::fitting

@@ -1,0 +1,225 @@
+// Validation and resampling of raw trajectories, then filtering and differentiation per segment.
+// Errors name the sample index and value so a bad file can be fixed without a debugger.
+#include "fitting/preprocess.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <sstream>
+#include <stdexcept>
+
+#include "fitting/butterworth.hpp"
+
+namespace chaserig::fitting {
+namespace {
+
+std::string fmt(double v) {
+  std::ostringstream s;
+  s << v;
+  return s.str();
+}
+
+bool finite(const Vec3& p) {
+  return std::isfinite(p[0]) && std::isfinite(p[1]) && std::isfinite(p[2]);
+}
+
+double median(std::vector<double> v) {
+  const auto mid = v.begin() + static_cast<std::ptrdiff_t>(v.size() / 2);
+  std::nth_element(v.begin(), mid, v.end());
+  return *mid;
+}
+
+// Central differences inside, one-sided at the two ends.
+std::vector<double> derivative(const std::vector<double>& x, double dt_s) {
+  const std::size_t n = x.size();
+  std::vector<double> d(n, 0.0);
+  if (n < 2) return d;
+  d[0] = (x[1] - x[0]) / dt_s;
+  d[n - 1] = (x[n - 1] - x[n - 2]) / dt_s;
+  for (std::size_t i = 1; i + 1 < n; ++i) d[i] = (x[i + 1] - x[i - 1]) / (2.0 * dt_s);
+  return d;
+}
+
+struct Sample {
+  double t_s;
+  Vec3 p;
+};
+
+Segment make_segment(const std::vector<Sample>& run, double dt_s,
+                     const std::vector<Biquad>& filter) {
+  Segment seg;
+  seg.t0_s = run.front().t_s;
+  seg.dt_s = dt_s;
+  const auto n = static_cast<std::size_t>(std::floor((run.back().t_s - seg.t0_s) / dt_s)) + 1;
+  seg.position_m.resize(n);
+  std::size_t j = 0;
+  for (std::size_t i = 0; i < n; ++i) {
+    const double t = seg.time_at(i);
+    while (j + 2 < run.size() && run[j + 1].t_s <= t) ++j;
+    const Sample& a = run[j];
+    const Sample& b = run[std::min(j + 1, run.size() - 1)];
+    const double span = b.t_s - a.t_s;
+    const double w = span > 0.0 ? std::clamp((t - a.t_s) / span, 0.0, 1.0) : 0.0;
+    seg.position_m[i] = a.p + w * (b.p - a.p);
+  }
+  seg.filtered_position_m.resize(n);
+  seg.velocity_mps.resize(n);
+  seg.speed_mps.resize(n);
+  std::vector<double> axis(n);
+  for (int k = 0; k < 3; ++k) {
+    for (std::size_t i = 0; i < n; ++i) axis[i] = seg.position_m[i][k];
+    const std::vector<double> f = filtfilt(filter, axis);
+    const std::vector<double> v = derivative(f, dt_s);
+    for (std::size_t i = 0; i < n; ++i) {
+      seg.filtered_position_m[i][k] = f[i];
+      seg.velocity_mps[i][k] = v[i];
+    }
+  }
+  for (std::size_t i = 0; i < n; ++i) seg.speed_mps[i] = norm(seg.velocity_mps[i]);
+  return seg;
+}
+
+}  // namespace
+
+Preprocessed preprocess(const RawTrajectory& raw, const PreprocessOptions& options) {
+  const std::size_t n = raw.t_s.size();
+  if (n == 0) throw std::invalid_argument("preprocess: the trajectory has no samples");
+  if (raw.position_m.size() != n || (!raw.valid.empty() && raw.valid.size() != n)) {
+    throw std::invalid_argument("preprocess: " + std::to_string(n) + " times but " +
+                                std::to_string(raw.position_m.size()) + " positions and " +
+                                std::to_string(raw.valid.size()) + " validity flags");
+  }
+  if (!(options.max_gap_s > 0.0) || !(options.min_segment_s >= 0.0) ||
+      !(options.sample_rate_hz >= 0.0) || !std::isfinite(options.sample_rate_hz)) {
+    throw std::invalid_argument(
+        "preprocess: max_gap_s must be > 0, min_segment_s and "
+        "sample_rate_hz >= 0 and finite");
+  }
+  Preprocessed out;
+  std::vector<Sample> samples;
+  samples.reserve(n);
+  std::size_t non_finite = 0, duplicates = 0;
+  for (std::size_t i = 0; i < n; ++i) {
+    const double t = raw.t_s[i];
+    if (!std::isfinite(t)) {
+      throw std::invalid_argument("preprocess: time at sample " + std::to_string(i) +
+                                  " is not finite (" + fmt(t) + ")");
+    }
+    if (i > 0 && t < raw.t_s[i - 1]) {
+      throw std::invalid_argument("preprocess: time goes backwards at sample " + std::to_string(i) +
+                                  " (" + fmt(t) + " s after " + fmt(raw.t_s[i - 1]) + " s)");
+    }
+    if (!raw.valid.empty() && !raw.valid[i]) continue;
+    if (!finite(raw.position_m[i])) {
+      ++non_finite;
+      continue;
+    }
+    if (!samples.empty() && t == samples.back().t_s) {
+      ++duplicates;
+      continue;
+    }
+    samples.push_back({t, raw.position_m[i]});
+  }
+  if (non_finite > 0) {
+    out.warnings.push_back(std::to_string(non_finite) +
+                           " samples with non-finite positions treated as missing");
+  }
+  if (duplicates > 0) {
+    out.warnings.push_back(std::to_string(duplicates) +
+                           " samples repeating the previous time dropped");
+  }
+  if (samples.size() < 2) {
+    throw std::runtime_error("preprocess: too short: " + std::to_string(samples.size()) +
+                             " valid samples (need at least 2)");
+  }
+
+  double rate = options.sample_rate_hz;
+  if (rate == 0.0) {
+    std::vector<double> steps;
+    steps.reserve(samples.size());
+    for (std::size_t i = 1; i < samples.size(); ++i) {
+      steps.push_back(samples[i].t_s - samples[i - 1].t_s);
+    }
+    rate = 1.0 / median(steps);
+  }
+  if (!std::isfinite(rate) || !(2.0 * options.cutoff_hz < rate)) {
+    throw std::invalid_argument("preprocess: the low-pass cutoff " + fmt(options.cutoff_hz) +
+                                " Hz must be below half the sample rate " + fmt(rate) + " Hz");
+  }
+  out.sample_rate_hz = rate;
+  const std::vector<Biquad> filter =
+      butterworth_lowpass(options.filter_order, options.cutoff_hz, rate);
+
+  std::size_t begin = 0, dropped = 0;
+  for (std::size_t i = 1; i <= samples.size(); ++i) {
+    if (i < samples.size() && samples[i].t_s - samples[i - 1].t_s <= options.max_gap_s) continue;
+    const std::vector<Sample> run(samples.begin() + static_cast<std::ptrdiff_t>(begin),
+                                  samples.begin() + static_cast<std::ptrdiff_t>(i));
+    const double length = run.back().t_s - run.front().t_s;
+    if (run.size() >= 8 && length >= options.min_segment_s) {
+      out.segments.push_back(make_segment(run, 1.0 / rate, filter));
+    } else {
+      ++dropped;
+    }
+    begin = i;
+  }
+  if (dropped > 0) {
+    out.warnings.push_back(std::to_string(dropped) + " pieces shorter than " +
+                           fmt(options.min_segment_s) + " s between gaps longer than " +
+                           fmt(options.max_gap_s) + " s dropped");
+  }
+  if (out.segments.empty()) {
+    throw std::runtime_error("preprocess: too short: no stretch of at least " +
+                             fmt(options.min_segment_s) + " s without a gap longer than " +
+                             fmt(options.max_gap_s) + " s");
+  }
+  if (out.segments.size() > 1) {
+    out.warnings.push_back("split into " + std::to_string(out.segments.size()) +
+                           " segments at gaps longer than " + fmt(options.max_gap_s) + " s");
+  }
+  double peak = 0.0, span = 0.0;
+  for (const Segment& s : out.segments) {
+    for (double v : s.speed_mps) peak = std::max(peak, v);
+    for (int k = 0; k < 3; ++k) {
+      const auto [lo, hi] =
+          std::minmax_element(s.position_m.begin(), s.position_m.end(),
+                              [k](const Vec3& a, const Vec3& b) { return a[k] < b[k]; });
+      span = std::max(span, (*hi)[k] - (*lo)[k]);
+    }
+  }
+  if (peak > 20.0 || span > 20.0) {
+    out.warnings.push_back("positions span " + fmt(span) + " m at up to " + fmt(peak) +
+                           " m/s: are they in metres?");
+  }
+  return out;
+}
+
+double estimate_position_noise_m(const Segment& segment) {
+  const std::size_t n = segment.size();
+  if (n < 8) return 0.0;
+  double sum_var = 0.0;
+  for (int k = 0; k < 3; ++k) {
+    std::vector<double> d3(n - 3);
+    for (std::size_t i = 0; i + 3 < n; ++i) {
+      const auto& p = segment.position_m;
+      d3[i] = std::abs(p[i + 3][k] - 3.0 * p[i + 2][k] + 3.0 * p[i + 1][k] - p[i][k]);
+    }
+    // A third difference of white noise has variance 20 sigma^2; MAD / 0.6745 is its sigma.
+    const double sigma = median(d3) / 0.6745 / std::sqrt(20.0);
+    sum_var += sigma * sigma;
+  }
+  return std::sqrt(sum_var / 3.0);
+}
+
+double velocity_noise_gain(const PreprocessOptions& options, double sample_rate_hz) {
+  const auto half = static_cast<std::size_t>(8.0 * sample_rate_hz / options.cutoff_hz) + 16;
+  std::vector<double> impulse(2 * half + 1, 0.0);
+  impulse[half] = 1.0;
+  const std::vector<double> f = filtfilt(
+      butterworth_lowpass(options.filter_order, options.cutoff_hz, sample_rate_hz), impulse);
+  const std::vector<double> v = derivative(f, 1.0 / sample_rate_hz);
+  double sum = 0.0;
+  for (double x : v) sum += x * x;
+  return sum;
+}
+
+}  // namespace chaserig::fitting

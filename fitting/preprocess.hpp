@@ -1,0 +1,61 @@
+// Preprocessing of a raw, irregularly sampled fingertip trajectory: validation, resampling to a
+// uniform grid, gap bridging or splitting, zero-phase low-pass, velocity and tangential speed.
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "fitting/vec3.hpp"
+
+namespace chaserig::fitting {
+
+// A recording as it arrives: times on the session's time base (seconds, nondecreasing),
+// positions in metres. valid[i] == false marks a missing sample; an empty `valid` means all valid.
+struct RawTrajectory {
+  std::vector<double> t_s;
+  std::vector<Vec3> position_m;
+  std::vector<bool> valid;
+};
+
+struct PreprocessOptions {
+  double sample_rate_hz = 0.0;  // uniform grid rate; 0 = the median rate of the input
+  double max_gap_s = 0.05;      // gaps up to this are bridged linearly, longer ones split segments
+  double cutoff_hz = 10.0;      // Butterworth low-pass -3 dB point (per pass)
+  int filter_order = 4;
+  double min_segment_s = 0.3;  // shorter pieces between gaps are dropped with a warning
+};
+
+// One stretch of uniform samples without a long gap: sample i is at t0_s + i * dt_s.
+struct Segment {
+  double t0_s = 0.0;
+  double dt_s = 0.0;
+  std::vector<Vec3> position_m;           // resampled, not filtered (for fits against positions)
+  std::vector<Vec3> filtered_position_m;  // low-passed
+  std::vector<Vec3> velocity_mps;         // derivative of the low-passed positions
+  std::vector<double> speed_mps;          // |velocity| (eq. 4)
+
+  std::size_t size() const { return position_m.size(); }
+  double time_at(std::size_t i) const { return t0_s + static_cast<double>(i) * dt_s; }
+  double end_s() const { return time_at(size() == 0 ? 0 : size() - 1); }
+};
+
+struct Preprocessed {
+  std::vector<Segment> segments;
+  std::vector<std::string> warnings;
+  double sample_rate_hz = 0.0;
+};
+
+// Throws std::invalid_argument for malformed input (mismatched sizes, non-finite or backward
+// time, unusable options) and std::runtime_error when no segment of usable length remains.
+// Non-finite positions are treated as missing samples and reported in `warnings`.
+Preprocessed preprocess(const RawTrajectory& raw, const PreprocessOptions& options = {});
+
+// Standard deviation of white position noise per axis, estimated robustly from third differences
+// (the median absolute deviation; motion at these rates hardly reaches a third difference).
+double estimate_position_noise_m(const Segment& segment);
+
+// Sum of squares of the impulse response from a position sample to the filtered velocity, so
+// white position noise of sigma becomes velocity noise of sigma * sqrt(this).
+double velocity_noise_gain(const PreprocessOptions& options, double sample_rate_hz);
+
+}  // namespace chaserig::fitting

@@ -1,0 +1,329 @@
+// Variable-projection Levenberg-Marquardt over pulse timings. Each pulse is sampled only where it
+// changes; a finished position step is a constant tail handled by prefix sums, so every product
+// below costs the length of a pulse, not of the window.
+#include "fitting/pulse_fit.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <stdexcept>
+
+#include "fitting/min_jerk.hpp"
+
+namespace chaserig::fitting {
+namespace {
+
+Eigen::Index ix(std::size_t i) { return static_cast<Eigen::Index>(i); }
+
+}  // namespace
+
+PulseFit::PulseFit(double t0_s, double dt_s, std::vector<double> y, const PulseFitConfig& config)
+    : t0_s_(t0_s), dt_s_(dt_s), c_(config.channels), y_(std::move(y)), config_(config) {
+  if (c_ < 1 || c_ > 3 || y_.size() % static_cast<std::size_t>(c_) != 0 || !(dt_s > 0.0)) {
+    throw std::invalid_argument("PulseFit: 1..3 channels, whole samples and dt > 0 required");
+  }
+  const auto c = static_cast<std::size_t>(c_);
+  n_ = y_.size() / c;
+  y_prefix_.assign((n_ + 1) * c, 0.0);
+  for (std::size_t i = 0; i < n_; ++i) {
+    for (std::size_t k = 0; k < c; ++k) {
+      y_prefix_[(i + 1) * c + k] = y_prefix_[i * c + k] + y_[i * c + k];
+      y_energy_ += y_[i * c + k] * y_[i * c + k];
+    }
+  }
+}
+
+double PulseFit::dot(const Column& a, const Column& b) const {
+  const std::size_t ea = a.end(), eb = b.end();
+  double s = 0.0;
+  for (std::size_t i = std::max(a.lo, b.lo); i < std::min(ea, eb); ++i) {
+    s += a.value[i - a.lo] * b.value[i - b.lo];
+  }
+  const auto part = [](const Column& x, std::size_t from, std::size_t to) {
+    return from < to ? x.prefix[to - x.lo] - x.prefix[from - x.lo] : 0.0;
+  };
+  if (b.tail != 0.0) s += b.tail * part(a, std::max(a.lo, eb), ea);
+  if (a.tail != 0.0) s += a.tail * part(b, std::max(b.lo, ea), eb);
+  const std::size_t both = std::max(ea, eb);
+  if (a.tail != 0.0 && b.tail != 0.0 && both < n_) {
+    s += a.tail * b.tail * static_cast<double>(n_ - both);
+  }
+  return s;
+}
+
+double PulseFit::dot(const Column& a, std::size_t lo, const std::vector<double>& g) const {
+  const std::size_t ea = a.end(), eg = lo + g.size();
+  double s = 0.0;
+  for (std::size_t i = std::max(a.lo, lo); i < std::min(ea, eg); ++i) {
+    s += a.value[i - a.lo] * g[i - lo];
+  }
+  if (a.tail != 0.0) {
+    for (std::size_t i = std::max(ea, lo); i < eg; ++i) s += a.tail * g[i - lo];
+  }
+  return s;
+}
+
+double PulseFit::dot_y(const Column& a, int channel) const {
+  const auto c = static_cast<std::size_t>(c_);
+  const auto ch = static_cast<std::size_t>(channel);
+  double s = 0.0;
+  for (std::size_t i = 0; i < a.value.size(); ++i) s += a.value[i] * y_[(a.lo + i) * c + ch];
+  if (a.tail != 0.0 && a.end() < n_) {
+    s += a.tail * (y_prefix_[n_ * c + ch] - y_prefix_[a.end() * c + ch]);
+  }
+  return s;
+}
+
+void PulseFit::sample(const std::vector<Pulse>& pulses) {
+  const bool position = config_.basis == PulseBasis::Position;
+  cols_.resize(pulses.size() + (config_.constant_term ? 1 : 0));
+  for (std::size_t k = 0; k < pulses.size(); ++k) {
+    const double t = pulses[k].onset_s, d = pulses[k].duration_s;
+    Column& col = cols_[k];
+    if (col.onset_s == t && col.duration_s == d && col.tail == (position ? 1.0 : 0.0)) continue;
+    col.onset_s = t;
+    col.duration_s = d;
+    const double first = std::ceil((t - t0_s_) / dt_s_);
+    const double last = std::floor((t + d - t0_s_) / dt_s_);
+    const std::size_t lo = first <= 0.0 ? 0 : std::min(n_, static_cast<std::size_t>(first));
+    const std::size_t end = last < 0.0 ? 0 : std::min(n_, static_cast<std::size_t>(last) + 1);
+    const std::size_t hi = std::max(lo, end);
+    col.lo = lo;
+    col.dlo = lo;
+    col.tail = position ? 1.0 : 0.0;
+    col.value.resize(hi - lo);
+    col.d_onset.resize(hi - lo);
+    col.d_duration.resize(hi - lo);
+    for (std::size_t i = lo; i < hi; ++i) {
+      const double tau = (time_at(i) - t) / d;
+      const double s = min_jerk_velocity_shape(tau);
+      const std::size_t j = i - lo;
+      if (position) {
+        col.value[j] = min_jerk_position_shape(tau);
+        col.d_onset[j] = -s / d;
+        col.d_duration[j] = -tau * s / d;
+      } else {
+        const double ds = min_jerk_acceleration_shape(tau);
+        col.value[j] = s / d;
+        col.d_onset[j] = -ds / (d * d);
+        col.d_duration[j] = -(s + tau * ds) / (d * d);
+      }
+    }
+    col.prefix.resize(col.value.size() + 1);
+    col.prefix[0] = 0.0;
+    for (std::size_t j = 0; j < col.value.size(); ++j) {
+      col.prefix[j + 1] = col.prefix[j] + col.value[j];
+    }
+  }
+  if (config_.constant_term) {
+    Column& col = cols_.back();
+    col = Column{};
+    col.prefix = {0.0};
+    col.tail = 1.0;
+    col.duration_s = -2.0;  // never a pulse's timing
+  }
+}
+
+double PulseFit::solve_sampled(std::vector<Pulse>& pulses) {
+  const std::size_t b = cols_.size();
+  gram_.resize(ix(b), ix(b));
+  rhs_.resize(ix(b), c_);
+  for (std::size_t i = 0; i < b; ++i) {
+    for (std::size_t j = i; j < b; ++j) {
+      // Velocity bells sorted by onset stop overlapping once one starts after the other ends.
+      const double g = dot(cols_[i], cols_[j]);
+      gram_(ix(i), ix(j)) = g;
+      gram_(ix(j), ix(i)) = g;
+    }
+    for (int c = 0; c < c_; ++c) rhs_(ix(i), c) = dot_y(cols_[i], c);
+  }
+  // A pulse that left the window has an empty column; the ridge keeps its coefficient at zero.
+  const double ridge = 1e-10 * (b > 0 ? gram_.diagonal().maxCoeff() : 0.0) + 1e-300;
+  Eigen::MatrixXd regular = gram_;
+  regular.diagonal().array() += ridge;
+  gram_ldlt_.compute(regular);
+  coef_ = b > 0 ? Eigen::MatrixXd(gram_ldlt_.solve(rhs_)) : rhs_;
+  for (std::size_t i = 0; i < pulses.size(); ++i) {
+    for (int c = 0; c < c_; ++c) pulses[i].coef[static_cast<std::size_t>(c)] = coef_(ix(i), c);
+  }
+  constant_ = {};
+  if (config_.constant_term) {
+    for (int c = 0; c < c_; ++c) constant_[static_cast<std::size_t>(c)] = coef_(ix(b - 1), c);
+  }
+  // At the least-squares solution |y - X a|^2 = |y|^2 - a . X'y.
+  return std::max(0.0, y_energy_ - (coef_.array() * rhs_.array()).sum());
+}
+
+double PulseFit::solve(std::vector<Pulse>& pulses) {
+  sample(pulses);
+  return solve_sampled(pulses);
+}
+
+std::vector<double> PulseFit::residual() const {
+  const auto c = static_cast<std::size_t>(c_);
+  std::vector<double> r = y_;
+  std::vector<double> tails((n_ + 1) * c, 0.0);  // difference array of the constant tails
+  for (std::size_t k = 0; k < cols_.size(); ++k) {
+    const Column& a = cols_[k];
+    for (std::size_t i = 0; i < a.value.size(); ++i) {
+      for (std::size_t ch = 0; ch < c; ++ch) {
+        r[(a.lo + i) * c + ch] -= a.value[i] * coef_(ix(k), ix(ch));
+      }
+    }
+    if (a.tail != 0.0) {
+      for (std::size_t ch = 0; ch < c; ++ch)
+        tails[a.end() * c + ch] += a.tail * coef_(ix(k), ix(ch));
+    }
+  }
+  for (std::size_t ch = 0; ch < c; ++ch) {
+    double run = 0.0;
+    for (std::size_t i = 0; i < n_; ++i) {
+      run += tails[i * c + ch];
+      r[i * c + ch] -= run;
+    }
+  }
+  return r;
+}
+
+void PulseFit::project(std::vector<Pulse>& p) const {
+  const double gap = config_.min_spacing_s;
+  for (Pulse& q : p) {
+    q.duration_s = std::clamp(q.duration_s, config_.min_duration_s, config_.max_duration_s);
+    q.onset_s = std::clamp(q.onset_s, q.onset_min_s, q.onset_max_s);
+  }
+  for (std::size_t k = 1; k < p.size(); ++k) {
+    p[k].onset_s = std::max(p[k].onset_s, p[k - 1].onset_s + gap);
+  }
+  for (std::size_t k = p.size(); k-- > 1;) {
+    p[k - 1].onset_s = std::min(p[k - 1].onset_s, p[k].onset_s - gap);
+  }
+  for (Pulse& q : p) q.onset_s = std::clamp(q.onset_s, q.onset_min_s, q.onset_max_s);
+}
+
+double PulseFit::refine(std::vector<Pulse>& pulses, double free_from_s, double free_to_s) {
+  std::sort(pulses.begin(), pulses.end(),
+            [](const Pulse& a, const Pulse& b) { return a.onset_s < b.onset_s; });
+  project(pulses);
+  double sse = solve(pulses);
+  std::vector<std::size_t> free;  // pulses whose timings move, in onset order
+  for (std::size_t j = 0; j < pulses.size(); ++j) {
+    if (pulses[j].onset_s <= free_to_s && pulses[j].onset_s + pulses[j].duration_s >= free_from_s) {
+      free.push_back(j);
+    }
+  }
+  const std::size_t k = free.size();
+  if (k == 0) return sse;
+  const std::size_t b = cols_.size();
+  const auto np = ix(2 * k);
+  double mu = 1e-3;
+  bool state_is_current = true;
+  Eigen::MatrixXd h(ix(b), np), q(np, np), gy(np, c_);
+  for (int iter = 0; iter < config_.max_iterations; ++iter) {
+    // Derivative products at the current timings (cols_ and coef_ belong to them).
+    q.setZero();
+    for (std::size_t j = 0; j < k; ++j) {
+      const Column& g = cols_[free[j]];
+      const std::vector<double>* gj[2] = {&g.d_onset, &g.d_duration};
+      for (int u = 0; u < 2; ++u) {
+        const Eigen::Index pj = ix(2 * j) + u;
+        for (std::size_t i = 0; i < b; ++i) h(ix(i), pj) = dot(cols_[i], g.dlo, *gj[u]);
+        for (std::size_t i = j; i < k; ++i) {
+          const Column& o = cols_[free[i]];
+          if (o.dlo >= g.dlo + g.d_onset.size()) break;  // sorted: later pulses start later
+          const std::vector<double>* gi[2] = {&o.d_onset, &o.d_duration};
+          for (int w = 0; w < 2; ++w) {
+            const std::size_t lo = std::max(g.dlo, o.dlo);
+            const std::size_t hi = std::min(g.dlo + gj[u]->size(), o.dlo + gi[w]->size());
+            double v = 0.0;
+            for (std::size_t s = lo; s < hi; ++s) v += (*gj[u])[s - g.dlo] * (*gi[w])[s - o.dlo];
+            q(pj, ix(2 * i) + w) = v;
+            q(ix(2 * i) + w, pj) = v;
+          }
+        }
+        for (int c = 0; c < c_; ++c) {
+          double v = 0.0;
+          for (std::size_t s = 0; s < gj[u]->size(); ++s) {
+            v += (*gj[u])[s] *
+                 y_[(g.dlo + s) * static_cast<std::size_t>(c_) + static_cast<std::size_t>(c)];
+          }
+          gy(pj, c) = v;
+        }
+      }
+    }
+    // Kaufman's Jacobian J_j = -P_perp g_j a_k': J'J = (Q - H' G^-1 H) .* (a_k . a_l), and since
+    // the residual is orthogonal to the columns, J'r_j = -a_k . (g_j' y - H_j' coef).
+    const Eigen::MatrixXd gr = gy - h.transpose() * coef_;
+    Eigen::MatrixXd jtj = q - h.transpose() * gram_ldlt_.solve(h);
+    Eigen::VectorXd jtr(np);
+    const auto row = [&](Eigen::Index i) {
+      return coef_.row(ix(free[static_cast<std::size_t>(i / 2)]));
+    };
+    for (Eigen::Index i = 0; i < np; ++i) {
+      jtr(i) = -row(i).dot(gr.row(i));
+      for (Eigen::Index j = 0; j < np; ++j) jtj(i, j) *= row(i).dot(row(j));
+    }
+    const std::vector<Pulse> current = pulses;
+    bool accepted = false;
+    double step = 0.0;
+    const double floor = 1e-12 * (1.0 + jtj.diagonal().maxCoeff());
+    while (mu < 1e10) {
+      Eigen::MatrixXd aug = jtj;
+      for (Eigen::Index i = 0; i < np; ++i) aug(i, i) += mu * std::max(jtj(i, i), floor);
+      const Eigen::VectorXd delta = aug.ldlt().solve(-jtr);
+      std::vector<Pulse> trial = current;
+      for (std::size_t j = 0; j < k; ++j) {
+        trial[free[j]].onset_s += delta(ix(2 * j));
+        trial[free[j]].duration_s += delta(ix(2 * j + 1));
+      }
+      project(trial);
+      step = 0.0;
+      for (std::size_t j = 0; j < trial.size(); ++j) {
+        step = std::max({step, std::abs(trial[j].onset_s - current[j].onset_s),
+                         std::abs(trial[j].duration_s - current[j].duration_s)});
+      }
+      const double trial_sse = solve(trial);
+      state_is_current = false;
+      if (trial_sse < sse) {
+        const double gain = sse - trial_sse;
+        pulses = trial;
+        sse = trial_sse;
+        state_is_current = true;
+        mu = std::max(mu / 3.0, 1e-9);
+        accepted = true;
+        if (gain <= 1e-7 * sse) step = 0.0;  // converged
+        break;
+      }
+      mu *= 4.0;
+      if (step < 1e-7) break;
+    }
+    if (!accepted || step < 1e-7) break;
+  }
+  if (!state_is_current) sse = solve(pulses);
+  return sse;
+}
+
+double PulseFit::cancellation() const {
+  if (config_.basis != PulseBasis::Velocity) return 0.0;
+  const auto c = static_cast<std::size_t>(c_);
+  std::vector<double> sum_abs(n_, 0.0);
+  std::vector<double> sum_vec(n_ * c, 0.0);
+  for (std::size_t k = 0; k < cols_.size(); ++k) {
+    const double mag = coef_.row(ix(k)).norm();
+    const Column& a = cols_[k];
+    for (std::size_t s = 0; s < a.value.size(); ++s) {
+      sum_abs[a.lo + s] += mag * a.value[s];
+      for (std::size_t ch = 0; ch < c; ++ch) {
+        sum_vec[(a.lo + s) * c + ch] += coef_(ix(k), ix(ch)) * a.value[s];
+      }
+    }
+  }
+  double total = 0.0;
+  for (std::size_t i = 0; i < n_; ++i) {
+    double v2 = 0.0;
+    for (std::size_t ch = 0; ch < c; ++ch) v2 += sum_vec[i * c + ch] * sum_vec[i * c + ch];
+    const double excess = sum_abs[i] - std::sqrt(v2);
+    total += excess * excess;
+  }
+  return total;
+}
+
+}  // namespace chaserig::fitting

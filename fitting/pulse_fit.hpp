@@ -1,0 +1,94 @@
+// The shared fitting machinery of both decomposition methods: a signal on a uniform grid fitted by
+// a sum of minimum-jerk pulses, timings by bounded Levenberg-Marquardt, coefficients projected out.
+#pragma once
+
+#include <Eigen/Dense>
+#include <array>
+#include <vector>
+
+namespace chaserig::fitting {
+
+// What each pulse contributes to the fitted signal: its velocity bell (area 1, so a coefficient
+// is a displacement or a speed-pulse area) or its position step 0 -> 1 (for fits to positions).
+enum class PulseBasis { Velocity, Position };
+
+struct Pulse {
+  double onset_s = 0.0;
+  double duration_s = 0.0;
+  double onset_min_s = -1e300;  // box bounds of this pulse's onset
+  double onset_max_s = 1e300;
+  std::array<double, 3> coef{};  // per channel; solved, never an input
+};
+
+struct PulseFitConfig {
+  PulseBasis basis = PulseBasis::Velocity;
+  int channels = 3;            // 1..3 channels share the timings (x, y, z or speed alone)
+  bool constant_term = false;  // a per-channel offset column (the start position)
+  double min_duration_s = 0.1;
+  double max_duration_s = 1.5;
+  double min_spacing_s = 0.02;  // onsets of consecutive pulses differ by at least this
+  int max_iterations = 40;
+};
+
+// Variable projection (Golub-Pereyra, with Kaufman's Jacobian): for given timings the
+// coefficients are the linear least-squares solution, so the nonlinear search runs over onsets and
+// durations only. All inner products run over the pulses' supports, so the cost grows with the
+// number of overlapping pulses, not with the window length times the pulse count.
+class PulseFit {
+ public:
+  // y holds n samples of `config.channels` values, sample-major; sample i is at t0_s + i * dt_s.
+  PulseFit(double t0_s, double dt_s, std::vector<double> y, const PulseFitConfig& config);
+
+  // Coefficients for the pulses' current timings; returns the sum of squared residuals.
+  double solve(std::vector<Pulse>& pulses);
+  // Refines timings within bounds (pulses are sorted by onset first); returns the final sum.
+  // Only pulses overlapping [free_from_s, free_to_s] move (all coefficients are re-solved), so a
+  // greedy step can refine the neighbourhood of a new pulse at a cost independent of the window.
+  double refine(std::vector<Pulse>& pulses, double free_from_s = -1e300, double free_to_s = 1e300);
+
+  // Of the last solve or refine: residual (sample-major), the constant term, and the path speed
+  // the pulses travel beyond the signal's: sum over samples of (sum_k |v_k| - |sum_k v_k|)^2.
+  std::vector<double> residual() const;
+  std::array<double, 3> constant() const { return constant_; }
+  double cancellation() const;
+
+  std::size_t size() const { return n_; }
+  double time_at(std::size_t i) const { return t0_s_ + static_cast<double>(i) * dt_s_; }
+  const PulseFitConfig& config() const { return config_; }
+
+ private:
+  // One basis column on the grid: explicit values on [lo, lo + value.size()), then `tail` (0, or 1
+  // for a finished position step) up to the end; derivatives only where the pulse moves.
+  struct Column {
+    std::size_t lo = 0;
+    std::vector<double> value;
+    std::vector<double> prefix;  // prefix[i] = value[0] + ... + value[i - 1]
+    double tail = 0.0;
+    std::size_t end() const { return lo + value.size(); }
+    std::size_t dlo = 0;
+    std::vector<double> d_onset, d_duration;
+    double onset_s = 0.0, duration_s = -1.0;  // the timing sampled (to skip resampling)
+  };
+  void sample(const std::vector<Pulse>& pulses);
+  double solve_sampled(std::vector<Pulse>& pulses);
+  void project(std::vector<Pulse>& pulses) const;
+  double dot(const Column& a, const Column& b) const;
+  double dot(const Column& a, std::size_t lo, const std::vector<double>& g) const;
+  double dot_y(const Column& a, int channel) const;
+
+  double t0_s_, dt_s_;
+  std::size_t n_;
+  int c_;
+  std::vector<double> y_;
+  std::vector<double> y_prefix_;  // per channel, sample-major: sums of y over [0, i)
+  double y_energy_ = 0.0;
+  PulseFitConfig config_;
+  std::vector<Column> cols_;  // the pulses, then the constant column if any
+  Eigen::MatrixXd gram_;
+  Eigen::MatrixXd rhs_;
+  Eigen::MatrixXd coef_;  // one row per column, one column per channel
+  Eigen::LDLT<Eigen::MatrixXd> gram_ldlt_;
+  std::array<double, 3> constant_{};
+};
+
+}  // namespace chaserig::fitting
