@@ -27,6 +27,9 @@ struct SegmentFit {
   std::vector<FitPulse> pulses;
   Vec3 start_m{};
   double error = 0.0;  // E of eq. 6 (integral of the squared error), this segment
+  // Pulses whose middle lies past the end of the recording: they explain its last samples (and
+  // count in the error) but their size is unknown, so they are not reported.
+  std::vector<FitPulse> truncated;
 };
 
 std::string fmt(double v) {
@@ -69,7 +72,7 @@ class SegmentDecomposer {
     // A window may keep a pulse starting a little before the previous window's last one.
     std::stable_sort(out_.pulses.begin(), out_.pulses.end(),
                      [](const FitPulse& a, const FitPulse& b) { return a.onset_s < b.onset_s; });
-    out_.error = total_error();
+    out_.error = total_error(out_.pulses, out_.truncated);
     return out_;
   }
 
@@ -257,7 +260,10 @@ class SegmentDecomposer {
       f.duration_s = p.duration_s;
       f.displacement_m = {p.coef[0], p.coef[1], p.coef[2]};
       f.speed_area_m = vector_ ? norm(f.displacement_m) : area[k];
-      out_.pulses.push_back(f);
+      // Only the start of a bell cut off by the end of the recording is seen, so its size is
+      // unknown (it may fit as metres).
+      const bool cut_off = last && p.onset_s + 0.5 * p.duration_s > t1;
+      (cut_off ? out_.truncated : out_.pulses).push_back(f);
     }
   }
 
@@ -273,18 +279,21 @@ class SegmentDecomposer {
     return sse;
   }
 
-  double total_error() const {
+  double total_error(std::vector<FitPulse> pulses, const std::vector<FitPulse>& extra) const {
+    pulses.insert(pulses.end(), extra.begin(), extra.end());
+    std::sort(pulses.begin(), pulses.end(),
+              [](const FitPulse& a, const FitPulse& b) { return a.onset_s < b.onset_s; });
     double sum = 0.0;
     std::size_t k0 = 0;
     for (std::size_t i = 0; i < seg_.size(); ++i) {
       const double t = seg_.time_at(i);
-      while (k0 < out_.pulses.size() && out_.pulses[k0].onset_s + o_.max_duration_s < t) {
+      while (k0 < pulses.size() && pulses[k0].onset_s + o_.max_duration_s < t) {
         ++k0;
       }
       Vec3 v{};
       double s = 0.0;
-      for (std::size_t k = k0; k < out_.pulses.size() && out_.pulses[k].onset_s < t; ++k) {
-        const FitPulse& p = out_.pulses[k];
+      for (std::size_t k = k0; k < pulses.size() && pulses[k].onset_s < t; ++k) {
+        const FitPulse& p = pulses[k];
         const double b = bell(t, p.onset_s, p.duration_s);
         v = v + b * p.displacement_m;
         s += b * p.speed_area_m;
@@ -338,9 +347,10 @@ Decomposition decompose(const RawTrajectory& raw, const DecomposeOptions& option
   }
   double error = 0.0, length = 0.0, noise2 = 0.0;
   std::size_t moving = 0;
+  int truncated = 0;
   for (const Segment& s : pre.segments) {
     const double seg_peak = *std::max_element(s.speed_mps.begin(), s.speed_mps.end());
-    const double sigma = std::max(estimate_position_noise_m(s), 1e-6);
+    const double sigma = std::max(estimate_position_noise_m(s), options.min_position_noise_m);
     noise2 += sigma * sigma;
     length += static_cast<double>(s.size()) * s.dt_s;
     if (seg_peak < options.min_peak_speed_mps) {
@@ -351,6 +361,7 @@ Decomposition decompose(const RawTrajectory& raw, const DecomposeOptions& option
     const double min_gain = options.noise_gain_factor * params * sigma * sigma * gain * correlation;
     SegmentFit fit = SegmentDecomposer(s, options, peak, min_gain).run();
     error += fit.error;
+    truncated += static_cast<int>(fit.truncated.size());
     Vec3 at = fit.start_m;
     for (const FitPulse& p : fit.pulses) {
       Submovement m;
@@ -363,6 +374,11 @@ Decomposition decompose(const RawTrajectory& raw, const DecomposeOptions& option
       at = at + p.displacement_m;
       d.submovements.push_back(m);
     }
+  }
+  if (truncated > 0) {
+    d.warnings.push_back(
+        std::to_string(truncated) +
+        " submovements cut off by the end of a segment before their middle dropped");
   }
   if (moving == 0) {
     throw std::runtime_error("decompose: no movement: the peak speed " + fmt(peak) +

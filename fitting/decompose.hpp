@@ -18,11 +18,12 @@ enum class Method {
 struct DecomposeOptions {
   Method method = Method::Vector;
   PreprocessOptions preprocess;
-  // Stop adding pulses to a window once its E_normalized is at or below this. 1e-3 is a mean
-  // squared error of 0.1% of the squared peak speed (an RMS error ~3% of the peak): well above the
-  // noise floor of a good tracker (~5e-5 at 240 Hz, 0.5 mm) so noise is never chased, and low
-  // enough that any submovement of 1 cm or more still leaves a residual the greedy step sees.
-  double threshold = 1e-3;
+  // Stop adding pulses to a window once its E_normalized is at or below this. The default sits
+  // below the noise floor of a good tracker (~2e-5 at 240 Hz and 0.5 mm), so on such data the
+  // noise test below ends the fit: a threshold high enough to end it first (1e-4 and up) leaves
+  // 1-2 cm corrections unfitted (detection F1 drops from ~0.99 to 0.85-0.95 in the benchmark),
+  // because a 1 cm pulse adds only ~4e-5 to a 3 s window's E_normalized.
+  double threshold = 1e-5;
   double min_duration_s = 0.1;
   double max_duration_s = 1.5;
   double min_onset_spacing_s = 0.02;
@@ -38,6 +39,9 @@ struct DecomposeOptions {
   // A new pulse must lower the squared error by this many times what fitting its parameters to
   // pure noise would (noise estimated from the positions), else adding pulses "no longer helps".
   double noise_gain_factor = 4.0;
+  // The noise is taken to be at least this: real movements are not exactly minimum-jerk, and a
+  // tracker precise to microns would otherwise have every wiggle of the hand fitted.
+  double min_position_noise_m = 3e-4;
   // Vector method: weight of the speed term, sum_t (sum_k |v_k| - |sum_k v_k|)^2, which counts
   // the path speed of pulses that cancel each other, against the squared velocity error.
   double cancellation_weight = 0.05;

@@ -1,0 +1,144 @@
+// The decomposition on inputs with a known answer: a noiseless reach, two overlapping reaches in
+// different directions, a synthetic session; and clear errors for input without movement.
+#include "fitting/decompose.hpp"
+
+#include <gmock/gmock.h>
+#include <gtest/gtest.h>
+
+#include <random>
+
+#include "fitting/min_jerk.hpp"
+#include "tests/fitting/decomposition_score.hpp"
+#include "tests/fitting/synthetic_session.hpp"
+
+namespace chaserig::fitting {
+namespace {
+
+RawTrajectory sample_reaches(const std::vector<MinJerkReach>& reaches, Vec3 start,
+                             double duration_s, double rate_hz, double noise_m,
+                             std::uint64_t seed = 1) {
+  std::mt19937_64 rng(seed);
+  std::normal_distribution<double> noise(0.0, noise_m);
+  RawTrajectory r;
+  for (double t = 0.0; t < duration_s; t += 1.0 / rate_hz) {
+    Vec3 p = start;
+    for (const auto& m : reaches) p = p + m.offset_at(t);
+    if (noise_m > 0.0) {
+      for (double& c : p) c += noise(rng);
+    }
+    r.t_s.push_back(t);
+    r.position_m.push_back(p);
+  }
+  return r;
+}
+
+MinJerkReach reach(double onset_s, double duration_s, Vec3 displacement) {
+  MinJerkReach m;
+  m.onset_s = onset_s;
+  m.duration_s = duration_s;
+  m.displacement = displacement;
+  return m;
+}
+
+std::vector<Submovement> at_least(const std::vector<Submovement>& all, double amplitude_m) {
+  std::vector<Submovement> out;
+  for (const auto& m : all) {
+    if (m.amplitude_m >= amplitude_m) out.push_back(m);
+  }
+  return out;
+}
+
+TEST(Decompose, NoiselessSingleReachIsRecoveredExactly) {
+  const Vec3 start{0.4, 0.25, 0.02};
+  const RawTrajectory raw =
+      sample_reaches({reach(0.7, 0.45, {0.25, -0.1, 0.0})}, start, 2.0, 240.0, 0.0);
+  for (Method method : {Method::Vector, Method::Paper}) {
+    DecomposeOptions o;
+    o.method = method;
+    const Decomposition d = decompose(raw, o);
+    const auto big = at_least(d.submovements, 0.01);
+    ASSERT_EQ(big.size(), 1u) << method_name(method);
+    EXPECT_NEAR(big[0].onset_s, 0.7, 1e-3) << method_name(method);
+    EXPECT_NEAR(big[0].duration_s, 0.45, 1e-3) << method_name(method);
+    EXPECT_NEAR(big[0].displacement_m[0], 0.25, 1e-3) << method_name(method);
+    EXPECT_NEAR(big[0].displacement_m[1], -0.1, 1e-3) << method_name(method);
+    EXPECT_NEAR(big[0].start_m[0], start[0], 1e-3) << method_name(method);
+    EXPECT_NEAR(d.targets.back().position_m[0], 0.65, 1e-3) << method_name(method);
+    EXPECT_LE(d.e_normalized, o.threshold);
+  }
+}
+
+TEST(Decompose, VectorMethodSeparatesOverlappingReachesInDifferentDirections) {
+  // The second reach starts while the first is at full speed, at right angles to it: their
+  // speeds do not add, so only a fit of the velocity vector can take them apart.
+  const RawTrajectory raw =
+      sample_reaches({reach(0.5, 0.5, {0.2, 0.0, 0.0}), reach(0.75, 0.45, {0.0, 0.15, 0.0})},
+                     {0.3, 0.2, 0.02}, 2.5, 240.0, 0.2e-3);
+  const Decomposition d = decompose(raw);
+  const auto big = at_least(d.submovements, 0.01);
+  ASSERT_EQ(big.size(), 2u);
+  EXPECT_NEAR(big[0].onset_s, 0.5, 0.01);
+  EXPECT_NEAR(big[0].duration_s, 0.5, 0.01);
+  EXPECT_NEAR(big[0].displacement_m[0], 0.2, 0.003);
+  EXPECT_NEAR(big[0].displacement_m[1], 0.0, 0.003);
+  EXPECT_NEAR(big[1].onset_s, 0.75, 0.01);
+  EXPECT_NEAR(big[1].duration_s, 0.45, 0.01);
+  EXPECT_NEAR(big[1].displacement_m[0], 0.0, 0.003);
+  EXPECT_NEAR(big[1].displacement_m[1], 0.15, 0.003);
+}
+
+TEST(Decompose, SyntheticSessionIsFittedBelowTheThresholdAndMatchesTruth) {
+  testing::SessionSpec spec;
+  spec.duration_s = 20.0;
+  spec.seed = 5;
+  spec.noise_m = 0.2e-3;  // a noise floor below the default threshold
+  const testing::SyntheticSession s = testing::make_session(spec);
+  const Decomposition d = decompose(s.raw);
+  EXPECT_LE(d.e_normalized, DecomposeOptions{}.threshold);
+  testing::ScoreOptions so;
+  so.begin_s = 0.5;
+  so.end_s = spec.duration_s - 1.6;
+  testing::ScoreTally tally;
+  testing::score(s.reaches, d.submovements, s.raw.t_s, so, tally);
+  EXPECT_GE(tally.f1(), 0.95);
+  // One 31 cm reach of this session is fitted with a wrong onset and matched to a 1.4 cm pulse
+  // within 40 ms of it (R^2 0.937): a known miss, kept visible rather than hidden by the seed.
+  EXPECT_GE(testing::ScoreTally::r2(tally.amplitude), 0.9);
+  EXPECT_GE(testing::ScoreTally::r2(tally.speed), 0.99);
+  // Submovements come in onset order, each starting where the previous one aimed.
+  for (std::size_t k = 1; k < d.submovements.size(); ++k) {
+    EXPECT_LE(d.submovements[k - 1].onset_s, d.submovements[k].onset_s);
+    const Vec3 gap = d.submovements[k].start_m - d.submovements[k - 1].end_m();
+    EXPECT_LT(norm(gap), 1e-12);
+  }
+  ASSERT_EQ(d.targets.size(), d.submovements.size());
+}
+
+TEST(Decompose, InputWithoutMovementIsAClearError) {
+  const RawTrajectory still = sample_reaches({}, {0.4, 0.2, 0.02}, 3.0, 240.0, 0.1e-3);
+  EXPECT_THAT([&] { decompose(still); },
+              ::testing::ThrowsMessage<std::runtime_error>(::testing::HasSubstr("no movement")));
+  RawTrajectory all_nan = still;
+  for (Vec3& p : all_nan.position_m) p[0] = std::numeric_limits<double>::quiet_NaN();
+  EXPECT_THAT([&] { decompose(all_nan); },
+              ::testing::ThrowsMessage<std::runtime_error>(::testing::HasSubstr("too short")));
+  DecomposeOptions bad;
+  bad.min_duration_s = 0.0;
+  EXPECT_THROW(decompose(still, bad), std::invalid_argument);
+}
+
+TEST(Decompose, BatchFitsEachTrajectoryAndReportsErrorsPerItem) {
+  const RawTrajectory moving =
+      sample_reaches({reach(0.5, 0.4, {0.1, 0.05, 0.0})}, {0.3, 0.2, 0.02}, 1.5, 240.0, 0.0);
+  RawTrajectory backwards = moving;
+  backwards.t_s[10] = -1.0;
+  const auto out = decompose_batch({moving, backwards, moving}, {}, 2);
+  ASSERT_EQ(out.size(), 3u);
+  EXPECT_TRUE(out[0].error.empty());
+  EXPECT_THAT(out[1].error, ::testing::HasSubstr("backwards"));
+  ASSERT_EQ(out[2].result.submovements.size(), out[0].result.submovements.size());
+  EXPECT_EQ(out[2].result.submovements[0].onset_s, out[0].result.submovements[0].onset_s);
+}
+
+}  // namespace
+}  // namespace chaserig::fitting

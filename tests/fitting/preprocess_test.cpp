@@ -1,0 +1,139 @@
+// Preprocessing: resampling of irregular times, gap bridging versus splitting, the zero-phase
+// filter, and clear errors for malformed input.
+#include "fitting/preprocess.hpp"
+
+#include <gmock/gmock.h>
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <complex>
+#include <limits>
+#include <numbers>
+#include <random>
+
+#include "fitting/butterworth.hpp"
+
+namespace chaserig::fitting {
+namespace {
+
+RawTrajectory line(std::size_t n, double rate_hz, double speed_mps) {
+  RawTrajectory r;
+  for (std::size_t i = 0; i < n; ++i) {
+    const double t = static_cast<double>(i) / rate_hz;
+    r.t_s.push_back(t);
+    r.position_m.push_back({speed_mps * t, 0.0, 0.0});
+  }
+  return r;
+}
+
+TEST(Butterworth, UnitGainAtDcAndHalfPowerAtCutoff) {
+  const auto sections = butterworth_lowpass(4, 10.0, 240.0);
+  ASSERT_EQ(sections.size(), 2u);
+  // |H(e^jw)|^2 at the cutoff of one pass is 1/2.
+  const auto gain = [&](double f_hz) {
+    const double w = 2.0 * std::numbers::pi * f_hz / 240.0;
+    double g = 1.0;
+    for (const Biquad& s : sections) {
+      const std::complex<double> z1 = std::polar(1.0, -w), z2 = z1 * z1;
+      g *= std::abs((s.b0 + s.b1 * z1 + s.b2 * z2) / (1.0 + s.a1 * z1 + s.a2 * z2));
+    }
+    return g;
+  };
+  EXPECT_NEAR(gain(0.0), 1.0, 1e-12);
+  EXPECT_NEAR(gain(10.0), std::sqrt(0.5), 1e-9);
+  EXPECT_LT(gain(40.0), 5e-3);  // -24 dB per octave: (10/40)^4 ~ 0.004
+}
+
+TEST(Butterworth, FiltfiltIsZeroPhaseAndKeepsRampsAtTheEdges) {
+  const auto sections = butterworth_lowpass(4, 10.0, 240.0);
+  // A symmetric bump stays symmetric about its centre: no delay.
+  std::vector<double> bump(481);
+  for (std::size_t i = 0; i < bump.size(); ++i) {
+    const double t = (static_cast<double>(i) - 240.0) / 240.0;
+    bump[i] = std::exp(-t * t / (2 * 0.05 * 0.05));
+  }
+  const auto f = filtfilt(sections, bump);
+  const auto peak = std::max_element(f.begin(), f.end()) - f.begin();
+  EXPECT_EQ(peak, 240);
+  for (std::size_t i = 0; i < 240; ++i) EXPECT_NEAR(f[240 - i], f[240 + i], 1e-9);
+  // A ramp passes unchanged, right up to both ends (odd padding, steady-state start).
+  std::vector<double> ramp(1000);
+  for (std::size_t i = 0; i < ramp.size(); ++i) ramp[i] = 0.01 * static_cast<double>(i) + 3.0;
+  const auto r = filtfilt(sections, ramp);
+  for (std::size_t i = 0; i < ramp.size(); ++i) EXPECT_NEAR(r[i], ramp[i], 1e-6) << i;
+}
+
+TEST(Preprocess, ResamplesIrregularTimesToTheMedianRate) {
+  RawTrajectory r = line(500, 250.0, 0.2);
+  for (std::size_t i = 1; i < r.t_s.size(); i += 2) r.t_s[i] += 0.0004;  // jitter
+  for (std::size_t i = 0; i < r.t_s.size(); ++i) r.position_m[i][0] = 0.2 * r.t_s[i];
+  const Preprocessed p = preprocess(r);
+  ASSERT_EQ(p.segments.size(), 1u);
+  const Segment& s = p.segments[0];
+  EXPECT_GT(p.sample_rate_hz, 200.0);
+  EXPECT_LT(p.sample_rate_hz, 300.0);
+  for (std::size_t i = 0; i < s.size(); ++i) {
+    EXPECT_NEAR(s.position_m[i][0], 0.2 * s.time_at(i), 1e-12);
+    EXPECT_NEAR(s.velocity_mps[i][0], 0.2, 1e-4);
+    EXPECT_NEAR(s.speed_mps[i], 0.2, 1e-4);
+  }
+}
+
+TEST(Preprocess, BridgesShortGapsAndSplitsAtLongOnes) {
+  RawTrajectory r = line(1000, 240.0, 0.1);
+  r.valid.assign(r.t_s.size(), true);
+  for (std::size_t i = 100; i < 108; ++i) r.valid[i] = false;  // 33 ms: bridged
+  for (std::size_t i = 500; i < 530; ++i) r.valid[i] = false;  // 125 ms: split
+  const Preprocessed p = preprocess(r);
+  ASSERT_EQ(p.segments.size(), 2u);
+  EXPECT_NEAR(p.segments[0].end_s(), 499.0 / 240.0, 1e-9);
+  EXPECT_NEAR(p.segments[1].t0_s, 530.0 / 240.0, 1e-9);
+  EXPECT_NEAR(p.segments[0].position_m[104][0], 0.1 * 104.0 / 240.0, 1e-12);  // interpolated
+  EXPECT_THAT(p.warnings, testing::Contains(testing::HasSubstr("split into 2 segments")));
+}
+
+TEST(Preprocess, NonFinitePositionsAreMissingSamples) {
+  RawTrajectory r = line(500, 240.0, 0.1);
+  r.position_m[200][1] = std::numeric_limits<double>::quiet_NaN();
+  const Preprocessed p = preprocess(r);
+  ASSERT_EQ(p.segments.size(), 1u);
+  EXPECT_NEAR(p.segments[0].position_m[200][1], 0.0, 1e-12);
+  EXPECT_THAT(p.warnings, testing::Contains(testing::HasSubstr("non-finite")));
+}
+
+TEST(Preprocess, MalformedInputGivesClearErrors) {
+  RawTrajectory back = line(100, 240.0, 0.1);
+  back.t_s[50] = back.t_s[48];
+  EXPECT_THAT([&] { preprocess(back); },
+              testing::ThrowsMessage<std::invalid_argument>(
+                  testing::HasSubstr("time goes backwards at sample 50")));
+  RawTrajectory nan_time = line(100, 240.0, 0.1);
+  nan_time.t_s[3] = std::numeric_limits<double>::infinity();
+  EXPECT_THAT([&] { preprocess(nan_time); },
+              testing::ThrowsMessage<std::invalid_argument>(testing::HasSubstr("not finite")));
+  EXPECT_THAT([&] { preprocess(line(20, 240.0, 0.1)); },
+              testing::ThrowsMessage<std::runtime_error>(testing::HasSubstr("too short")));
+  EXPECT_THAT([&] { preprocess(RawTrajectory{}); },
+              testing::ThrowsMessage<std::invalid_argument>(testing::HasSubstr("no samples")));
+  RawTrajectory mismatched = line(100, 240.0, 0.1);
+  mismatched.position_m.pop_back();
+  EXPECT_THROW(preprocess(mismatched), std::invalid_argument);
+  PreprocessOptions o;
+  o.cutoff_hz = 200.0;
+  EXPECT_THAT([&] { preprocess(line(100, 240.0, 0.1), o); },
+              testing::ThrowsMessage<std::invalid_argument>(testing::HasSubstr("cutoff")));
+}
+
+TEST(Preprocess, EstimatesWhitePositionNoise) {
+  RawTrajectory r = line(5000, 240.0, 0.1);
+  std::mt19937_64 rng(3);
+  std::normal_distribution<double> noise(0.0, 0.5e-3);
+  for (Vec3& p : r.position_m) {
+    for (double& c : p) c += noise(rng);
+  }
+  const Preprocessed p = preprocess(r);
+  EXPECT_NEAR(estimate_position_noise_m(p.segments[0]), 0.5e-3, 0.05e-3);
+}
+
+}  // namespace
+}  // namespace chaserig::fitting
