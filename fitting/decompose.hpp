@@ -26,7 +26,10 @@ struct DecomposeOptions {
   double threshold = 1e-5;
   double min_duration_s = 0.1;
   double max_duration_s = 1.5;
-  double min_onset_spacing_s = 0.02;
+  // Closer onsets let pairs of pulses trade amplitude and fall into local minima (benchmark: at
+  // 0.02 s slow-reach sessions lose 0.1-0.3 of duration R^2); 80 ms still separates a reach
+  // from a target jump 0.1 s later and from most corrections.
+  double min_onset_spacing_s = 0.08;
   // Long segments are fitted in windows of window_s; pulses starting in the first commit_s of a
   // window are kept, the rest seed the next window, so cost grows linearly with length.
   double window_s = 3.0;

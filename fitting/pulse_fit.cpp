@@ -190,6 +190,10 @@ void PulseFit::project(std::vector<Pulse>& p) const {
     q.duration_s = std::clamp(q.duration_s, config_.min_duration_s, config_.max_duration_s);
     q.onset_s = std::clamp(q.onset_s, q.onset_min_s, q.onset_max_s);
   }
+  // Pulses may pass each other (a fixed order traps the search in local minima); only their
+  // onsets keep the minimum spacing, in the order they now have.
+  std::sort(p.begin(), p.end(),
+            [](const Pulse& a, const Pulse& b) { return a.onset_s < b.onset_s; });
   for (std::size_t k = 1; k < p.size(); ++k) {
     p[k].onset_s = std::max(p[k].onset_s, p[k - 1].onset_s + gap);
   }
@@ -200,24 +204,23 @@ void PulseFit::project(std::vector<Pulse>& p) const {
 }
 
 double PulseFit::refine(std::vector<Pulse>& pulses, double free_from_s, double free_to_s) {
-  std::sort(pulses.begin(), pulses.end(),
-            [](const Pulse& a, const Pulse& b) { return a.onset_s < b.onset_s; });
   project(pulses);
   double sse = solve(pulses);
-  std::vector<std::size_t> free;  // pulses whose timings move, in onset order
-  for (std::size_t j = 0; j < pulses.size(); ++j) {
-    if (pulses[j].onset_s <= free_to_s && pulses[j].onset_s + pulses[j].duration_s >= free_from_s) {
-      free.push_back(j);
-    }
-  }
-  const std::size_t k = free.size();
-  if (k == 0) return sse;
-  const std::size_t b = cols_.size();
-  const auto np = ix(2 * k);
   double mu = 1e-3;
   bool state_is_current = true;
-  Eigen::MatrixXd h(ix(b), np), q(np, np), gy(np, c_);
   for (int iter = 0; iter < config_.max_iterations; ++iter) {
+    std::vector<std::size_t> free;  // pulses whose timings move, in onset order
+    for (std::size_t j = 0; j < pulses.size(); ++j) {
+      if (pulses[j].onset_s <= free_to_s &&
+          pulses[j].onset_s + pulses[j].duration_s >= free_from_s) {
+        free.push_back(j);
+      }
+    }
+    const std::size_t k = free.size();
+    if (k == 0) break;
+    const std::size_t b = cols_.size();
+    const auto np = ix(2 * k);
+    Eigen::MatrixXd h(ix(b), np), q(np, np), gy(np, c_);
     // Derivative products at the current timings (cols_ and coef_ belong to them).
     q.setZero();
     for (std::size_t j = 0; j < k; ++j) {
@@ -275,11 +278,7 @@ double PulseFit::refine(std::vector<Pulse>& pulses, double free_from_s, double f
         trial[free[j]].duration_s += delta(ix(2 * j + 1));
       }
       project(trial);
-      step = 0.0;
-      for (std::size_t j = 0; j < trial.size(); ++j) {
-        step = std::max({step, std::abs(trial[j].onset_s - current[j].onset_s),
-                         std::abs(trial[j].duration_s - current[j].duration_s)});
-      }
+      step = delta.cwiseAbs().maxCoeff();
       const double trial_sse = solve(trial);
       state_is_current = false;
       if (trial_sse < sse) {

@@ -42,7 +42,9 @@ struct ScoreTally {
   }
 };
 
-// Matches greedily by onset distance (closest pairs first). Small submovements take part in the
+// Pairs with onsets within the window are matched one-to-one, greedily, best first by onset
+// distance plus relative amplitude difference (so a 30 cm reach is not paired with a 5 mm
+// correction 10 ms away while its own fit is 20 ms away). Small submovements take part in the
 // matching but count neither way, so a fit that splits off a 5 mm correction is not penalised.
 inline void score(const std::vector<PlannedReach>& truth, const std::vector<Submovement>& found,
                   const std::vector<double>& sample_times_s, const ScoreOptions& o,
@@ -51,7 +53,10 @@ inline void score(const std::vector<PlannedReach>& truth, const std::vector<Subm
   for (std::size_t i = 0; i < truth.size(); ++i) {
     for (std::size_t j = 0; j < found.size(); ++j) {
       const double d = std::abs(truth[i].onset_s - found[j].onset_s);
-      if (d <= o.match_window_s) pairs.emplace_back(d, i, j);
+      if (d > o.match_window_s) continue;
+      const double a = norm(truth[i].displacement), b = found[j].amplitude_m;
+      const double mismatch = std::abs(a - b) / std::max({a, b, 1e-9});
+      pairs.emplace_back(d / o.match_window_s + mismatch, i, j);
     }
   }
   std::sort(pairs.begin(), pairs.end());
