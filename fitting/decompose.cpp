@@ -202,7 +202,7 @@ class SegmentDecomposer {
     const double scale = static_cast<double>(i1 - i0) * peak2_;
     std::vector<bool> excluded(i1 - i0, false);
     int rejected = 0, added = 0;
-    while (added < o_.max_pulses_per_window && rejected < 3) {
+    while (added < o_.max_pulses_per_window && rejected < 2) {
       if (sse / scale <= o_.threshold) break;
       Pulse s;
       s.onset_min_s = onset_min;

@@ -32,8 +32,8 @@ struct DecomposeOptions {
   double min_onset_spacing_s = 0.08;
   // Long segments are fitted in windows of window_s; pulses starting in the first commit_s of a
   // window are kept, the rest seed the next window, so cost grows linearly with length.
-  double window_s = 3.0;
-  double commit_s = 2.0;
+  double window_s = 4.0;
+  double commit_s = 3.0;
   int max_pulses_per_window = 30;
   int max_iterations = 40;  // Levenberg-Marquardt iterations per refinement
   // After adding a pulse only pulses within this of it are refined; all are refined together

@@ -45,6 +45,9 @@ int main(int argc, char** argv) {
   if (argc > 4) base.noise_gain_factor = std::stod(argv[4]);
   if (argc > 5) base.cancellation_weight = std::stod(argv[5]);
   if (argc > 6) base.local_refine_s = std::stod(argv[6]);
+  if (argc > 7) base.max_iterations = std::stoi(argv[7]);
+  if (argc > 8) base.window_s = std::stod(argv[8]);
+  if (argc > 9) base.commit_s = std::stod(argv[9]);
   const ModelParams paper;
   const ModelParams fast = params(0.12, 0.30, 0.25, 0.06, 0.3, 0.03, 0.05);
   const ModelParams slow = params(0.22, 0.60, 0.45, 0.20, 0.6, 0.08, 0.10);
