@@ -27,7 +27,7 @@ struct SegmentFit {
   std::vector<FitPulse> pulses;
   Vec3 start_m{};
   double error = 0.0;  // E of eq. 6 (integral of the squared error), this segment
-  // Pulses whose middle lies past the end of the recording: they explain its last samples (and
+  // Pulses whose middle lies outside the recording: they explain its first or last samples (and
   // count in the error) but their size is unknown, so they are not reported.
   std::vector<FitPulse> truncated;
 };
@@ -37,6 +37,9 @@ std::string fmt(double v) {
   s << v;
   return s.str();
 }
+
+// A residual bump wider than this is usually two reaches merged; a shorter seed can still grow.
+constexpr double kMaxSeedDuration_s = 0.6;
 
 double bell(double t_s, double onset_s, double duration_s) {
   return min_jerk_velocity_shape((t_s - onset_s) / duration_s) / duration_s;
@@ -175,7 +178,8 @@ class SegmentDecomposer {
     while (hi + 1 < n && along(hi + 1) > 0.5 * peak) ++hi;
     // A minimum-jerk bell is above half its peak for 0.541 of its duration.
     const double fwhm = static_cast<double>(hi - lo + 1) * seg_.dt_s;
-    p.duration_s = std::clamp(fwhm / 0.541, o_.min_duration_s, o_.max_duration_s);
+    p.duration_s = std::clamp(fwhm / 0.541, o_.min_duration_s,
+                              std::min(o_.max_duration_s, kMaxSeedDuration_s));
     p.onset_s = std::clamp(fit.time_at(best) - 0.5 * p.duration_s, p.onset_min_s, p.onset_max_s);
     return true;
   }
@@ -260,9 +264,10 @@ class SegmentDecomposer {
       f.duration_s = p.duration_s;
       f.displacement_m = {p.coef[0], p.coef[1], p.coef[2]};
       f.speed_area_m = vector_ ? norm(f.displacement_m) : area[k];
-      // Only the start of a bell cut off by the end of the recording is seen, so its size is
-      // unknown (it may fit as metres).
-      const bool cut_off = last && p.onset_s + 0.5 * p.duration_s > t1;
+      // Only one flank of a bell cut off by the start or end of the recording is seen, so its
+      // size is unknown (it may fit as metres).
+      const double middle = p.onset_s + 0.5 * p.duration_s;
+      const bool cut_off = (last && middle > t1) || (first && middle < t0);
       (cut_off ? out_.truncated : out_.pulses).push_back(f);
     }
   }
@@ -378,7 +383,7 @@ Decomposition decompose(const RawTrajectory& raw, const DecomposeOptions& option
   if (truncated > 0) {
     d.warnings.push_back(
         std::to_string(truncated) +
-        " submovements cut off by the end of a segment before their middle dropped");
+        " submovements cut off by the start or end of a segment at their middle dropped");
   }
   if (moving == 0) {
     throw std::runtime_error("decompose: no movement: the peak speed " + fmt(peak) +
