@@ -214,9 +214,10 @@ class SegmentDecomposer {
       if (!seed(fit, excluded, s)) break;
       std::vector<Pulse> cand = pulses;
       cand.push_back(s);
-      double cand_sse = fit.refine(cand, s.onset_s - o_.local_refine_s,
-                                   s.onset_s + s.duration_s + o_.local_refine_s);
-      if (!vector_) cand_sse = drop_negative(fit, cand, cand_sse);
+      const double from = s.onset_s - o_.local_refine_s;
+      const double to = s.onset_s + s.duration_s + o_.local_refine_s;
+      double cand_sse = fit.refine(cand, from, to);
+      if (!vector_) cand_sse = drop_negative(fit, cand, cand_sse, from, to);
       const double cand_obj = objective(fit, cand_sse);
       if (obj - cand_obj < min_gain_ || cand.size() <= pulses.size()) {
         // Not worth a pulse here: look elsewhere once more, then stop.
@@ -237,7 +238,7 @@ class SegmentDecomposer {
     }
     if (added > 0) {  // the greedy steps moved neighbourhoods; now everything together
       sse = fit.refine(pulses);
-      if (!vector_) drop_negative(fit, pulses, sse);
+      if (!vector_) drop_negative(fit, pulses, sse, -1e300, 1e300);
     }
 
     std::vector<double> area(pulses.size());
@@ -273,13 +274,14 @@ class SegmentDecomposer {
   }
 
   // Speed bells have positive areas; one that turned negative is removed and the rest refitted.
-  double drop_negative(PulseFit& fit, std::vector<Pulse>& pulses, double sse) const {
+  double drop_negative(PulseFit& fit, std::vector<Pulse>& pulses, double sse, double free_from_s,
+                       double free_to_s) const {
     for (int round = 0; round < 4; ++round) {
       const auto bad = std::remove_if(pulses.begin(), pulses.end(),
                                       [](const Pulse& p) { return p.coef[0] <= 0.0; });
       if (bad == pulses.end()) break;
       pulses.erase(bad, pulses.end());
-      sse = fit.refine(pulses);
+      sse = fit.refine(pulses, free_from_s, free_to_s);
     }
     return sse;
   }

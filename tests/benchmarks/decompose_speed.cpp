@@ -1,5 +1,6 @@
 // CPU cost of decompose on synthetic 240 Hz sessions of 10 s and 10 min (one core), reported per
-// second of input so the two lengths can be compared for linear scaling.
+// second of input so the two lengths can be compared for linear scaling; and the batch on all
+// cores.
 #include <benchmark/benchmark.h>
 
 #include "fitting/decompose.hpp"
@@ -31,6 +32,23 @@ void decompose_session(benchmark::State& state, Method method) {
 void vector_method(benchmark::State& state) { decompose_session(state, Method::Vector); }
 void paper_method(benchmark::State& state) { decompose_session(state, Method::Paper); }
 
+// Four 60 s sessions through decompose_batch on 1 thread and on all cores (wall time).
+void batch(benchmark::State& state) {
+  std::vector<RawTrajectory> raws;
+  for (std::uint64_t seed = 1; seed <= 4; ++seed) {
+    testing::SessionSpec spec;
+    spec.duration_s = 60.0;
+    spec.seed = seed;
+    raws.push_back(testing::make_session(spec).raw);
+  }
+  const auto threads = static_cast<unsigned>(state.range(0));
+  for (auto _ : state) {
+    const auto out = decompose_batch(raws, {}, threads);
+    benchmark::DoNotOptimize(out.data());
+  }
+}
+
+BENCHMARK(batch)->Arg(1)->Arg(0)->UseRealTime()->Unit(benchmark::kMillisecond);
 BENCHMARK(vector_method)->Arg(10)->Arg(600)->Unit(benchmark::kMillisecond);
 BENCHMARK(paper_method)->Arg(10)->Arg(600)->Unit(benchmark::kMillisecond);
 
