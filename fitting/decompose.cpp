@@ -206,8 +206,12 @@ class SegmentDecomposer {
     const double scale = static_cast<double>(i1 - i0) * peak2_;
     std::vector<bool> excluded(i1 - i0, false);
     int rejected = 0, added = 0;
-    while (added < o_.max_pulses_per_window && rejected < 2) {
-      if (sse / scale <= o_.threshold) break;
+    while (added < o_.max_pulses_per_window) {
+      const double e_normalized = sse / scale;
+      if (e_normalized <= o_.threshold) break;
+      // Two misses end the search; while the error is still gross (an RMS error above ~3% of the
+      // peak speed, as on movements cut off by the end of a recording), two more seeds are tried.
+      if (rejected >= (e_normalized > 1e-3 ? 4 : 2)) break;
       Pulse s;
       s.onset_min_s = onset_min;
       s.onset_max_s = onset_max;

@@ -21,8 +21,8 @@ struct DecomposeOptions {
   // Stop adding pulses to a window once its E_normalized is at or below this. The default sits
   // below the noise floor of a good tracker (~2e-5 at 240 Hz and 0.5 mm), so on such data the
   // noise test below ends the fit: a threshold high enough to end it first (1e-4 and up) leaves
-  // 1-2 cm corrections unfitted (detection F1 drops from ~0.99 to 0.85-0.95 in the benchmark),
-  // because a 1 cm pulse adds only ~4e-5 to a 3 s window's E_normalized.
+  // 1-2 cm corrections unfitted (benchmark: vector F1 drops from 0.99-1.00 to 0.91-0.95 at
+  // 1e-4), because a 1 cm pulse adds only ~3e-5 to a 4 s window's E_normalized.
   double threshold = 1e-5;
   double min_duration_s = 0.1;
   double max_duration_s = 1.5;

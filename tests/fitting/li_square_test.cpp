@@ -41,7 +41,8 @@ TEST_P(LiSquare, FitsBelowTheThresholdWithPlausibleSubmovements) {
     const Decomposition d = decompose(raw, o);
     // A drawing hand is not an exact sum of minimum-jerk pulses, so the fit ends when a pulse
     // no longer helps, above the default threshold (set for tracker noise): on all 20 recordings
-    // the vector fit ends at 1e-4..3.3e-3 (RMS error 1-6% of the peak speed), the paper's below.
+    // the vector fit ends at 1.1e-4..3.3e-3 (RMS error 1-6% of the peak speed), the paper's
+    // below. (Each file is ~2 s of rest, then one fast stroke that the recording cuts off.)
     EXPECT_LE(d.e_normalized, 5e-3) << method_name(method);
     // Submovements, not one per sample and not one per trial.
     EXPECT_GE(d.submovements.size(), 2u) << method_name(method);
