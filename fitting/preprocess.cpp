@@ -143,12 +143,23 @@ Preprocessed preprocess(const RawTrajectory& raw, const PreprocessOptions& optio
   }
   if (!std::isfinite(rate) || !(2.0 * options.cutoff_hz < rate)) {
     throw std::invalid_argument("preprocess: the low-pass cutoff " + fmt(options.cutoff_hz) +
-                                " Hz must be below half the sample rate " + fmt(rate) + " Hz");
+                                " Hz must be below half the sample rate " + fmt(rate) +
+                                " Hz (is the time column in seconds?)");
   }
   out.sample_rate_hz = rate;
   const std::vector<Biquad> filter =
       butterworth_lowpass(options.filter_order, options.cutoff_hz, rate);
 
+  // A grid this large means a time base far finer than the samples (or wrong time units); refuse
+  // it rather than allocate without bound.
+  constexpr double kMaxGridSamples = 1e8;
+  const double grid = (samples.back().t_s - samples.front().t_s) * rate;
+  if (!(grid < kMaxGridSamples)) {
+    throw std::invalid_argument("preprocess: resampling " +
+                                fmt(samples.back().t_s - samples.front().t_s) + " s at " +
+                                fmt(rate) + " Hz needs " + fmt(grid) +
+                                " samples (limit 1e8): check the time units and sample_rate_hz");
+  }
   std::size_t begin = 0, dropped = 0;
   for (std::size_t i = 1; i <= samples.size(); ++i) {
     if (i < samples.size() && samples[i].t_s - samples[i - 1].t_s <= options.max_gap_s) continue;

@@ -118,6 +118,17 @@ TEST(Preprocess, MalformedInputGivesClearErrors) {
   RawTrajectory mismatched = line(100, 240.0, 0.1);
   mismatched.position_m.pop_back();
   EXPECT_THROW(preprocess(mismatched), std::invalid_argument);
+  RawTrajectory milliseconds = line(100, 240.0, 0.1);
+  for (double& t : milliseconds.t_s) t *= 1000.0;
+  EXPECT_THAT([&] { preprocess(milliseconds); },
+              testing::ThrowsMessage<std::invalid_argument>(testing::HasSubstr("in seconds?")));
+  RawTrajectory huge_span = line(100, 240.0, 0.1);
+  huge_span.t_s.back() = 1e9;
+  PreprocessOptions fine;
+  fine.sample_rate_hz = 240.0;
+  fine.max_gap_s = 1e12;
+  EXPECT_THAT([&] { preprocess(huge_span, fine); },
+              testing::ThrowsMessage<std::invalid_argument>(testing::HasSubstr("limit 1e8")));
   PreprocessOptions o;
   o.cutoff_hz = 200.0;
   EXPECT_THAT([&] { preprocess(line(100, 240.0, 0.1), o); },
