@@ -4,6 +4,12 @@ add_library(chaserig_fitting
   min_jerk.cpp
   model_params.cpp
   chasing_subject.cpp
+  stimulus_matching.cpp
+  subject_features.cpp
+  reach_law_fit.cpp
+  target_jitter_fit.cpp
+  correction_threshold_fit.cpp
+  model_fit.cpp
 )
 target_include_directories(chaserig_fitting PUBLIC ${CHASERIG_SOURCE_ROOT})
 target_link_libraries(chaserig_fitting PUBLIC nlohmann_json::nlohmann_json Eigen3::Eigen

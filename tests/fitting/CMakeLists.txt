@@ -1,3 +1,8 @@
+# Synthetic chasing sessions with ground truth, shared by the fitting tests and the benchmarks.
+add_library(chaserig_synthetic_chasing STATIC synthetic_chasing.cpp)
+target_include_directories(chaserig_synthetic_chasing PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(chaserig_synthetic_chasing PUBLIC chaserig_fitting PRIVATE chaserig_warnings)
+
 chaserig_test(fitting
   SOURCES min_jerk_test.cpp chasing_subject_test.cpp model_params_test.cpp
   LIBS chaserig_fitting)

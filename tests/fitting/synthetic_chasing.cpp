@@ -1,0 +1,102 @@
+// Synthetic sessions: a uniform random schedule shown to ChasingSubject, and perturbations that
+// act on the chain of reach targets (onset, duration, goal), re-deriving starts and amplitudes.
+#include "synthetic_chasing.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <random>
+
+namespace chaserig::fitting::testing {
+namespace {
+
+Submovement make_submovement(double onset_s, double duration_s, const Vec3& start,
+                             const Vec3& goal) {
+  Submovement s;
+  s.onset_s = onset_s;
+  s.duration_s = duration_s;
+  s.start_m = start;
+  s.displacement_m = goal - start;
+  s.amplitude_m = norm(s.displacement_m);
+  s.peak_speed_mps = 1.875 * s.amplitude_m / duration_s;
+  return s;
+}
+
+}  // namespace
+
+SyntheticSession simulate_session(const ModelParams& params, std::uint64_t seed,
+                                  const SessionSpec& spec) {
+  std::mt19937_64 rng(seed);
+  std::uniform_real_distribution<double> interval(spec.min_interval_s, spec.max_interval_s);
+  std::uniform_real_distribution<double> x(spec.margin_m, spec.screen_width_m - spec.margin_m);
+  std::uniform_real_distribution<double> y(spec.margin_m, spec.screen_height_m - spec.margin_m);
+  const Vec3 centre{spec.screen_width_m / 2, spec.screen_height_m / 2, spec.hover_z_m};
+  ChasingSubject subject(params, seed ^ 0x9e3779b97f4a7c15ULL, centre);
+  SyntheticSession session;
+  double t = 0.5;
+  for (int i = 0; t < spec.duration_s; ++i, t += interval(rng)) {
+    const double px = x(rng), py = y(rng);
+    subject.show_target(i, t, {px, py, spec.hover_z_m});
+    session.stimuli.push_back({i, t, {px, py, 0.0}});
+  }
+  subject.advance_to(spec.duration_s + 5.0);
+  session.reaches = subject.reaches();
+  for (const auto& r : session.reaches) {
+    session.submovements.push_back(make_submovement(r.onset_s, r.duration_s, r.start, r.end()));
+  }
+  return session;
+}
+
+PerturbedSubmovements perturb(const std::vector<Submovement>& truth, std::uint64_t seed,
+                              const Perturbation& p) {
+  struct Item {
+    double onset_s, duration_s;
+    Vec3 goal;
+    int source;
+  };
+  if (truth.empty()) return {};
+  std::mt19937_64 rng(seed);
+  std::uniform_real_distribution<double> unit(0.0, 1.0);
+  std::normal_distribution<double> normal(0.0, 1.0);
+
+  std::vector<Item> items;
+  for (std::size_t i = 0; i < truth.size(); ++i) {
+    const bool missed = truth[i].amplitude_m < p.drop_below_m && unit(rng) < p.drop_probability;
+    if (!missed) {
+      items.push_back({truth[i].onset_s, truth[i].duration_s, truth[i].end_m(),
+                       static_cast<int>(i)});
+    }
+  }
+  const double t0 = truth.front().onset_s, t1 = truth.back().end_s();
+  const int n_spurious = static_cast<int>(std::lround(p.spurious_per_s * (t1 - t0)));
+  for (int k = 0; k < n_spurious; ++k) {
+    const double onset = t0 + unit(rng) * (t1 - t0);
+    // Its goal is the chain's goal just before it plus a small random step.
+    Vec3 before = truth.front().start_m;
+    for (const Item& it : items) {
+      if (it.onset_s <= onset) before = it.goal;
+    }
+    Vec3 dir{normal(rng), normal(rng), 0.3 * normal(rng)};
+    const double amp = 0.002 + 0.008 * unit(rng);
+    const Vec3 goal = before + (amp / norm(dir)) * dir;
+    items.push_back({onset, 0.1 + 0.15 * unit(rng), goal, -1});
+    std::stable_sort(items.begin(), items.end(),
+                     [](const Item& a, const Item& b) { return a.onset_s < b.onset_s; });
+  }
+  for (Item& it : items) {
+    it.onset_s += p.onset_sd_s * normal(rng);
+    it.duration_s = std::max(0.03, it.duration_s + p.duration_sd_s * normal(rng));
+    for (double& g : it.goal) g += p.endpoint_sd_m * normal(rng);
+  }
+  std::stable_sort(items.begin(), items.end(),
+                   [](const Item& a, const Item& b) { return a.onset_s < b.onset_s; });
+  PerturbedSubmovements out;
+  Vec3 start = truth.front().start_m;
+  for (const Item& it : items) {
+    out.submovements.push_back(make_submovement(it.onset_s, it.duration_s, start, it.goal));
+    out.source.push_back(it.source);
+    start = it.goal;
+  }
+  return out;
+}
+
+}  // namespace chaserig::fitting::testing
