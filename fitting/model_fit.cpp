@@ -3,9 +3,8 @@
 #include "fitting/model_fit.hpp"
 
 #include <algorithm>
-#include <stdexcept>
-
 #include <nlohmann/json.hpp>
+#include <stdexcept>
 
 #include "fitting/correction_threshold_fit.hpp"
 #include "fitting/sample_statistics.hpp"
@@ -51,8 +50,9 @@ ModelFit fit_model(const SubjectFeatures& features, const FitOptions& options) {
   fit.n_primary_reaches = law.n_used;
   fit.n_reach_outliers = law.n_outliers;
   if (law.a_s_per_m == 0.0 || law.b_s == 0.0) {
-    fit.warnings.push_back("T_reach: the unbounded fit had a negative slope or intercept; it was "
-                           "refitted with that term fixed at 0");
+    fit.warnings.push_back(
+        "T_reach: the unbounded fit had a negative slope or intercept; it was "
+        "refitted with that term fixed at 0");
   }
 
   TargetJitterOptions target = options.target;

@@ -2,10 +2,9 @@
 // fit, written as the model JSON that `sim:` reads plus "reach": {"r2"} and "n_submovements".
 #pragma once
 
+#include <nlohmann/json_fwd.hpp>
 #include <string>
 #include <vector>
-
-#include <nlohmann/json_fwd.hpp>
 
 #include "fitting/model_params.hpp"
 #include "fitting/reach_law_fit.hpp"

@@ -55,7 +55,8 @@ ReachLawFit fit_reach_law(const std::vector<double>& distance_m,
   std::vector<bool> keep(n, true);
   Line line = least_squares(distance_m, duration_s, keep);
   std::vector<double> residual(n);
-  for (std::size_t i = 0; i < n; ++i) residual[i] = duration_s[i] - (line.a * distance_m[i] + line.b);
+  for (std::size_t i = 0; i < n; ++i)
+    residual[i] = duration_s[i] - (line.a * distance_m[i] + line.b);
   const double centre = median(residual);
   const double sigma = mad_sigma(residual);
   int outliers = 0;

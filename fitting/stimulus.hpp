@@ -7,9 +7,9 @@
 namespace chaserig::fitting {
 
 struct Stimulus {
-  int index = 0;        // the events file's stimulus index; Submovement::stimulus refers to it
+  int index = 0;         // the events file's stimulus index; Submovement::stimulus refers to it
   double onset_s = 0.0;  // when the target was shown (flip time)
-  Vec3 position_m{};    // screen frame; z is the screen plane (0) or unknown, see MatchOptions
+  Vec3 position_m{};     // screen frame; z is the screen plane (0) or unknown, see MatchOptions
 };
 
 }  // namespace chaserig::fitting

@@ -123,7 +123,8 @@ class Matcher {
 
   // Rule 3: the reach moves enough, and toward the target.
   bool serves(const MatchedReach& r, const Vec3& target) const {
-    return r.amplitude_m() >= o_.min_amplitude_m && dot(r.end_m - r.start_m, target - r.start_m) > 0.0;
+    return r.amplitude_m() >= o_.min_amplitude_m &&
+           dot(r.end_m - r.start_m, target - r.start_m) > 0.0;
   }
 
   // Rule 4: the reach covers enough of its distance to be a primary.

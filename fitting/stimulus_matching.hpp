@@ -40,8 +40,8 @@ struct MatchedReach {
   // spurious millimetre pulse cannot stretch the reach it overlaps.
   double onset_s = 0.0;  // earliest onset
   double end_s = 0.0;    // latest end
-  Vec3 start_m{};  // first part's start: the previous reach target (z is 0 under kScreenXY)
-  Vec3 end_m{};    // last part's end: this reach's target
+  Vec3 start_m{};        // first part's start: the previous reach target (z is 0 under kScreenXY)
+  Vec3 end_m{};          // last part's end: this reach's target
   double distance_m = 0.0;  // l = |target - start|
   Vec3 error_m{};           // end - target, per axis
 
@@ -53,7 +53,7 @@ struct MatchedReach {
 struct StimulusMatch {
   int index = 0;
   double onset_s = 0.0;
-  Vec3 target_m{};  // the point compared with the hand (see TargetDepth)
+  Vec3 target_m{};                      // the point compared with the hand (see TargetDepth)
   std::optional<MatchedReach> primary;  // none: never reached (it moved before the subject reacted)
   std::vector<MatchedReach> corrections;  // later, smaller reaches to the same still-shown target
 
@@ -68,7 +68,7 @@ struct StimulusMatch {
 
 struct StimulusMatching {
   std::vector<StimulusMatch> stimuli;  // one per input stimulus, same order
-  double target_z_m = 0.0;  // the height targets were compared at (kHoverPlane, else 0)
+  double target_z_m = 0.0;             // the height targets were compared at (kHoverPlane, else 0)
   int n_submovements = 0;
   int n_unassigned = 0;  // submovements serving no stimulus
   int error_axes = 3;    // axes of MatchedReach::error_m that carry data: 2 under kScreenXY

@@ -43,8 +43,10 @@ class Fitter {
     double best_nll = INFINITY;
     int previous = -1;
     for (int i = 0; i < count; ++i) {
-      const int left = count == 1 ? first : first + static_cast<int>(std::lround(
-                                                        static_cast<double>(span) * i / (count - 1)));
+      const int left =
+          count == 1
+              ? first
+              : first + static_cast<int>(std::lround(static_cast<double>(span) * i / (count - 1)));
       if (left == previous || r_[left - 1].l == r_[left].l) continue;
       previous = left;
       const double h = std::min(kMaxH, std::sqrt(3.0 * mean_excess(0, left, true)));

@@ -35,7 +35,8 @@ struct TargetJitterFit {
 
 // Per axis the model's error is uniform with variance eps_target(l)^2 / 3, plus the measurement
 // variance endpoint_noise^2. For each candidate d (between two observed distances):
-//     h^2 = 3 mean over l <= d of (e^2 - noise^2) / l^2,   c^2 = 3 mean over l > d of (e^2 - noise^2)
+//     h^2 = 3 mean over l <= d of (e^2 - noise^2) / l^2,   c^2 = 3 mean over l > d of (e^2 -
+//     noise^2)
 // (the moment estimates, exact maximisers below without noise), and d is the candidate whose
 // Gaussian likelihood of the errors under those variances is largest. Bounded to h <= 10,
 // c <= 1 m. With fewer than 2 min_per_side usable reaches, the constant fit is returned.

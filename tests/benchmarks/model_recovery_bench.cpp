@@ -36,20 +36,21 @@ const Row kRows[] = {
 
 int main(int argc, char** argv) {
   const int seeds = argc > 1 ? std::atoi(argv[1]) : 5;
-  std::printf("Model recovery from 10-minute sessions, %d seeds per set; worst |error| over seeds\n"
-              "(relative, or absolute in ms for t_reaction). 'truth': the reaches as submovements;\n"
-              "'perturbed': onsets/durations +-10 ms, goals +-1 mm, 30%% of <1.5 cm missed, "
-              "0.1/s spurious.\n\n",
-              seeds);
-  for (const auto& set : testing::recovery_parameter_sets()) {
+  std::printf(
+      "Model recovery from 10-minute sessions, %d seeds per set; worst |error| over seeds\n"
+      "(relative, or absolute in ms for t_reaction). 'truth': the reaches as submovements;\n"
+      "'perturbed': onsets/durations +-10 ms, goals +-1 mm, 30%% of <1.5 cm missed, "
+      "0.1/s spurious.\n\n",
+      seeds);
+  for (const auto& set : synthetic::recovery_parameter_sets()) {
     for (int perturbed = 0; perturbed < 2; ++perturbed) {
       std::vector<ModelFit> fits;
       for (int s = 0; s < seeds; ++s) {
-        const auto session = testing::simulate_session(set.params, 1000 + s);
+        const auto session = synthetic::simulate_session(set.params, 1000 + s);
         SessionInput in{session.submovements, session.stimuli};
         FitOptions options;
         if (perturbed) {
-          in.submovements = testing::perturb(session.submovements, 77 + s).submovements;
+          in.submovements = synthetic::perturb(session.submovements, 77 + s).submovements;
           options.reach.duration_noise_s = 0.01 * std::sqrt(2.0);
           options.target.endpoint_noise_m = 0.001;
         }
@@ -66,7 +67,7 @@ int main(int argc, char** argv) {
           lo = std::min(lo, v);
           hi = std::max(hi, v);
           const double err = row.field == &ModelParams::t_reaction_s ? std::abs(v - truth) * 1e3
-                                                                    : std::abs(v / truth - 1);
+                                                                     : std::abs(v / truth - 1);
           worst = std::max(worst, err);
         }
         const bool ms = row.field == &ModelParams::t_reaction_s;
@@ -84,10 +85,11 @@ int main(int argc, char** argv) {
         n_reach += f.n_reached;
         n_stim += f.n_stimuli;
       }
-      std::printf("%27s      r2 %.3f; per session: %d submovements, %d/%d stimuli reached, %d "
-                  "primaries fitted, %d corrective\n\n",
-                  "", r2 / seeds, n_sub / seeds, n_reach / seeds, n_stim / seeds, n_prim / seeds,
-                  n_corr / seeds);
+      std::printf(
+          "%27s      r2 %.3f; per session: %d submovements, %d/%d stimuli reached, %d "
+          "primaries fitted, %d corrective\n\n",
+          "", r2 / seeds, n_sub / seeds, n_reach / seeds, n_stim / seeds, n_prim / seeds,
+          n_corr / seeds);
     }
   }
   return 0;

@@ -7,7 +7,7 @@
 
 #include "fitting/model_params.hpp"
 
-namespace chaserig::fitting::testing {
+namespace chaserig::fitting::synthetic {
 
 struct NamedParams {
   std::string name;
@@ -49,4 +49,4 @@ inline std::vector<NamedParams> recovery_parameter_sets() {
   return sets;
 }
 
-}  // namespace chaserig::fitting::testing
+}  // namespace chaserig::fitting::synthetic

@@ -6,7 +6,7 @@
 #include <cmath>
 #include <random>
 
-namespace chaserig::fitting::testing {
+namespace chaserig::fitting::synthetic {
 namespace {
 
 Submovement make_submovement(double onset_s, double duration_s, const Vec3& start,
@@ -62,8 +62,8 @@ PerturbedSubmovements perturb(const std::vector<Submovement>& truth, std::uint64
   for (std::size_t i = 0; i < truth.size(); ++i) {
     const bool missed = truth[i].amplitude_m < p.drop_below_m && unit(rng) < p.drop_probability;
     if (!missed) {
-      items.push_back({truth[i].onset_s, truth[i].duration_s, truth[i].end_m(),
-                       static_cast<int>(i)});
+      items.push_back(
+          {truth[i].onset_s, truth[i].duration_s, truth[i].end_m(), static_cast<int>(i)});
     }
   }
   const double t0 = truth.front().onset_s, t1 = truth.back().end_s();
@@ -99,4 +99,4 @@ PerturbedSubmovements perturb(const std::vector<Submovement>& truth, std::uint64
   return out;
 }
 
-}  // namespace chaserig::fitting::testing
+}  // namespace chaserig::fitting::synthetic

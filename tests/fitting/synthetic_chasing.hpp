@@ -10,7 +10,7 @@
 #include "fitting/stimulus.hpp"
 #include "fitting/submovement.hpp"
 
-namespace chaserig::fitting::testing {
+namespace chaserig::fitting::synthetic {
 
 struct SessionSpec {
   double duration_s = 600.0;
@@ -23,7 +23,7 @@ struct SessionSpec {
 };
 
 struct SyntheticSession {
-  std::vector<Stimulus> stimuli;  // z = 0: the screen plane, as an events file records them
+  std::vector<Stimulus> stimuli;          // z = 0: the screen plane, as an events file records them
   std::vector<PlannedReach> reaches;      // ground truth, in onset order
   std::vector<Submovement> submovements;  // the reaches as a perfect decomposition gives them
 };
@@ -50,4 +50,4 @@ struct PerturbedSubmovements {
 PerturbedSubmovements perturb(const std::vector<Submovement>& truth, std::uint64_t seed,
                               const Perturbation& p = {});
 
-}  // namespace chaserig::fitting::testing
+}  // namespace chaserig::fitting::synthetic
