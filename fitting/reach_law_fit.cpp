@@ -3,6 +3,7 @@
 #include "fitting/reach_law_fit.hpp"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <stdexcept>
 #include <string>
@@ -32,6 +33,83 @@ Line least_squares(const std::vector<double>& x, const std::vector<double>& y,
   if (l.a < 0.0) l = {0.0, sy / n};
   if (l.b < 0.0) l = {sxy / sxx, 0.0};
   return l;
+}
+
+// Negative log-likelihood of the kept durations under the model's own error law: uniform of
+// half-width e around the line, blurred by Gaussian noise of sd s, with a 1 % floor of outliers
+// spread over 2 s so that one wrong match cannot dominate.
+double uniform_nll(const std::vector<double>& x, const std::vector<double>& y,
+                   const std::vector<bool>& keep, double a, double b, double e, double s) {
+  if (a < 0.0 || b < 0.0 || e <= 0.0) return INFINITY;
+  constexpr double kOutlier = 0.01, kOutlierRange_s = 2.0;
+  const double k = 1.0 / (s * std::sqrt(2.0));
+  double nll = 0.0;
+  for (std::size_t i = 0; i < x.size(); ++i) {
+    if (!keep[i]) continue;
+    const double r = y[i] - (a * x[i] + b);
+    const double p = 0.5 * (std::erf((r + e) * k) - std::erf((r - e) * k)) / (2.0 * e);
+    nll -= std::log((1.0 - kOutlier) * p + kOutlier / kOutlierRange_s);
+  }
+  return nll;
+}
+
+// Nelder-Mead over (a, b, e) from the least-squares start, restarted once; bounded iterations.
+Line uniform_likelihood_line(const std::vector<double>& x, const std::vector<double>& y,
+                             const std::vector<bool>& keep, Line start, double e0, double s) {
+  using P = std::array<double, 3>;
+  auto f = [&](const P& p) { return uniform_nll(x, y, keep, p[0], p[1], p[2], s); };
+  P best{start.a, start.b, e0};
+  for (int restart = 0; restart < 2; ++restart) {
+    std::array<P, 4> v{best, best, best, best};
+    v[1][0] += std::max(0.02, 0.1 * best[0]);
+    v[2][1] += 0.02;
+    v[3][2] *= 1.1;
+    std::array<double, 4> fv;
+    for (int i = 0; i < 4; ++i) fv[i] = f(v[i]);
+    for (int iter = 0; iter < 400; ++iter) {
+      std::array<int, 4> order{0, 1, 2, 3};
+      std::sort(order.begin(), order.end(), [&](int i, int j) { return fv[i] < fv[j]; });
+      const int lo = order[0], hi = order[3], second = order[2];
+      double size = 0.0;
+      for (int k = 0; k < 3; ++k) size = std::max(size, std::abs(v[hi][k] - v[lo][k]));
+      if (fv[hi] - fv[lo] < 1e-10 * std::abs(fv[lo]) + 1e-9 || size < 1e-8) break;
+      P centroid{};
+      for (int i : {order[0], order[1], order[2]}) {
+        for (int k = 0; k < 3; ++k) centroid[k] += v[i][k] / 3.0;
+      }
+      auto along = [&](double t) {
+        P p;
+        for (int k = 0; k < 3; ++k) p[k] = centroid[k] + t * (v[hi][k] - centroid[k]);
+        return p;
+      };
+      const P reflected = along(-1.0);
+      const double fr = f(reflected);
+      if (fr < fv[lo]) {
+        const P expanded = along(-2.0);
+        const double fe = f(expanded);
+        v[hi] = fe < fr ? expanded : reflected;
+        fv[hi] = std::min(fe, fr);
+      } else if (fr < fv[second]) {
+        v[hi] = reflected;
+        fv[hi] = fr;
+      } else {
+        const P contracted = along(0.5);
+        const double fc = f(contracted);
+        if (fc < fv[hi]) {
+          v[hi] = contracted;
+          fv[hi] = fc;
+        } else {
+          for (int i = 0; i < 4; ++i) {
+            if (i == lo) continue;
+            for (int k = 0; k < 3; ++k) v[i][k] = v[lo][k] + 0.5 * (v[i][k] - v[lo][k]);
+            fv[i] = f(v[i]);
+          }
+        }
+      }
+    }
+    best = v[std::min_element(fv.begin(), fv.end()) - fv.begin()];
+  }
+  return {best[0], best[1]};
 }
 
 }  // namespace
@@ -71,6 +149,21 @@ ReachLawFit fit_reach_law(const std::vector<double>& distance_m,
     outliers = 0;
   }
   line = least_squares(distance_m, duration_s, keep);
+  if (options.method == ReachLawMethod::kUniformLikelihood) {
+    double ss = 0.0, used = 0.0;
+    for (std::size_t i = 0; i < n; ++i) {
+      if (!keep[i]) continue;
+      const double r = duration_s[i] - (line.a * distance_m[i] + line.b);
+      ss += r * r;
+      used += 1.0;
+    }
+    const double spread = std::sqrt(ss / used);
+    // The blur is the decomposition's duration error, floored at 2 % of the spread (and 0.1 ms) so
+    // the likelihood stays smooth for exact durations.
+    const double blur = std::max({options.duration_noise_s, 0.02 * spread, 1e-4});
+    line = uniform_likelihood_line(distance_m, duration_s, keep, line,
+                                   std::max(1e-3, std::sqrt(3.0) * spread), blur);
+  }
 
   double mean_y = 0, used = 0;
   for (std::size_t i = 0; i < n; ++i) {

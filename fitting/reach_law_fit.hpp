@@ -15,7 +15,17 @@ struct ReachLawFit {
   int n_outliers = 0;  // reaches dropped as outliers before the final fit
 };
 
+enum class ReachLawMethod {
+  kLeastSquares,       // a, b by ordinary least squares (the paper)
+  kUniformLikelihood,  // a, b by maximum likelihood under the model's own residual law
+};
+
 struct ReachLawOptions {
+  // Least squares is optimal for normal residuals; the model's are uniform, for which the
+  // likelihood (uniform of half-width e, blurred by duration_noise_s, with a 1 % outlier floor)
+  // pins the line by the sharp edges of the residual band and halves the error of a and b or
+  // better. Both give the same line for symmetric residuals on average.
+  ReachLawMethod method = ReachLawMethod::kUniformLikelihood;
   // Standard deviation of the duration error of the decomposition; its variance is removed from
   // the residual variance before eps_reach is computed.
   double duration_noise_s = 0.0;

@@ -5,6 +5,8 @@
 #include <cmath>
 #include <stdexcept>
 #include <string>
+#include <tuple>
+#include <utility>
 
 #include "fitting/sample_statistics.hpp"
 
@@ -45,7 +47,8 @@ void validate(const std::vector<Submovement>& subs, const std::vector<Stimulus>&
   }
   const bool hover_ok = !o.hover_z_m || std::isfinite(*o.hover_z_m);
   if (!(o.min_reaction_s >= 0.0) || !(o.overlap_tolerance_s >= 0.0) ||
-      !(o.min_amplitude_m >= 0.0) || !(o.primary_min_fraction >= 0.0) || !hover_ok) {
+      !(o.min_amplitude_m >= 0.0) || !(o.min_coverage >= 0.0) || !(o.timing_min_fraction >= 0.0) ||
+      !hover_ok) {
     throw std::runtime_error("stimulus matching: options must be finite and >= 0");
   }
 }
@@ -76,23 +79,12 @@ class Matcher {
   // Rule 2: a stimulus's candidates (in onset order) merged into reaches by overlap.
   std::vector<std::vector<int>> group(const std::vector<int>& candidates) const {
     std::vector<std::vector<int>> groups;
-    double group_end = 0.0;
-    bool group_substantial = false;
     for (int j : candidates) {
-      const Submovement& s = subs_[j];
-      const bool big = substantial(s);
-      if (groups.empty() || s.onset_s >= group_end - o_.overlap_tolerance_s) {
+      if (groups.empty() ||
+          subs_[j].onset_s >= timing(groups.back()).second - o_.overlap_tolerance_s) {
         groups.push_back({j});
-        group_end = s.end_s();
-        group_substantial = big;
-        continue;
-      }
-      groups.back().push_back(j);
-      if (big && !group_substantial) {
-        group_end = s.end_s();
-        group_substantial = true;
-      } else if (big == group_substantial) {
-        group_end = std::max(group_end, s.end_s());
+      } else {
+        groups.back().push_back(j);
       }
     }
     return groups;
@@ -101,17 +93,7 @@ class Matcher {
   MatchedReach make_reach(const std::vector<int>& parts, const Vec3& target) const {
     MatchedReach r;
     r.parts = parts;
-    bool any_substantial = false;
-    for (int j : parts) any_substantial = any_substantial || substantial(subs_[j]);
-    r.onset_s = subs_[parts.front()].onset_s;
-    r.end_s = subs_[parts.front()].end_s();
-    bool first = true;
-    for (int j : parts) {
-      if (any_substantial && !substantial(subs_[j])) continue;
-      r.onset_s = first ? subs_[j].onset_s : std::min(r.onset_s, subs_[j].onset_s);
-      r.end_s = first ? subs_[j].end_s() : std::max(r.end_s, subs_[j].end_s());
-      first = false;
-    }
+    std::tie(r.onset_s, r.end_s) = timing(parts);
     // Parts are in onset order and each starts where the one before it in the chain ended, so the
     // last part's end includes every displacement in between.
     r.start_m = project(subs_[parts.front()].start_m);
@@ -121,15 +103,11 @@ class Matcher {
     return r;
   }
 
-  // Rule 3: the reach moves enough, and toward the target.
+  // Rule 3: the reach moves enough, covers enough of its distance, and heads toward the target.
   bool serves(const MatchedReach& r, const Vec3& target) const {
-    return r.amplitude_m() >= o_.min_amplitude_m &&
+    const double amplitude = r.amplitude_m();
+    return amplitude >= o_.min_amplitude_m && amplitude >= o_.min_coverage * r.distance_m &&
            dot(r.end_m - r.start_m, target - r.start_m) > 0.0;
-  }
-
-  // Rule 4: the reach covers enough of its distance to be a primary.
-  bool primary_sized(const MatchedReach& r) const {
-    return r.amplitude_m() >= o_.primary_min_fraction * r.distance_m;
   }
 
  private:
@@ -137,7 +115,20 @@ class Matcher {
     if (o_.depth == TargetDepth::kScreenXY) p[2] = 0.0;
     return p;
   }
-  bool substantial(const Submovement& s) const { return s.amplitude_m >= o_.min_amplitude_m; }
+  // Onset and end of a reach from the parts that set its timing (rule 2's exception for small
+  // parts): those of at least min_amplitude_m and timing_min_fraction of the largest part.
+  std::pair<double, double> timing(const std::vector<int>& parts) const {
+    double largest = 0.0;
+    for (int j : parts) largest = std::max(largest, subs_[j].amplitude_m);
+    const double floor = std::max(o_.min_amplitude_m, o_.timing_min_fraction * largest);
+    double onset = INFINITY, end = -INFINITY;
+    for (int j : parts) {
+      if (subs_[j].amplitude_m < floor && largest >= o_.min_amplitude_m) continue;
+      onset = std::min(onset, subs_[j].onset_s);
+      end = std::max(end, subs_[j].end_s());
+    }
+    return {onset, end};
+  }
 
   const std::vector<Submovement>& subs_;
   const MatchOptions& o_;
@@ -181,15 +172,13 @@ StimulusMatching match_stimuli(std::vector<Submovement>& submovements,
       MatchedReach r = m.make_reach(parts, sm.target_m);
       if (m.serves(r, sm.target_m)) serving.push_back(std::move(r));
     }
-    std::size_t primary = 0;
-    while (primary < serving.size() && !m.primary_sized(serving[primary])) ++primary;
-    if (primary == serving.size()) primary = 0;  // none is large enough: the first serves
-    for (std::size_t r = primary; r < serving.size(); ++r) {
+    // Rule 4: the first serving reach is the primary, the later ones are corrective.
+    for (std::size_t r = 0; r < serving.size(); ++r) {
       for (int j : serving[r].parts) {
         submovements[j].stimulus = sm.index;
         ++assigned;
       }
-      if (r == primary) {
+      if (r == 0) {
         sm.primary = std::move(serving[r]);
       } else {
         sm.corrections.push_back(std::move(serving[r]));

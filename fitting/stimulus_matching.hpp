@@ -29,15 +29,18 @@ struct MatchOptions {
   // is part of that reach (an extra via point of a curved or split reach), not a correction.
   double overlap_tolerance_s = 0.05;
   double min_amplitude_m = 0.005;  // smaller reaches serve nothing (decomposition noise, drift)
-  // The primary reach is the first serving reach covering at least this fraction of the distance.
-  double primary_min_fraction = 0.25;
+  // A serving reach moves at least this fraction of its distance to the target (drift and
+  // spurious steps do not; the model's reaches do unless their jitter is as large as l).
+  double min_coverage = 0.25;
+  // A part smaller than this fraction of the largest part of its reach (or than min_amplitude_m)
+  // does not set the reach's onset and end, so a spurious pulse cannot stretch a reach.
+  double timing_min_fraction = 0.2;
 };
 
 // One reach toward a stimulus: a serving submovement, with any that overlap it merged in.
 struct MatchedReach {
   std::vector<int> parts;  // indices into the submovement list, in onset order
-  // Timing of the parts that move at least min_amplitude_m (of all parts if none does), so a
-  // spurious millimetre pulse cannot stretch the reach it overlaps.
+  // Timing of the parts large enough to set it (MatchOptions::timing_min_fraction).
   double onset_s = 0.0;  // earliest onset
   double end_s = 0.0;    // latest end
   Vec3 start_m{};        // first part's start: the previous reach target (z is 0 under kScreenXY)
@@ -87,14 +90,14 @@ struct StimulusMatching {
 //    reach when it starts more than overlap_tolerance_s before that reach ends (feature 4: a
 //    curved reach with an extra via point, or one reach split in two by the decomposition).
 //    Superposed reaches toward different targets (feature 3) stay apart, as rule 1 splits them.
-// 3. Serving: a reach serves its stimulus when it moves at least min_amplitude_m and heads
-//    toward it (its displacement has a positive component toward the target seen from its start).
-//    It need not end nearer than it started: a sloppy reach to a near target may overshoot.
-// 4. Primary: the first serving reach covering at least primary_min_fraction of its distance to
-//    the target (or, failing that, the first serving reach) is the primary (feature 1 or 2); the
-//    reaction time is its onset minus the stimulus onset. Serving reaches before it are drift and
-//    serve nothing; those after it are corrective (feature 2). A stimulus without a primary was
-//    never reached.
+//    A reach's onset and end come from its parts of at least timing_min_fraction of its largest.
+// 3. Serving: a reach serves its stimulus when it moves at least min_amplitude_m and at least
+//    min_coverage of its distance, and heads toward the target (its displacement has a positive
+//    component toward it). It need not end nearer than it started: a sloppy reach to a near
+//    target may overshoot. Candidates in reaches that do not serve serve nothing.
+// 4. Primary: the first serving reach is the primary (feature 1, or 2 when it misses); the
+//    reaction time is its onset minus the stimulus onset. Later serving reaches are corrective
+//    (feature 2). A stimulus without a serving reach was never reached.
 // Distances and errors are taken from the submovements' start and end (the chain of reach
 // targets), not from the hand position, as the model measures a reach from the previous goal.
 StimulusMatching match_stimuli(std::vector<Submovement>& submovements,

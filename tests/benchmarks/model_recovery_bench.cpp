@@ -1,5 +1,6 @@
 // Model recovery benchmark: 10-minute sessions from the generative model with known parameters,
 // matched and fitted, printing true vs recovered parameters (ground truth and perturbed input).
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
@@ -35,7 +36,10 @@ const Row kRows[] = {
 }  // namespace
 
 int main(int argc, char** argv) {
-  const int seeds = argc > 1 ? std::atoi(argv[1]) : 5;
+  // Usage: bench_model_recovery [SEEDS] [least-squares]: the second argument fits T_reach by
+  // least squares instead of the default uniform likelihood.
+  const int seeds = argc > 1 ? std::max(1, std::atoi(argv[1])) : 5;
+  const bool least_squares = argc > 2 && std::string(argv[2]) == "least-squares";
   std::printf(
       "Model recovery from 10-minute sessions, %d seeds per set; worst |error| over seeds\n"
       "(relative, or absolute in ms for t_reaction). 'truth': the reaches as submovements;\n"
@@ -49,6 +53,7 @@ int main(int argc, char** argv) {
         const auto session = synthetic::simulate_session(set.params, 1000 + s);
         SessionInput in{session.submovements, session.stimuli};
         FitOptions options;
+        if (least_squares) options.reach.method = ReachLawMethod::kLeastSquares;
         if (perturbed) {
           in.submovements = synthetic::perturb(session.submovements, 77 + s).submovements;
           options.reach.duration_noise_s = 0.01 * std::sqrt(2.0);

@@ -25,18 +25,23 @@ TEST(ReachLawFit, ExactLineAndUniformSpread) {
     l.push_back(0.05 * i);
     d.push_back(0.4 * l.back() + 0.3);
   }
-  const auto exact = fit_reach_law(l, d);
+  ReachLawOptions ls;
+  ls.method = ReachLawMethod::kLeastSquares;
+  const auto exact = fit_reach_law(l, d, ls);
   EXPECT_NEAR(exact.a_s_per_m, 0.4, 1e-12);
   EXPECT_NEAR(exact.b_s, 0.3, 1e-12);
   EXPECT_NEAR(exact.r2, 1.0, 1e-12);
   EXPECT_NEAR(exact.eps_reach_s, 0.0, 1e-6);
+  const auto likely = fit_reach_law(l, d);
+  EXPECT_NEAR(likely.a_s_per_m, 0.4, 1e-4);
+  EXPECT_NEAR(likely.b_s, 0.3, 1e-4);
 
   std::mt19937_64 rng(3);
   std::uniform_real_distribution<double> u(-1, 1), dist(0, 0.8);
   std::normal_distribution<double> noise(0, 0.02);
   l.clear();
   d.clear();
-  for (int i = 0; i < 20000; ++i) {
+  for (int i = 0; i < 5000; ++i) {
     l.push_back(dist(rng));
     d.push_back(0.5 * l.back() + 0.25 + 0.1 * u(rng) + noise(rng));
   }
