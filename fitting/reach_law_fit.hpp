@@ -1,5 +1,5 @@
-// T_reach(l) = a l + b fitted to primary reaches by least squares, and eps_reach from the spread
-// of the residuals, defined so that simulating with it reproduces that spread.
+// T_reach(l) = a l + b fitted to primary reaches (uniform likelihood or least squares), and
+// eps_reach from the spread of the residuals, defined so that simulating with it reproduces it.
 #pragma once
 
 #include <vector>
@@ -39,9 +39,10 @@ struct ReachLawOptions {
 // The model draws duration = a l + b + eps_reach U(-1, 1), whose residual variance is
 // eps_reach^2 / 3; measured durations add the decomposition's error, so
 //     eps_reach = sqrt(3 max(0, var(residual) - duration_noise_s^2)),
-// with var taken over n - 2 degrees of freedom. a and b are bounded to a >= 0, b >= 0 (a
-// negative slope or intercept is refitted with it fixed at 0). Throws std::runtime_error when
-// fewer than min_reaches are given or their distances span less than 1 cm.
+// with var taken over n - 2 degrees of freedom about the fitted line. The likelihood is
+// minimised by Nelder-Mead from the least-squares line (bounded iterations). a and b are bounded to
+// a >= 0, b >= 0 (a negative slope or intercept is refitted with it fixed at 0). Throws
+// std::runtime_error when fewer than min_reaches are given or their distances span less than 1 cm.
 ReachLawFit fit_reach_law(const std::vector<double>& distance_m,
                           const std::vector<double>& duration_s,
                           const ReachLawOptions& options = {});

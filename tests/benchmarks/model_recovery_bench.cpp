@@ -1,6 +1,7 @@
 // Model recovery benchmark: 10-minute sessions from the generative model with known parameters,
 // matched and fitted, printing true vs recovered parameters (ground truth and perturbed input).
 #include <algorithm>
+#include <chrono>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
@@ -49,6 +50,7 @@ int main(int argc, char** argv) {
   for (const auto& set : synthetic::recovery_parameter_sets()) {
     for (int perturbed = 0; perturbed < 2; ++perturbed) {
       std::vector<ModelFit> fits;
+      double fit_s = 0.0;  // wall time of matching and fitting, not of simulating
       for (int s = 0; s < seeds; ++s) {
         const auto session = synthetic::simulate_session(set.params, 1000 + s);
         SessionInput in{session.submovements, session.stimuli};
@@ -59,7 +61,9 @@ int main(int argc, char** argv) {
           options.reach.duration_noise_s = 0.01 * std::sqrt(2.0);
           options.target.endpoint_noise_m = 0.001;
         }
+        const auto t0 = std::chrono::steady_clock::now();
         fits.push_back(fit_model({in}, {}, options));
+        fit_s += std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
       }
       std::printf("%-15s %-9s  %-10s %9s %9s %9s %9s\n", set.name.c_str(),
                   perturbed ? "perturbed" : "truth", "param", "true", "mean", "min", "max");
@@ -92,9 +96,9 @@ int main(int argc, char** argv) {
       }
       std::printf(
           "%27s      r2 %.3f; per session: %d submovements, %d/%d stimuli reached, %d "
-          "primaries fitted, %d corrective\n\n",
+          "primaries fitted, %d corrective; match+fit %.1f ms\n\n",
           "", r2 / seeds, n_sub / seeds, n_reach / seeds, n_stim / seeds, n_prim / seeds,
-          n_corr / seeds);
+          n_corr / seeds, fit_s / seeds * 1e3);
     }
   }
   return 0;

@@ -6,8 +6,10 @@
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <nlohmann/json.hpp>
 #include <random>
+#include <utility>
 
 #include "fitting/correction_threshold_fit.hpp"
 #include "parameter_sets.hpp"
@@ -167,6 +169,37 @@ TEST(ModelFit, PoolsSessions) {
   EXPECT_NEAR(pooled.params.eps_target_d_m, truth.eps_target_d_m, 0.1 * truth.eps_target_d_m);
   const ModelFit first = fit_model({sessions[0]});
   EXPECT_GT(pooled.n_primary_reaches, first.n_primary_reaches + 200);
+}
+
+// eps_reach and eps_target are defined so that a subject simulated with the fitted values shows
+// the spread the fit saw: compare the duration residuals and the far-reach endpoint errors.
+TEST(ModelFit, SimulatingTheFittedSubjectReproducesTheSpread) {
+  const ModelParams truth = synthetic::recovery_parameter_sets()[2].params;
+  auto spread = [](const SubjectFeatures& f, const ModelParams& line) {
+    double dur2 = 0, err2 = 0;
+    int n_dur = 0, n_err = 0;
+    for (const auto& r : f.reaches) {
+      if (!r.corrective) {
+        const double res = r.duration_s - line.reach_duration_s(r.distance_m);
+        dur2 += res * res;
+        ++n_dur;
+      }
+      if (r.distance_m > line.eps_target_d_m) {
+        for (double e : r.error_m) err2 += e * e;
+        n_err += 3;
+      }
+    }
+    return std::pair{std::sqrt(dur2 / n_dur), std::sqrt(err2 / n_err)};
+  };
+  const auto recorded = synthetic::simulate_session(truth, 41);
+  const SubjectFeatures seen = pooled_features({{recorded.submovements, recorded.stimuli}});
+  const ModelFit fit = fit_model(seen);
+  const auto replayed = synthetic::simulate_session(fit.params, 42);
+  const SubjectFeatures simulated = pooled_features({{replayed.submovements, replayed.stimuli}});
+  const auto [dur_seen, err_seen] = spread(seen, fit.params);
+  const auto [dur_sim, err_sim] = spread(simulated, fit.params);
+  EXPECT_NEAR(dur_sim / dur_seen, 1.0, 0.05);
+  EXPECT_NEAR(err_sim / err_seen, 1.0, 0.05);
 }
 
 TEST(ModelFit, JsonIsTheModelFilePlusFitQuality) {
