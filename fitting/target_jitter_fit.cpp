@@ -28,19 +28,13 @@ class Fitter {
 
   TargetJitterFit fit() const {
     const int n = static_cast<int>(r_.size());
-    TargetJitterFit best;
-    best.n_used = n;
-    if (n < 2 * o_.min_per_side) {
-      best.c_m = std::min(kMaxC_m, std::sqrt(3.0 * mean_excess(0, n, false)));
-      best.d_m = r_.front().l;
-      best.h = best.d_m > 0.0 ? std::min(kMaxH, best.c_m / best.d_m) : 0.0;
-      return best;
-    }
+    TargetJitterFit best = constant();
+    if (n < 2 * o_.min_per_side) return best;
     // Left side sizes from min_per_side to n - min_per_side, at most max_candidates of them.
     const int first = o_.min_per_side, last = n - o_.min_per_side;
     const int span = last - first;
     const int count = std::max(1, std::min(o_.max_candidates, span + 1));
-    double best_nll = INFINITY;
+    double best_nll = INFINITY;  // the constant fit is kept only if no split point exists
     int previous = -1;
     for (int i = 0; i < count; ++i) {
       const int left =
@@ -61,6 +55,16 @@ class Fitter {
       }
     }
     return best;
+  }
+
+  // No split: c over every reach, d at the nearest one and h = c / d, continuous there.
+  TargetJitterFit constant() const {
+    TargetJitterFit fit;
+    fit.n_used = static_cast<int>(r_.size());
+    fit.c_m = std::min(kMaxC_m, std::sqrt(3.0 * mean_excess(0, fit.n_used, false)));
+    fit.d_m = r_.front().l;
+    fit.h = std::min(kMaxH, fit.c_m / fit.d_m);
+    return fit;
   }
 
   // Reaches whose worst axis error is within the outlier bound of `fit`.

@@ -45,7 +45,7 @@ int main(int argc, char** argv) {
       "Model recovery from 10-minute sessions, %d seeds per set; worst |error| over seeds\n"
       "(relative, or absolute in ms for t_reaction). 'truth': the reaches as submovements;\n"
       "'perturbed': onsets/durations +-10 ms, goals +-1 mm, 30%% of <1.5 cm missed, "
-      "0.1/s spurious.\n\n",
+      "0.1/s spurious,\n5%% of >10 cm split in two.\n\n",
       seeds);
   for (const auto& set : synthetic::recovery_parameter_sets()) {
     for (int perturbed = 0; perturbed < 2; ++perturbed) {

@@ -89,7 +89,11 @@ TEST(TargetJitterFit, RecoversAJumpAndFallsBackWithFewNearReaches) {
   std::vector<EndpointSample> few(samples.begin(), samples.begin() + 12);
   const auto constant = fit_target_jitter(few);
   EXPECT_FALSE(constant.piecewise);
-  EXPECT_NEAR(constant.h * constant.d_m, constant.c_m, 1e-12);  // continuous at d
+  EXPECT_NEAR(constant.h * constant.d_m, constant.c_m, 1e-12);               // continuous at d
+  std::vector<EndpointSample> one_distance(40, {0.1, {0.01, -0.01, 0.01}});  // nowhere to split
+  const auto flat = fit_target_jitter(one_distance);
+  EXPECT_FALSE(flat.piecewise);
+  EXPECT_NEAR(flat.c_m, std::sqrt(3.0) * 0.01, 1e-12);
   EXPECT_THROW(fit_target_jitter({{0.001, {0, 0, 0}}}), std::runtime_error);
 }
 

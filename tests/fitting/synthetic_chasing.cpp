@@ -60,11 +60,20 @@ PerturbedSubmovements perturb(const std::vector<Submovement>& truth, std::uint64
 
   std::vector<Item> items;
   for (std::size_t i = 0; i < truth.size(); ++i) {
-    const bool missed = truth[i].amplitude_m < p.drop_below_m && unit(rng) < p.drop_probability;
-    if (!missed) {
+    const Submovement& t = truth[i];
+    const bool missed = t.amplitude_m < p.drop_below_m && unit(rng) < p.drop_probability;
+    if (missed) continue;
+    if (t.amplitude_m >= p.split_above_m && unit(rng) < p.split_probability) {
+      // Two overlapping pulses through a via point off the straight path (feature 4's shape).
+      const Vec3 d = t.displacement_m;
+      const Vec3 side{-d[1], d[0], 0.0};
+      const Vec3 via = t.start_m + 0.55 * d + (0.15 * unit(rng)) * side;
+      items.push_back({t.onset_s, 0.6 * t.duration_s, via, static_cast<int>(i)});
       items.push_back(
-          {truth[i].onset_s, truth[i].duration_s, truth[i].end_m(), static_cast<int>(i)});
+          {t.onset_s + 0.35 * t.duration_s, 0.65 * t.duration_s, t.end_m(), static_cast<int>(i)});
+      continue;
     }
+    items.push_back({t.onset_s, t.duration_s, t.end_m(), static_cast<int>(i)});
   }
   const double t0 = truth.front().onset_s, t1 = truth.back().end_s();
   const int n_spurious = static_cast<int>(std::lround(p.spurious_per_s * (t1 - t0)));

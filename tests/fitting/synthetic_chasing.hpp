@@ -1,6 +1,7 @@
 // Synthetic chasing sessions for the matching and model-fit tests and the recovery benchmark: the
 // generative model run on a random schedule, its reaches as submovements, and decomposition-like
-// perturbations of those (onset and duration errors, missed small submovements, spurious ones).
+// perturbations of those (onset and duration errors, missed small submovements, spurious ones,
+// long reaches split in two through a via point).
 #pragma once
 
 #include <cstdint>
@@ -38,6 +39,8 @@ struct Perturbation {
   double drop_below_m = 0.015;   // submovements smaller than this are missed with...
   double drop_probability = 0.3;
   double spurious_per_s = 0.1;  // spurious submovements of 2 mm to 1 cm in random directions
+  double split_above_m = 0.1;   // reaches longer than this are split in two with...
+  double split_probability = 0.05;
 };
 
 struct PerturbedSubmovements {
