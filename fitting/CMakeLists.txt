@@ -10,6 +10,7 @@ add_library(chaserig_fitting
   target_jitter_fit.cpp
   correction_threshold_fit.cpp
   model_fit.cpp
+  fit_file.cpp
 )
 target_include_directories(chaserig_fitting PUBLIC ${CHASERIG_SOURCE_ROOT})
 target_link_libraries(chaserig_fitting PUBLIC nlohmann_json::nlohmann_json Eigen3::Eigen
