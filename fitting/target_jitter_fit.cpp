@@ -1,11 +1,13 @@
-// Piecewise endpoint-jitter fit: moment estimates of h and c for each split point d, the split
-// chosen by likelihood, then one pass dropping gross outliers (matching errors) and refitting.
+// Piecewise endpoint-jitter fit: a robust pass (median scales, bounded penalties) to find gross
+// outliers (decomposition and matching errors), then moment estimates on the rest, d by likelihood.
 #include "fitting/target_jitter_fit.hpp"
 
 #include <algorithm>
 #include <cmath>
 #include <stdexcept>
 #include <string>
+
+#include "fitting/sample_statistics.hpp"
 
 namespace chaserig::fitting {
 namespace {
@@ -26,14 +28,19 @@ class Fitter {
     std::sort(r_.begin(), r_.end(), [](const Reach& a, const Reach& b) { return a.l < b.l; });
   }
 
-  TargetJitterFit fit() const {
+  // robust: scales from median |e| (a uniform's median |e| is half its half-width) and a bounded
+  // penalty per error, so gross outliers from decomposition errors cannot move d, h or c; used
+  // to find the outliers before the moment fit.
+  TargetJitterFit fit(bool robust) const {
     const int n = static_cast<int>(r_.size());
     TargetJitterFit best = constant();
     if (n < 2 * o_.min_per_side) return best;
     // Left side sizes from min_per_side to n - min_per_side, at most max_candidates of them.
     const int first = o_.min_per_side, last = n - o_.min_per_side;
     const int span = last - first;
-    const int count = std::max(1, std::min(o_.max_candidates, span + 1));
+    // The robust pass only has to find the outliers: a coarser search over d serves.
+    const int candidates = robust ? std::min(o_.max_candidates, 100) : o_.max_candidates;
+    const int count = std::max(1, std::min(candidates, span + 1));
     double best_nll = INFINITY;  // the constant fit is kept only if no split point exists
     int previous = -1;
     for (int i = 0; i < count; ++i) {
@@ -43,9 +50,11 @@ class Fitter {
               : first + static_cast<int>(std::lround(static_cast<double>(span) * i / (count - 1)));
       if (left == previous || r_[left - 1].l == r_[left].l) continue;
       previous = left;
-      const double h = std::min(kMaxH, std::sqrt(3.0 * mean_excess(0, left, true)));
-      const double c = std::min(kMaxC_m, std::sqrt(3.0 * mean_excess(left, n, false)));
-      const double nll = neg_log_likelihood(left, h, c);
+      const double h = std::min(kMaxH, robust ? 2.0 * median_abs(0, left, true)
+                                              : std::sqrt(3.0 * mean_excess(0, left, true)));
+      const double c = std::min(kMaxC_m, robust ? 2.0 * median_abs(left, n, false)
+                                                : std::sqrt(3.0 * mean_excess(left, n, false)));
+      const double nll = neg_log_likelihood(left, h, c, robust);
       if (nll < best_nll) {
         best_nll = nll;
         best.h = h;
@@ -91,12 +100,28 @@ class Fitter {
     return std::max(0.0, sum / ((to - from) * o_.error_axes));
   }
 
-  double neg_log_likelihood(int left, double h, double c) const {
+  // Median over reaches [from, to) and axes of |e|, divided by l when `scaled`.
+  double median_abs(int from, int to, bool scaled) const {
+    std::vector<double> x;
+    x.reserve(static_cast<std::size_t>((to - from) * o_.error_axes));
+    for (int i = from; i < to; ++i) {
+      for (int k = 0; k < o_.error_axes; ++k) {
+        x.push_back(std::abs(r_[i].e[k]) / (scaled ? r_[i].l : 1.0));
+      }
+    }
+    return median(std::move(x));
+  }
+
+  // Gaussian, with each error's penalty capped at 3 sigma when `bounded`.
+  double neg_log_likelihood(int left, double h, double c, bool bounded) const {
     double nll = 0.0;
     for (int i = 0; i < static_cast<int>(r_.size()); ++i) {
       const double eps = i < left ? h * r_[i].l : c;
       const double v = std::max(kMinVariance_m2, eps * eps / 3.0 + noise2_);
-      for (int k = 0; k < o_.error_axes; ++k) nll += std::log(v) + r_[i].e[k] * r_[i].e[k] / v;
+      for (int k = 0; k < o_.error_axes; ++k) {
+        const double z2 = r_[i].e[k] * r_[i].e[k] / v;
+        nll += std::log(v) + (bounded ? std::min(z2, 9.0) : z2);
+      }
     }
     return nll;
   }
@@ -124,10 +149,10 @@ TargetJitterFit fit_target_jitter(const std::vector<EndpointSample>& samples,
                              " m to fit eps_target from endpoint errors");
   }
   const Fitter all(usable, options);
-  const TargetJitterFit rough = all.fit();
+  const TargetJitterFit rough = all.fit(true);
   std::vector<Reach> kept = all.inliers(rough);
   if (kept.empty()) return rough;
-  TargetJitterFit fit = Fitter(std::move(kept), options).fit();
+  TargetJitterFit fit = Fitter(std::move(kept), options).fit(false);
   fit.n_outliers = static_cast<int>(usable.size()) - fit.n_used;
   return fit;
 }

@@ -19,8 +19,8 @@ struct TargetJitterOptions {
   double min_distance_m = 0.005;  // nearer reaches say more about the noise than about h
   int min_per_side = 10;          // reaches needed on each side of d to place it
   int max_candidates = 400;       // values of d tried (spread evenly over the sorted distances)
-  // After a fit, reaches with an axis error beyond this multiple of eps_target(l) (plus three
-  // noise sigmas) are dropped and the fit repeated; the model never exceeds 1.
+  // Reaches with an axis error beyond this multiple of eps_target(l) of a robust first fit (median
+  // scales, bounded penalties), plus three noise sigmas, are dropped; the model never exceeds 1.
   double outlier_factor = 2.0;
 };
 
@@ -38,7 +38,8 @@ struct TargetJitterFit {
 //     h^2 = 3 mean over l <= d of (e^2 - noise^2) / l^2,   c^2 = 3 mean over l > d of (e^2 -
 //     noise^2)
 // (the moment estimates, exact maximisers below without noise), and d is the candidate whose
-// Gaussian likelihood of the errors under those variances is largest. Bounded to h <= 10,
+// Gaussian likelihood of the errors under those variances is largest, fitted to the reaches left
+// after the robust pass has dropped the outliers. Bounded to h <= 10,
 // c <= 1 m. With fewer than 2 min_per_side usable reaches, the constant fit is returned.
 // Throws std::runtime_error when no reach is usable.
 TargetJitterFit fit_target_jitter(const std::vector<EndpointSample>& samples,

@@ -86,6 +86,16 @@ TEST(TargetJitterFit, RecoversAJumpAndFallsBackWithFewNearReaches) {
   EXPECT_NEAR(fit.c_m, 0.04, 0.001);
   EXPECT_NEAR(fit.d_m, 0.06, 0.002);
 
+  auto with_outliers = samples;  // 5 % wrong matches: errors of 10-30 cm, scattered in distance
+  for (std::size_t i = 0; i < with_outliers.size(); i += 20) {
+    with_outliers[i].error_m = {0.1 + 0.2 * std::abs(u(rng)), -0.15, 0.05};
+  }
+  const auto robust = fit_target_jitter(with_outliers);
+  EXPECT_NEAR(robust.h, 0.4, 0.03);
+  EXPECT_NEAR(robust.c_m, 0.04, 0.002);
+  EXPECT_NEAR(robust.d_m, 0.06, 0.003);
+  EXPECT_GE(robust.n_outliers, 140);
+
   std::vector<EndpointSample> few(samples.begin(), samples.begin() + 12);
   const auto constant = fit_target_jitter(few);
   EXPECT_FALSE(constant.piecewise);
