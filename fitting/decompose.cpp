@@ -25,7 +25,6 @@ struct FitPulse {
 
 struct SegmentFit {
   std::vector<FitPulse> pulses;
-  Vec3 start_m{};
   double error = 0.0;  // E of eq. 6 (integral of the squared error), this segment
   // Pulses whose middle lies outside the recording: they explain its first or last samples (and
   // count in the error) but their size is unknown, so they are not reported.
@@ -247,14 +246,13 @@ class SegmentDecomposer {
 
     std::vector<double> area(pulses.size());
     for (std::size_t k = 0; k < pulses.size(); ++k) area[k] = pulses[k].coef[0];
-    if (!pulses.empty() || first) {
+    if (!pulses.empty()) {
       PulseFit pos(t0, seg_.dt_s, position_data(i0, i1), config(PulseBasis::Position, 3, true));
       if (vector_ && o_.refine_positions) {
         pos.refine(pulses);
       } else if (!vector_) {
         pos.solve(pulses);  // eq. 8-9: displacements for the speed fit's timings
       }
-      if (first) out_.start_m = {pos.constant()[0], pos.constant()[1], pos.constant()[2]};
     }
     const double commit_before = last ? std::numeric_limits<double>::infinity() : t0 + o_.commit_s;
     carry.clear();
@@ -338,6 +336,26 @@ void check(const DecomposeOptions& o) {
   }
 }
 
+// A submovement starts at the previous reach target. Summing displacements from the segment's
+// start would let small errors in each accumulate over a session into centimetres of drift, so
+// the target is anchored to the measured hand instead: the position at its onset plus what the
+// submovements still running then have yet to travel.
+Vec3 anchored_start(const Segment& seg, const std::vector<Submovement>& earlier, std::size_t first,
+                    double t_s) {
+  const double x = std::clamp((t_s - seg.t0_s) / seg.dt_s, 0.0, static_cast<double>(seg.size() - 1));
+  const auto i = static_cast<std::size_t>(std::floor(x));
+  const std::size_t j = std::min(i + 1, seg.size() - 1);
+  const double w = x - static_cast<double>(i);
+  Vec3 start = (1.0 - w) * seg.filtered_position_m[i] + w * seg.filtered_position_m[j];
+  for (std::size_t k = earlier.size(); k-- > first;) {
+    const Submovement& m = earlier[k];
+    if (m.end_s() <= t_s) continue;
+    start = start + (1.0 - min_jerk_position_shape((t_s - m.onset_s) / m.duration_s)) *
+                        m.displacement_m;
+  }
+  return start;
+}
+
 }  // namespace
 
 Decomposition decompose(const RawTrajectory& raw, const DecomposeOptions& options) {
@@ -373,7 +391,7 @@ Decomposition decompose(const RawTrajectory& raw, const DecomposeOptions& option
     SegmentFit fit = SegmentDecomposer(s, options, peak, min_gain).run();
     error += fit.error;
     truncated += static_cast<int>(fit.truncated.size());
-    Vec3 at = fit.start_m;
+    const std::size_t first = d.submovements.size();
     for (const FitPulse& p : fit.pulses) {
       Submovement m;
       m.onset_s = p.onset_s;
@@ -381,8 +399,7 @@ Decomposition decompose(const RawTrajectory& raw, const DecomposeOptions& option
       m.displacement_m = p.displacement_m;
       m.amplitude_m = norm(p.displacement_m);
       m.peak_speed_mps = 1.875 * m.amplitude_m / m.duration_s;
-      m.start_m = at;
-      at = at + p.displacement_m;
+      m.start_m = anchored_start(s, d.submovements, first, m.onset_s);
       d.submovements.push_back(m);
     }
   }

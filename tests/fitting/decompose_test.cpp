@@ -106,11 +106,13 @@ TEST(Decompose, SyntheticSessionIsFittedBelowTheThresholdAndMatchesTruth) {
   // otherwise): a known local minimum, kept visible rather than hidden by choosing the seed.
   EXPECT_GE(testing::ScoreTally::r2(tally.amplitude), 0.8);
   EXPECT_GE(testing::ScoreTally::r2(tally.speed), 0.99);
-  // Submovements come in onset order, each starting where the previous one aimed.
+  // Submovements come in onset order, each starting where the previous one aimed: each start
+  // is re-anchored to the measured hand, so consecutive targets agree to the fit's precision
+  // and the chain of targets cannot drift over a session.
   for (std::size_t k = 1; k < d.submovements.size(); ++k) {
     EXPECT_LE(d.submovements[k - 1].onset_s, d.submovements[k].onset_s);
     const Vec3 gap = d.submovements[k].start_m - d.submovements[k - 1].end_m();
-    EXPECT_LT(norm(gap), 1e-12);
+    EXPECT_LT(norm(gap), 2e-3);
   }
   ASSERT_EQ(d.targets.size(), d.submovements.size());
 }
