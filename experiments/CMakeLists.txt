@@ -3,6 +3,8 @@
 add_library(chaserig_experiments
   commands.cpp
   session_runner.cpp
+  session_fit.cpp
+  command_fit.cpp
   command_demo.cpp
   command_devices.cpp
   command_import.cpp

@@ -1,10 +1,12 @@
 // `chaserig demo`: a 60 s session from the simulated subject with the headless presenter, end to
-// end, printing where everything went and a short summary.
+// end: recorded, fitted, and the recovered subject model printed beside the simulated one.
 #include <CLI/CLI.hpp>
 #include <filesystem>
 #include <iostream>
 
+#include "acquisition/dataset/file_io.hpp"
 #include "experiments/commands.hpp"
+#include "experiments/session_fit.hpp"
 #include "experiments/session_runner.hpp"
 
 namespace chaserig::experiments {
@@ -20,6 +22,34 @@ std::string next_free_session(const std::filesystem::path& dataset, const std::s
       return label;
     }
   }
+}
+
+// The simulated subject's parameters beside those recovered from its session.
+void print_parameter_table(const fitting::ModelParams& truth, const fitting::ModelFit& fit,
+                           std::ostream& out) {
+  const fitting::ModelParams& got = fit.params;
+  const struct {
+    const char* name;
+    double truth, recovered;
+    const char* unit;
+  } rows[] = {{"t_reaction", truth.t_reaction_s, got.t_reaction_s, "s"},
+              {"reach a", truth.reach_a_s_per_m, got.reach_a_s_per_m, "s/m"},
+              {"reach b", truth.reach_b_s, got.reach_b_s, "s"},
+              {"eps_reach", truth.eps_reach_s, got.eps_reach_s, "s"},
+              {"eps_target h", truth.eps_target_h, got.eps_target_h, ""},
+              {"eps_target c", truth.eps_target_c_m, got.eps_target_c_m, "m"},
+              {"eps_target d", truth.eps_target_d_m, got.eps_target_d_m, "m"}};
+  out << "parameter      simulated  recovered\n";
+  for (const auto& r : rows) {
+    char line[96];
+    std::snprintf(line, sizeof line, "%-13s %10.4f %10.4f  %s\n", r.name, r.truth, r.recovered,
+                  r.unit);
+    out << line;
+  }
+  out << "(from " << fit.n_submovements << " submovements of a "
+      << "single session; R^2 of "
+      << "T_reach " << fit.reach_r2 << ")\n";
+  for (const auto& w : fit.warnings) out << "note: " << w << "\n";
 }
 
 }  // namespace
@@ -47,7 +77,22 @@ void add_demo_command(CLI::App& app) {
               << " s, seed " << *seed << "\n";
     const RunResult result = run_session(r);
     print_run_summary(result, std::cout);
-    std::cout << "dataset   " << std::filesystem::absolute(r.dataset).string() << "\n";
+
+    FitRequest fit;
+    fit.motion_tsv = result.paths.motion_tsv();
+    const auto fit_json = fit_session(fit);
+    const auto fit_file = fit_json_path(fit.motion_tsv);
+    std::filesystem::create_directories(fit_file.parent_path());
+    acquisition::write_json_atomically(fit_file, fit_json);
+    std::cout << "fit       " << fit_file.string() << ": " << fit_json["submovements"].size()
+              << " submovements, E_normalized " << fit_json["e_normalized"].get<double>() << "\n";
+    const auto model = fit_model_files({fit_file});
+    auto model_file = fit_file;
+    model_file.replace_filename(result.paths.prefix() + "_model.json");
+    acquisition::write_json_atomically(model_file, fitting::model_fit_to_json(model));
+    std::cout << "model     " << model_file.string() << "\n\n";
+    print_parameter_table(fitting::ModelParams{}, model, std::cout);
+    std::cout << "\ndataset   " << std::filesystem::absolute(r.dataset).string() << "\n";
   });
 }
 

@@ -7,6 +7,8 @@ void add_run_command(CLI::App& app);
 void add_demo_command(CLI::App& app);
 void add_devices_command(CLI::App& app);
 void add_import_command(CLI::App& app);
+void add_fit_command(CLI::App& app);
+void add_model_command(CLI::App& app);
 void add_recover_command(CLI::App& app);
 void add_version_command(CLI::App& app);
 
@@ -19,8 +21,8 @@ int exit_code() { return g_exit_code; }
 
 const std::vector<AddCommand>& all_commands() {
   static const std::vector<AddCommand> commands = {
-      add_run_command,    add_demo_command,    add_devices_command,
-      add_import_command, add_recover_command, add_version_command,
+      add_run_command, add_demo_command,  add_devices_command, add_import_command,
+      add_fit_command, add_model_command, add_recover_command, add_version_command,
   };
   return commands;
 }

@@ -207,7 +207,7 @@ class SegmentDecomposer {
     int rejected = 0, added = 0;
     while (added < o_.max_pulses_per_window) {
       const double e_normalized = sse / scale;
-      if (e_normalized <= o_.threshold) break;
+      if (e_normalized <= o_.window_threshold) break;
       // Two misses end the search; while the error is still gross (an RMS error above ~3% of the
       // peak speed, as on movements cut off by the end of a recording), two more seeds are tried.
       if (rejected >= (e_normalized > 1e-3 ? 4 : 2)) break;
@@ -327,6 +327,7 @@ void check(const DecomposeOptions& o) {
   const bool ok = o.min_duration_s > 0.0 && o.max_duration_s >= o.min_duration_s &&
                   o.min_onset_spacing_s >= 0.0 && o.commit_s > 0.0 &&
                   o.window_s >= o.commit_s + o.max_duration_s * 0.5 && o.threshold >= 0.0 &&
+                  o.window_threshold >= 0.0 && o.extra_passes >= 0 &&
                   o.max_pulses_per_window >= 1 && o.max_iterations >= 1 &&
                   o.noise_gain_factor >= 0.0 && o.cancellation_weight >= 0.0;
   if (!ok) {
@@ -342,7 +343,8 @@ void check(const DecomposeOptions& o) {
 // submovements still running then have yet to travel.
 Vec3 anchored_start(const Segment& seg, const std::vector<Submovement>& earlier, std::size_t first,
                     double t_s) {
-  const double x = std::clamp((t_s - seg.t0_s) / seg.dt_s, 0.0, static_cast<double>(seg.size() - 1));
+  const double x =
+      std::clamp((t_s - seg.t0_s) / seg.dt_s, 0.0, static_cast<double>(seg.size() - 1));
   const auto i = static_cast<std::size_t>(std::floor(x));
   const std::size_t j = std::min(i + 1, seg.size() - 1);
   const double w = x - static_cast<double>(i);
@@ -350,16 +352,14 @@ Vec3 anchored_start(const Segment& seg, const std::vector<Submovement>& earlier,
   for (std::size_t k = earlier.size(); k-- > first;) {
     const Submovement& m = earlier[k];
     if (m.end_s() <= t_s) continue;
-    start = start + (1.0 - min_jerk_position_shape((t_s - m.onset_s) / m.duration_s)) *
-                        m.displacement_m;
+    start = start +
+            (1.0 - min_jerk_position_shape((t_s - m.onset_s) / m.duration_s)) * m.displacement_m;
   }
   return start;
 }
 
-}  // namespace
-
-Decomposition decompose(const RawTrajectory& raw, const DecomposeOptions& options) {
-  check(options);
+// One decomposition pass over every segment with these options.
+Decomposition decompose_pass(const RawTrajectory& raw, const DecomposeOptions& options) {
   Preprocessed pre = preprocess(raw, options.preprocess);
   Decomposition d;
   d.method = options.method;
@@ -418,13 +418,29 @@ Decomposition decompose(const RawTrajectory& raw, const DecomposeOptions& option
   }
   d.position_noise_m = std::sqrt(noise2 / static_cast<double>(pre.segments.size()));
   d.e_normalized = error / (length * peak * peak);
-  if (d.e_normalized > options.threshold) {
-    d.warnings.push_back("E_normalized " + fmt(d.e_normalized) + " is above the threshold " +
-                         fmt(options.threshold));
-  }
   d.targets = reach_targets(d.submovements);
   d.segments = std::move(pre.segments);
   return d;
+}
+
+}  // namespace
+
+Decomposition decompose(const RawTrajectory& raw, const DecomposeOptions& options) {
+  check(options);
+  Decomposition best = decompose_pass(raw, options);
+  DecomposeOptions looser = options;
+  looser.window_threshold = std::min(options.window_threshold, options.threshold);
+  for (int pass = 0; pass < options.extra_passes && best.e_normalized > options.threshold; ++pass) {
+    looser.noise_gain_factor *= 0.5;
+    Decomposition d = decompose_pass(raw, looser);
+    if (d.e_normalized >= best.e_normalized) break;  // adding pulses no longer helps
+    best = std::move(d);
+  }
+  if (best.e_normalized > options.threshold) {
+    best.warnings.push_back("E_normalized " + fmt(best.e_normalized) + " is above the threshold " +
+                            fmt(options.threshold));
+  }
+  return best;
 }
 
 std::vector<BatchItem> decompose_batch(const std::vector<RawTrajectory>& raws,

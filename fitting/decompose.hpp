@@ -18,12 +18,20 @@ enum class Method {
 struct DecomposeOptions {
   Method method = Method::Vector;
   PreprocessOptions preprocess;
-  // Stop adding pulses to a window once its E_normalized is at or below this. The default sits
-  // below the noise floor of a good tracker (~2e-5 at 240 Hz and 0.5 mm), so on such data the
-  // noise test below ends the fit: a threshold high enough to end it first (1e-4 and up) leaves
-  // 1-2 cm corrections unfitted (benchmark: vector F1 drops from 0.99-1.00 to 0.91-0.95 at
-  // 1e-4), because a 1 cm pulse adds only ~3e-5 to a 4 s window's E_normalized.
-  double threshold = 1e-5;
+  // The fit stops when the session's E_normalized is at or below `threshold`, or when adding
+  // pulses no longer helps: a pass whose windows each add pulses while they beat the noise test
+  // below; if E_normalized is still above the threshold, up to `extra_passes` more passes with a
+  // noise test half as strict each, keeping the best. 0.01 (an RMS velocity error of 10% of the
+  // peak speed) accepts real drawing movements (li-square: 1.1e-4..3.3e-3) and is far above the
+  // noise floor of simulated sessions (~1.3e-5 at 240 Hz, 0.5 mm).
+  double threshold = 0.01;
+  int extra_passes = 2;
+  // Inside a pass a window stops adding pulses once its own E_normalized is at or below this.
+  // It sits below the noise floor of a good tracker (~2e-5 at 240 Hz and 0.5 mm), so the noise
+  // test ends a window's fit: a value high enough to end it first (1e-4 and up) leaves 1-2 cm
+  // corrections unfitted (benchmark: vector F1 drops from 0.99-1.00 to 0.91-0.95 at 1e-4),
+  // because a 1 cm pulse adds only ~3e-5 to a 4 s window's E_normalized.
+  double window_threshold = 1e-5;
   double min_duration_s = 0.1;
   double max_duration_s = 1.5;
   // Closer onsets let pairs of pulses trade amplitude and fall into local minima (benchmark: at

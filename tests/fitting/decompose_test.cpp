@@ -91,10 +91,10 @@ TEST(Decompose, SyntheticSessionIsFittedBelowTheThresholdAndMatchesTruth) {
   testing::SessionSpec spec;
   spec.duration_s = 20.0;
   spec.seed = 5;
-  spec.noise_m = 0.2e-3;  // a noise floor below the default threshold
+  spec.noise_m = 0.2e-3;  // a noise floor below the default window threshold
   const testing::SyntheticSession s = testing::make_session(spec);
   const Decomposition d = decompose(s.raw);
-  EXPECT_LE(d.e_normalized, DecomposeOptions{}.threshold);
+  EXPECT_LE(d.e_normalized, DecomposeOptions{}.window_threshold);
   testing::ScoreOptions so;
   so.begin_s = 0.5;
   so.end_s = spec.duration_s - 1.6;

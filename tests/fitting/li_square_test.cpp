@@ -39,11 +39,10 @@ TEST_P(LiSquare, FitsBelowTheThresholdWithPlausibleSubmovements) {
     DecomposeOptions o;
     o.method = method;
     const Decomposition d = decompose(raw, o);
-    // A drawing hand is not an exact sum of minimum-jerk pulses, so the fit ends when a pulse
-    // no longer helps, above the default threshold (set for tracker noise): on all 20 recordings
-    // the vector fit ends at 1.1e-4..3.3e-3 (RMS error 1-6% of the peak speed), the paper's
-    // below. (Each file is ~2 s of rest, then one fast stroke that the recording cuts off.)
-    EXPECT_LE(d.e_normalized, 5e-3) << method_name(method);
+    // A drawing hand is not an exact sum of minimum-jerk pulses: on all 20 recordings the
+    // vector fit ends at 1.1e-4..3.3e-3 (RMS error 1-6% of the peak speed), the paper's below,
+    // under the default threshold. (Each file is ~2 s of rest, then one fast stroke.)
+    EXPECT_LE(d.e_normalized, o.threshold) << method_name(method);
     // Submovements, not one per sample and not one per trial.
     EXPECT_GE(d.submovements.size(), 2u) << method_name(method);
     EXPECT_LE(static_cast<double>(d.submovements.size()), 12.0 * length_s) << method_name(method);
