@@ -80,18 +80,24 @@ void add_demo_command(CLI::App& app) {
 
     FitRequest fit;
     fit.motion_tsv = result.paths.motion_tsv();
-    const auto fit_json = fit_session(fit);
-    const auto fit_file = fit_json_path(fit.motion_tsv);
-    std::filesystem::create_directories(fit_file.parent_path());
-    acquisition::write_json_atomically(fit_file, fit_json);
-    std::cout << "fit       " << fit_file.string() << ": " << fit_json["submovements"].size()
-              << " submovements, E_normalized " << fit_json["e_normalized"].get<double>() << "\n";
-    const auto model = fit_model_files({fit_file});
-    auto model_file = fit_file;
-    model_file.replace_filename(result.paths.prefix() + "_model.json");
-    acquisition::write_json_atomically(model_file, fitting::model_fit_to_json(model));
-    std::cout << "model     " << model_file.string() << "\n\n";
-    print_parameter_table(fitting::ModelParams{}, model, std::cout);
+    try {
+      const auto fit_json = fit_session(fit);
+      const auto fit_file = fit_json_path(fit.motion_tsv);
+      std::filesystem::create_directories(fit_file.parent_path());
+      acquisition::write_json_atomically(fit_file, fit_json);
+      std::cout << "fit       " << fit_file.string() << ": " << fit_json["submovements"].size()
+                << " submovements, E_normalized " << fit_json["e_normalized"].get<double>()
+                << "\n";
+      const auto model = fit_model_files({fit_file});
+      auto model_file = fit_file;
+      model_file.replace_filename(result.paths.prefix() + "_model.json");
+      acquisition::write_json_atomically(model_file, fitting::model_fit_to_json(model));
+      std::cout << "model     " << model_file.string() << "\n\n";
+      print_parameter_table(fitting::ModelParams{}, model, std::cout);
+    } catch (const std::runtime_error& e) {
+      // A short demo may hold too few reaches for a model; the recording itself is complete.
+      std::cout << "model     not fitted: " << e.what() << "\n";
+    }
     std::cout << "\ndataset   " << std::filesystem::absolute(r.dataset).string() << "\n";
   });
 }
