@@ -86,8 +86,7 @@ void add_demo_command(CLI::App& app) {
       std::filesystem::create_directories(fit_file.parent_path());
       acquisition::write_json_atomically(fit_file, fit_json);
       std::cout << "fit       " << fit_file.string() << ": " << fit_json["submovements"].size()
-                << " submovements, E_normalized " << fit_json["e_normalized"].get<double>()
-                << "\n";
+                << " submovements, E_normalized " << fit_json["e_normalized"].get<double>() << "\n";
       const auto model = fit_model_files({fit_file});
       auto model_file = fit_file;
       model_file.replace_filename(result.paths.prefix() + "_model.json");

@@ -55,7 +55,10 @@ void add_run_command(CLI::App& app) {
     r.schedule.margin_m = *margin_mm / 1000.0;
     const RunResult result = run_session(r);
     print_run_summary(result, std::cout);
-    if (result.exit_code != 0) set_exit_code(result.exit_code);
+    if (result.exit_code != 0) {
+      std::cerr << "chaserig: error: " << result.stop_reason << "\n";
+      set_exit_code(result.exit_code);
+    }
   });
 }
 

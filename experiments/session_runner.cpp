@@ -172,7 +172,15 @@ RunResult run_session(const RunRequest& req) {
       {"StopReason", "recording (interrupted if this remains)"},
       {"StartedAtUnix_s",
        std::chrono::duration<double>(std::chrono::system_clock::now().time_since_epoch()).count()}};
-  acq::SessionWriter writer(paths, meta);
+  std::optional<acq::SessionWriter> writer_slot;
+  try {
+    writer_slot.emplace(paths, meta);
+  } catch (const std::runtime_error& e) {
+    // Refuse to start: nothing has been recorded yet, so nothing is lost.
+    const bool exists = std::string(e.what()).find("already recorded") != std::string::npos;
+    throw CommandFailed(e.what(), exists ? kExitInput : kExitOutput);
+  }
+  acq::SessionWriter& writer = *writer_slot;
 
   RunResult result;
   result.paths = paths;
@@ -192,6 +200,7 @@ RunResult run_session(const RunRequest& req) {
   constexpr acq::TimeNs kReadTimeout = 100'000'000;  // 0.1 s: the loop stays responsive
   const acq::TimeNs end_ns = end_s ? t0 + acq::ns_from_seconds(*end_s) : INT64_MAX;
   acq::SampleGuard guard;
+  bool output_failed = false;
   int reconnects_left = kMaxReconnects;
   acq::TimeNs stop_ns = t0;
   acq::Sample s;
@@ -209,11 +218,19 @@ RunResult run_session(const RunRequest& req) {
         break;
       }
       if (!guard.admit(s)) continue;
-      presenter.update(s.host_time_ns);
-      log_onsets();
-      writer.count_dropped(guard.dropped_before_last());
-      writer.write_sample(acq::seconds_from_ns(s.host_time_ns - t0), s.position_m, s.valid);
-      writer.checkpoint();
+      try {
+        presenter.update(s.host_time_ns);
+        log_onsets();
+        writer.count_dropped(guard.dropped_before_last());
+        writer.write_sample(acq::seconds_from_ns(s.host_time_ns - t0), s.position_m, s.valid);
+        writer.checkpoint();
+      } catch (const std::runtime_error& e) {
+        // A full disk or a lost drive: stop cleanly; what reached the disk stays readable.
+        result.stop_reason = std::string("output failed: ") + e.what();
+        result.exit_code = kExitOutput;
+        output_failed = true;
+        break;
+      }
       stop_ns = s.host_time_ns;
     } else if (st == acq::ReadStatus::Timeout) {
       guard.note_silence(clock->now());
@@ -243,11 +260,19 @@ RunResult run_session(const RunRequest& req) {
     }
   }
   source->stop();
-  presenter.update(stop_ns - 1);
-  log_onsets();
-  writer.finish_last_event(acq::seconds_from_ns(stop_ns - t0));
   result.faults = guard.faults();
-  writer.close({{"StopReason", result.stop_reason}, {"DeviceFaults", result.faults.to_json()}});
+  try {
+    if (!output_failed) {
+      presenter.update(stop_ns - 1);
+      log_onsets();
+    }
+    writer.finish_last_event(acq::seconds_from_ns(stop_ns - t0));
+    writer.close({{"StopReason", result.stop_reason}, {"DeviceFaults", result.faults.to_json()}});
+  } catch (const std::runtime_error& e) {
+    result.stop_reason += std::string("; closing failed: ") + e.what() +
+                          " (run chaserig recover on the session when there is space)";
+    result.exit_code = kExitOutput;
+  }
 
   result.totals = writer.totals();
   result.duration_s = acq::seconds_from_ns(stop_ns - t0);

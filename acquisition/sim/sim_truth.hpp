@@ -4,6 +4,7 @@
 
 #include <cstdint>
 #include <nlohmann/json.hpp>
+#include <string>
 #include <vector>
 
 #include "acquisition/dataset/bids_paths.hpp"
@@ -22,8 +23,10 @@ struct SimTruthInfo {
   double rate_hz, noise_mm, hover_mm;
 };
 
-nlohmann::json sim_truth_json(const fitting::ChasingSubject& subject,
-                              const std::vector<SimTruthTarget>& targets, const SimTruthInfo& info);
+// The truth file's JSON text, one reach or target per line; built line by line rather than as
+// one JSON tree, so an hour-long session needs about 150 bytes per reach, not kilobytes.
+std::string sim_truth_text(const fitting::ChasingSubject& subject,
+                           const std::vector<SimTruthTarget>& targets, const SimTruthInfo& info);
 // Writes DATASET/derivatives/chaserig-sim/sub-ID/ses-ID/sub-ID_ses-ID_task-chase_truth.json and
 // the derivative dataset's own dataset_description.json.
 void write_sim_truth(const SessionPaths& paths, const fitting::ChasingSubject& subject,

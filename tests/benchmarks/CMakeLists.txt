@@ -6,3 +6,4 @@ chaserig_benchmark(decompose_speed SOURCES decompose_speed.cpp LIBS chaserig_fit
 chaserig_benchmark(model_recovery
   SOURCES model_recovery_bench.cpp
   LIBS chaserig_synthetic_chasing chaserig_fitting)
+chaserig_benchmark(soak SOURCES soak_bench.cpp LIBS chaserig_experiments)
