@@ -13,6 +13,7 @@ endif()
 
 option(CHASERIG_WERROR "Treat warnings as errors" ON)
 option(CHASERIG_BENCHMARKS "Build the benchmark programs" ON)
+option(CHASERIG_FUZZ "Build the libFuzzer targets (clang only; see scripts/fuzz)" OFF)
 
 # Every target of ours gets the same warnings through this interface library.
 add_library(chaserig_warnings INTERFACE)
