@@ -1,1 +1,25 @@
-# calibration: filled in by the calibration issue.
+# calibration: AprilTag detection and rendering, pattern layouts, camera intrinsics, screen pose,
+# capture-to-screen point registration and the calibration file. Depends on fitting (Vec3).
+find_package(OpenCV 4 REQUIRED COMPONENTS core imgproc imgcodecs calib3d videoio)
+find_package(apriltag REQUIRED)
+
+add_library(chaserig_calibration
+  tag_family.cpp
+  tag_detector.cpp
+  tag_render.cpp
+  pattern_layout.cpp
+  json_fields.cpp
+  layout_json.cpp
+  camera_model.cpp
+  camera_intrinsics.cpp
+  screen_pose.cpp
+  point_registration.cpp
+  point_table.cpp
+  still_window.cpp
+  calibration_file.cpp
+  frame_grabber.cpp
+)
+target_include_directories(chaserig_calibration PUBLIC ${CHASERIG_SOURCE_ROOT})
+target_link_libraries(chaserig_calibration
+  PUBLIC chaserig_fitting ${OpenCV_LIBS} Eigen3::Eigen nlohmann_json::nlohmann_json
+  PRIVATE apriltag::apriltag apriltag::apriltag-utils chaserig_warnings)

@@ -30,6 +30,7 @@ endfunction()
 
 add_subdirectory(fitting)
 add_subdirectory(acquisition)
+add_subdirectory(calibration)
 add_subdirectory(stimulus)
 add_subdirectory(experiments)
 add_subdirectory(benchmarks)

@@ -1,0 +1,27 @@
+// A pinhole camera with OpenCV's 5-coefficient distortion, and its file CAMERA_JSON:
+// {"width", "height", "K": [[fx,0,cx],[0,fy,cy],[0,0,1]], "dist": [k1,k2,p1,p2,k3], "rms_px"}.
+#pragma once
+
+#include <array>
+#include <opencv2/core.hpp>
+#include <string>
+#include <vector>
+
+namespace chaserig::calibration {
+
+struct CameraModel {
+  int width = 0;
+  int height = 0;
+  cv::Matx33d K = cv::Matx33d::eye();
+  cv::Vec<double, 5> dist = cv::Vec<double, 5>::all(0.0);  // k1, k2, p1, p2, k3
+  double rms_px = 0.0;  // reprojection RMS of the calibration that produced it
+};
+
+// Ideal (undistorted) normalised image coordinates (x/z, y/z) of distorted pixels.
+std::vector<cv::Point2d> undistort_normalized(const CameraModel& camera,
+                                              const std::vector<cv::Point2d>& pixels);
+
+CameraModel read_camera(const std::string& path);  // throws naming the field
+void write_camera(const std::string& path, const CameraModel& camera);
+
+}  // namespace chaserig::calibration

@@ -1,0 +1,92 @@
+// Layout file reading (validated field by field) and writing.
+#include "calibration/layout_json.hpp"
+
+#include <set>
+#include <stdexcept>
+
+#include "calibration/json_fields.hpp"
+
+namespace chaserig::calibration {
+namespace jf = json_fields;
+
+namespace {
+
+nlohmann::json corners_to_json(const std::array<Point2, 4>& corners) {
+  nlohmann::json out = nlohmann::json::array();
+  for (const auto& p : corners) out.push_back({p[0], p[1]});
+  return out;
+}
+
+std::array<Point2, 4> corners_from_json(const nlohmann::json& value, const std::string& where) {
+  jf::array(value, 4, where);
+  std::array<Point2, 4> corners;
+  for (size_t k = 0; k < 4; ++k) {
+    const std::string at = where + "[" + std::to_string(k) + "]";
+    jf::array(value[k], 2, at);
+    corners[k] = {jf::number(value[k][0], at + "[0]"), jf::number(value[k][1], at + "[1]")};
+  }
+  return corners;
+}
+
+}  // namespace
+
+nlohmann::json layout_to_json(const PatternLayout& layout) {
+  nlohmann::json tags = nlohmann::json::array();
+  for (const auto& tag : layout.tags) {
+    tags.push_back({{"id", tag.id},
+                    {"corners_px", corners_to_json(tag.corners_px)},
+                    {"corners_m", corners_to_json(tag.corners_m)}});
+  }
+  return {{"display",
+           {{"width_px", layout.display.width_px},
+            {"height_px", layout.display.height_px},
+            {"width_m", layout.display.width_m},
+            {"height_m", layout.display.height_m}}},
+          {"family", layout.family},
+          {"tags", tags}};
+}
+
+PatternLayout layout_from_json(const nlohmann::json& json, const std::string& where) {
+  PatternLayout layout;
+  const auto& display = jf::member(json, "display", where);
+  const std::string dw = where + ": display";
+  layout.display.width_px = jf::integer(jf::member(display, "width_px", dw), dw + ".width_px");
+  layout.display.height_px = jf::integer(jf::member(display, "height_px", dw), dw + ".height_px");
+  layout.display.width_m = jf::number(jf::member(display, "width_m", dw), dw + ".width_m");
+  layout.display.height_m = jf::number(jf::member(display, "height_m", dw), dw + ".height_m");
+  if (layout.display.width_px <= 0 || layout.display.height_px <= 0 ||
+      !(layout.display.width_m > 0) || !(layout.display.height_m > 0)) {
+    throw std::runtime_error(dw + ": sizes must be positive");
+  }
+  layout.family = jf::string(jf::member(json, "family", where), where + ": family");
+  const TagFamily family(layout.family);  // rejects unknown families with the known list
+  const auto& tags = jf::array(jf::member(json, "tags", where), where + ": tags");
+  std::set<int> ids;
+  for (size_t i = 0; i < tags.size(); ++i) {
+    const std::string at = where + ": tags[" + std::to_string(i) + "]";
+    TagPlacement tag;
+    tag.id = jf::integer(jf::member(tags[i], "id", at), at + ".id");
+    if (tag.id < 0 || tag.id >= family.code_count()) {
+      throw std::runtime_error(at + ".id: " + std::to_string(tag.id) + " is not in " +
+                               layout.family);
+    }
+    if (!ids.insert(tag.id).second) {
+      throw std::runtime_error(at + ".id: " + std::to_string(tag.id) + " appears twice");
+    }
+    tag.corners_px = corners_from_json(jf::member(tags[i], "corners_px", at), at + ".corners_px");
+    tag.corners_m = corners_from_json(jf::member(tags[i], "corners_m", at), at + ".corners_m");
+    layout.tags.push_back(tag);
+  }
+  if (layout.tags.empty()) throw std::runtime_error(where + ": tags: the layout has no tags");
+  return layout;
+}
+
+PatternLayout read_layout(const std::string& path) {
+  return layout_from_json(jf::read_file(path), path);
+}
+
+void write_layout(const std::string& path, const PatternLayout& layout) {
+  jf::write_file(path, layout_to_json(layout));
+}
+
+}  // namespace chaserig::calibration

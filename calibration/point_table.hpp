@@ -1,0 +1,16 @@
+// The point-pair table read by `chaserig calibrate points --points FILE`: one pair per line,
+// "capture_x,capture_y,capture_z,screen_x,screen_y,screen_z" in metres, separated by commas, tabs
+// or spaces; lines starting with '#' and a first line starting with "capture_x" are skipped.
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "calibration/point_registration.hpp"
+
+namespace chaserig::calibration {
+
+// Throws std::runtime_error naming the file and line of the first malformed line.
+std::vector<PointPair> read_point_table(const std::string& path);
+
+}  // namespace chaserig::calibration

@@ -1,0 +1,3 @@
+chaserig_test(calibration
+  SOURCES tag_detector_test.cpp screen_pose_test.cpp synthetic_camera.cpp
+  LIBS chaserig_calibration)
