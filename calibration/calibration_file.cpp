@@ -34,8 +34,8 @@ CalibrationFile read_calibration(const std::string& path) {
     const std::string at = tw + "[" + std::to_string(r) + "]";
     jf::array(t[static_cast<size_t>(r)], 4, at);
     for (int c = 0; c < 4; ++c) {
-      out.T_screen_from_capture(r, c) = jf::number(t[static_cast<size_t>(r)][static_cast<size_t>(c)],
-                                                   at + "[" + std::to_string(c) + "]");
+      out.T_screen_from_capture(r, c) = jf::number(
+          t[static_cast<size_t>(r)][static_cast<size_t>(c)], at + "[" + std::to_string(c) + "]");
     }
   }
   const Eigen::Matrix4d& T = out.T_screen_from_capture;
@@ -49,7 +49,8 @@ CalibrationFile read_calibration(const std::string& path) {
   }
   out.rms_mm = jf::number(jf::member(json, "rms_mm", path), path + ": rms_mm");
   if (out.rms_mm < 0) throw std::runtime_error(path + ": rms_mm: must not be negative");
-  const auto& residuals = jf::array(jf::member(json, "residuals_mm", path), path + ": residuals_mm");
+  const auto& residuals =
+      jf::array(jf::member(json, "residuals_mm", path), path + ": residuals_mm");
   for (size_t i = 0; i < residuals.size(); ++i) {
     out.residuals_mm.push_back(
         jf::number(residuals[i], path + ": residuals_mm[" + std::to_string(i) + "]"));

@@ -58,11 +58,10 @@ IntrinsicsResult calibrate_intrinsics(const PatternLayout& board,
 
   while (true) {
     if (static_cast<int>(usable.size()) < options.min_views) {
-      throw std::runtime_error(
-          "camera calibration: " + std::to_string(usable.size()) + " usable views of " +
-          std::to_string(views.size()) + " (a view needs " +
-          std::to_string(options.min_tags_per_view) + " board tags), need at least " +
-          std::to_string(options.min_views));
+      throw std::runtime_error("camera calibration: " + std::to_string(usable.size()) +
+                               " usable views of " + std::to_string(views.size()) +
+                               " (a view needs " + std::to_string(options.min_tags_per_view) +
+                               " board tags), need at least " + std::to_string(options.min_views));
     }
     std::vector<std::vector<cv::Point3f>> object;
     std::vector<std::vector<cv::Point2f>> image;

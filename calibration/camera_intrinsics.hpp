@@ -19,11 +19,11 @@ struct IntrinsicsOptions {
 };
 
 struct IntrinsicsResult {
-  CameraModel camera;                 // rms_px over the views kept
-  std::vector<int> view_index;        // input index of each view used in the fit
-  std::vector<double> view_rms_px;    // per used view, same order, from the final fit
-  std::vector<int> dropped_views;     // input indices dropped as outliers
-  std::vector<int> skipped_views;     // input indices with too few board tags
+  CameraModel camera;               // rms_px over the views kept
+  std::vector<int> view_index;      // input index of each view used in the fit
+  std::vector<double> view_rms_px;  // per used view, same order, from the final fit
+  std::vector<int> dropped_views;   // input indices dropped as outliers
+  std::vector<int> skipped_views;   // input indices with too few board tags
 };
 
 // `views[i]`: the detections in image i; `board`: the board's layout (corners_m in the board

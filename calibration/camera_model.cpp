@@ -41,7 +41,8 @@ CameraModel read_camera(const std::string& path) {
   }
   const auto& dist = jf::array(jf::member(json, "dist", path), 5, path + ": dist");
   for (int i = 0; i < 5; ++i) {
-    camera.dist[i] = jf::number(dist[static_cast<size_t>(i)], path + ": dist[" + std::to_string(i) + "]");
+    camera.dist[i] =
+        jf::number(dist[static_cast<size_t>(i)], path + ": dist[" + std::to_string(i) + "]");
   }
   camera.rms_px = jf::number(jf::member(json, "rms_px", path), path + ": rms_px");
   return camera;
@@ -50,12 +51,13 @@ CameraModel read_camera(const std::string& path) {
 void write_camera(const std::string& path, const CameraModel& camera) {
   nlohmann::json k = nlohmann::json::array();
   for (int r = 0; r < 3; ++r) k.push_back({camera.K(r, 0), camera.K(r, 1), camera.K(r, 2)});
-  jf::write_file(path, {{"width", camera.width},
-                        {"height", camera.height},
-                        {"K", k},
-                        {"dist", {camera.dist[0], camera.dist[1], camera.dist[2], camera.dist[3],
-                                  camera.dist[4]}},
-                        {"rms_px", camera.rms_px}});
+  jf::write_file(
+      path,
+      {{"width", camera.width},
+       {"height", camera.height},
+       {"K", k},
+       {"dist", {camera.dist[0], camera.dist[1], camera.dist[2], camera.dist[3], camera.dist[4]}},
+       {"rms_px", camera.rms_px}});
 }
 
 }  // namespace chaserig::calibration

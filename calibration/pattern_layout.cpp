@@ -17,7 +17,8 @@ Point2 pixel_to_screen_m(const DisplayGeometry& d, const Point2& px) {
 }
 
 Point2 screen_m_to_pixel(const DisplayGeometry& d, const Point2& m) {
-  return {m[0] * d.width_px / d.width_m - 0.5, (d.height_m - m[1]) * d.height_px / d.height_m - 0.5};
+  return {m[0] * d.width_px / d.width_m - 0.5,
+          (d.height_m - m[1]) * d.height_px / d.height_m - 0.5};
 }
 
 const TagPlacement* PatternLayout::find(int id) const {
@@ -45,7 +46,8 @@ PatternLayout layout_grid(const DisplayGeometry& display, const TagFamily& famil
       !(display.height_m > 0)) {
     throw std::invalid_argument("display geometry must have positive pixel and metre sizes");
   }
-  if (grid.rows < 1 || grid.cols < 1) throw std::invalid_argument("grid rows and cols must be >= 1");
+  if (grid.rows < 1 || grid.cols < 1)
+    throw std::invalid_argument("grid rows and cols must be >= 1");
   if (grid.tag_px < family.border_modules()) {
     throw std::invalid_argument("grid tag_px must be at least " +
                                 std::to_string(family.border_modules()) + " for " + family.name());
@@ -65,8 +67,8 @@ PatternLayout layout_grid(const DisplayGeometry& display, const TagFamily& famil
   const int top = grid.top < 0 ? (display.height_px - height) / 2 : grid.top;
   if (left < 0 || top < 0 || left + width > display.width_px || top + height > display.height_px) {
     throw std::invalid_argument("a " + std::to_string(grid.rows) + "x" + std::to_string(grid.cols) +
-                                " grid of " + std::to_string(grid.tag_px) + " px tags does not fit " +
-                                std::to_string(display.width_px) + "x" +
+                                " grid of " + std::to_string(grid.tag_px) +
+                                " px tags does not fit " + std::to_string(display.width_px) + "x" +
                                 std::to_string(display.height_px) + " px");
   }
   const int last_id = grid.first_id + grid.rows * grid.cols - 1;

@@ -43,7 +43,8 @@ Eigen::Matrix4d fit(const std::vector<PointPair>& pairs, const std::vector<size_
 
 std::vector<double> residuals_mm(const std::vector<PointPair>& pairs, const Eigen::Matrix4d& T) {
   std::vector<double> out;
-  for (const auto& pair : pairs) out.push_back(1e3 * fitting::norm(apply(T, pair.capture_m) - pair.screen_m));
+  for (const auto& pair : pairs)
+    out.push_back(1e3 * fitting::norm(apply(T, pair.capture_m) - pair.screen_m));
   return out;
 }
 
@@ -58,8 +59,8 @@ std::vector<size_t> inliers_of(const std::vector<double>& residuals, double inli
 // The triples RANSAC tries: all of them when few, else `count` random ones (fixed seed).
 std::vector<std::array<size_t, 3>> triples(size_t n, int count, unsigned seed) {
   std::vector<std::array<size_t, 3>> out;
-  const double all = static_cast<double>(n) * static_cast<double>(n - 1) *
-                     static_cast<double>(n - 2) / 6.0;
+  const double all =
+      static_cast<double>(n) * static_cast<double>(n - 1) * static_cast<double>(n - 2) / 6.0;
   if (all <= count) {
     for (size_t a = 0; a < n; ++a)
       for (size_t b = a + 1; b < n; ++b)
@@ -93,9 +94,9 @@ Registration register_points(const std::vector<PointPair>& pairs,
   for (size_t i = 0; i < all.size(); ++i) all[i] = i;
   for (bool capture : {true, false}) {
     if (lateral_spread_m(column_points(pairs, capture, all)) < kMinSpreadM) {
-      throw std::invalid_argument(std::string("point registration: the ") +
-                                  (capture ? "capture" : "screen") +
-                                  " points are collinear (or coincide); spread them over the screen");
+      throw std::invalid_argument(
+          std::string("point registration: the ") + (capture ? "capture" : "screen") +
+          " points are collinear (or coincide); spread them over the screen");
     }
   }
 
@@ -151,8 +152,7 @@ Registration register_points(const std::vector<PointPair>& pairs,
     why << "only " << out.inlier_count << " of " << pairs.size() << " pairs agree within "
         << options.inlier_mm << " mm";
   } else if (out.rms_mm > options.max_rms_mm) {
-    why << "RMS residual " << out.rms_mm << " mm is over the " << options.max_rms_mm
-        << " mm limit";
+    why << "RMS residual " << out.rms_mm << " mm is over the " << options.max_rms_mm << " mm limit";
   }
   out.refusal = why.str();
   out.accepted = out.refusal.empty();

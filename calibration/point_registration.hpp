@@ -17,8 +17,8 @@ struct PointPair {
 
 struct RegistrationOptions {
   bool with_scale = false;
-  double inlier_mm = 10.0;   // a pair further than this from the fit is an outlier
-  double max_rms_mm = 5.0;   // refuse the calibration when the inliers' RMS is over this
+  double inlier_mm = 10.0;      // a pair further than this from the fit is an outlier
+  double max_rms_mm = 5.0;      // refuse the calibration when the inliers' RMS is over this
   int ransac_iterations = 500;  // random 3-point samples; all triples when there are fewer
   unsigned seed = 1;
 };

@@ -9,7 +9,6 @@ using fitting::operator+;
 using fitting::operator-;
 using fitting::operator*;
 
-
 std::optional<StillPoint> still_average(std::span<const TimedPoint> samples,
                                         const StillWindowOptions& options) {
   if (samples.empty()) return std::nullopt;

@@ -16,8 +16,8 @@ struct TimedPoint {
 };
 
 struct StillWindowOptions {
-  double window_s = 0.5;        // how long the point must be held
-  double max_spread_mm = 2.0;   // every sample within this distance of the window's mean
+  double window_s = 0.5;       // how long the point must be held
+  double max_spread_mm = 2.0;  // every sample within this distance of the window's mean
   int min_samples = 10;
 };
 

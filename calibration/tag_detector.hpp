@@ -1,5 +1,6 @@
 // AprilTag detection with libapriltag 3.3, returning corners in OpenCV's pixel convention.
-// Corner order and pixel convention are documented on TagDetection; every other file relies on them.
+// Corner order and pixel convention are documented on TagDetection; every other file relies on
+// them.
 #pragma once
 
 #include <array>
@@ -21,7 +22,7 @@ struct DetectorOptions {
   double decimate = 2.0;
   int threads = 1;
   bool refine_edges = true;
-  double blur_sigma = 0.0;        // Gaussian blur before quad search, px; helps very noisy images
+  double blur_sigma = 0.0;  // Gaussian blur before quad search, px; helps very noisy images
   double decode_sharpening = 0.25;
   int max_hamming = 2;  // bits corrected when decoding; more raises false positives
 };

@@ -9,7 +9,8 @@
 namespace chaserig::calibration {
 
 // The family's bitmap of tag `id`: total_modules() x total_modules(), CV_8UC1, 0 black, 255
-// white, upright as apriltag_to_image draws it. Throws std::out_of_range for an id not in the family.
+// white, upright as apriltag_to_image draws it. Throws std::out_of_range for an id not in the
+// family.
 cv::Mat tag_modules(const TagFamily& family, int id);
 
 // Draws tag `id` on a CV_8UC1 canvas so that its black-border square (border_modules() wide) has

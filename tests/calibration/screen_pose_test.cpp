@@ -52,7 +52,7 @@ TEST_P(ScreenPoseAccuracy, RecoversCameraPoseWithinOneMillimetreAndATenthDegree)
   const Eigen::Vector3d centre(layout.display.width_m / 2, layout.display.height_m / 2, 0);
   const Eigen::Matrix4d truth =
       synthetic::look_at(centre + Eigen::Vector3d(c.side_m, c.up_m, c.distance_m),
-                       centre + Eigen::Vector3d(0.03, -0.02, 0));
+                         centre + Eigen::Vector3d(0.03, -0.02, 0));
   const cv::Mat image =
       synthetic::render_view(grid, layout, texture, truth.inverse(), synthetic::RenderOptions{});
   // Decimation biases small tags' corners by up to 0.05 px; calibration detects at full resolution.
@@ -64,7 +64,8 @@ TEST_P(ScreenPoseAccuracy, RecoversCameraPoseWithinOneMillimetreAndATenthDegree)
 
   const ScreenPose pose = estimate_screen_pose(camera, layout, {detections});
   const double position_error_mm =
-      1e3 * (pose.T_screen_from_camera.topRightCorner<3, 1>() - truth.topRightCorner<3, 1>()).norm();
+      1e3 *
+      (pose.T_screen_from_camera.topRightCorner<3, 1>() - truth.topRightCorner<3, 1>()).norm();
   EXPECT_LT(position_error_mm, 1.0);
   EXPECT_LT(rotation_error_deg(pose.T_screen_from_camera, truth), 0.1);
   EXPECT_LT(pose.rms_mm, 1.0);

@@ -24,7 +24,8 @@ RayGrid::RayGrid(const CameraModel& camera, int supersample)
   rays_ = cv::Mat(h, w, CV_64FC2);
   for (int y = 0; y < h; ++y) {
     for (int x = 0; x < w; ++x) {
-      const auto& r = rays[static_cast<size_t>(y) * static_cast<size_t>(w) + static_cast<size_t>(x)];
+      const auto& r =
+          rays[static_cast<size_t>(y) * static_cast<size_t>(w) + static_cast<size_t>(x)];
       rays_.at<cv::Vec2d>(y, x) = {r.x, r.y};
     }
   }
