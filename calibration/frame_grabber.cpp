@@ -1,6 +1,7 @@
 // Opens camera:N with OpenCV's default backend and converts frames to grey.
 #include "calibration/frame_grabber.hpp"
 
+#include <opencv2/core/utils/logger.hpp>
 #include <opencv2/imgproc.hpp>
 #include <opencv2/videoio.hpp>
 #include <stdexcept>
@@ -22,6 +23,8 @@ FrameGrabber::FrameGrabber(const std::string& uri)
   if (index < 0 || used != uri.size() - scheme.size()) {
     throw std::runtime_error("device '" + uri + "': expected camera:N (N = 0, 1, ...)");
   }
+  // OpenCV logs each backend it tries; our one error below says what matters.
+  cv::utils::logging::setLogLevel(cv::utils::logging::LOG_LEVEL_ERROR);
   if (!capture_->open(index)) {
     throw std::runtime_error("device '" + uri + "': cannot open camera " + std::to_string(index) +
                              " (no /dev/video" + std::to_string(index) + "?)");

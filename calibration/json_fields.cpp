@@ -33,7 +33,9 @@ const nlohmann::json& member(const nlohmann::json& object, const std::string& ke
                              const std::string& where) {
   if (!object.is_object()) fail(where, "expected an object");
   const auto it = object.find(key);
-  if (it == object.end()) fail(where + "." + key, "missing");
+  // Inside a file ("f.json: display") fields join with '.', at its top with ': '.
+  const bool nested = where.find(": ") != std::string::npos;
+  if (it == object.end()) fail(where + (nested ? "." : ": ") + key, "missing");
   return *it;
 }
 

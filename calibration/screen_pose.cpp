@@ -19,9 +19,16 @@ struct Match {
   std::array<Point2, 4> screen_m;
 };
 
+// "0-39 41 50-52": runs of consecutive ids collapsed, so a whole grid stays one short line.
 std::string id_list(const std::set<int>& ids) {
   std::string out;
-  for (int id : ids) out += (out.empty() ? "" : " ") + std::to_string(id);
+  for (auto it = ids.begin(); it != ids.end();) {
+    const int first = *it;
+    int last = first;
+    while (++it != ids.end() && *it == last + 1) ++last;
+    out += (out.empty() ? "" : " ") + std::to_string(first);
+    if (last > first) out += "-" + std::to_string(last);
+  }
   return out;
 }
 

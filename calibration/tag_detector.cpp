@@ -5,6 +5,7 @@
 #include <apriltag.h>
 
 #include <algorithm>
+#include <filesystem>
 #include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
 #include <stdexcept>
@@ -61,6 +62,8 @@ std::vector<TagDetection> TagDetector::detect(const cv::Mat& gray) const {
 }
 
 cv::Mat read_gray_image(const std::string& path) {
+  // Checked first: imread would also print its own warning for a missing file.
+  if (!std::filesystem::is_regular_file(path)) throw std::runtime_error(path + ": no such file");
   cv::Mat image = cv::imread(path, cv::IMREAD_GRAYSCALE);
   if (image.empty()) throw std::runtime_error(path + ": cannot read image");
   return image;

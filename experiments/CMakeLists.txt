@@ -9,10 +9,12 @@ add_library(chaserig_experiments
   command_recover.cpp
   command_run.cpp
   command_version.cpp
+  command_board.cpp
+  command_calibrate.cpp
 )
 target_include_directories(chaserig_experiments PUBLIC ${CHASERIG_SOURCE_ROOT})
 target_link_libraries(chaserig_experiments PUBLIC CLI11::CLI11 chaserig_stimulus chaserig_acquisition
-  chaserig_fitting
+  chaserig_calibration chaserig_fitting
   PRIVATE chaserig_warnings)
 
 add_executable(chaserig main.cpp)

@@ -9,6 +9,8 @@ void add_devices_command(CLI::App& app);
 void add_import_command(CLI::App& app);
 void add_recover_command(CLI::App& app);
 void add_version_command(CLI::App& app);
+void add_board_command(CLI::App& app);
+void add_calibrate_command(CLI::App& app);
 
 namespace {
 int g_exit_code = kExitOk;
@@ -21,6 +23,7 @@ const std::vector<AddCommand>& all_commands() {
   static const std::vector<AddCommand> commands = {
       add_run_command,    add_demo_command,    add_devices_command,
       add_import_command, add_recover_command, add_version_command,
+      add_board_command,  add_calibrate_command,
   };
   return commands;
 }

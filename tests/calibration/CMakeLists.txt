@@ -1,4 +1,9 @@
 chaserig_test(calibration
-  SOURCES tag_detector_test.cpp pattern_layout_test.cpp screen_pose_test.cpp camera_intrinsics_test.cpp
-          point_registration_test.cpp calibration_file_test.cpp synthetic_camera.cpp
+  SOURCES tag_detector_test.cpp pattern_layout_test.cpp screen_pose_test.cpp
+          camera_intrinsics_test.cpp point_registration_test.cpp calibration_file_test.cpp
+          synthetic_camera.cpp
   LIBS chaserig_calibration)
+
+chaserig_test(calibrate_command
+  SOURCES calibrate_command_test.cpp synthetic_camera.cpp
+  LIBS chaserig_experiments chaserig_calibration)

@@ -37,9 +37,9 @@ std::vector<std::vector<TagDetection>> board_views() {
     const PatternLayout layout = board();
     const cv::Mat texture = render_layout(layout);
     const Eigen::Vector3d centre(0.15, 0.11, 0.0);
-    const Eigen::Vector3d offsets[] = {{0, 0, 0.40},        {0.17, 0.0, 0.36},  {-0.17, 0.04, 0.36},
-                                       {0.0, 0.18, 0.36},   {0.02, -0.17, 0.37}, {0.14, 0.13, 0.38},
-                                       {-0.13, -0.12, 0.35}};
+    const Eigen::Vector3d offsets[] = {
+        {0, 0, 0.40},        {0.17, 0.0, 0.36},  {-0.17, 0.04, 0.36}, {0.0, 0.18, 0.36},
+        {0.02, -0.17, 0.37}, {0.14, 0.13, 0.38}, {-0.13, -0.12, 0.35}};
     DetectorOptions options;
     options.decimate = 1.0;
     const TagDetector detector(options);
@@ -48,7 +48,8 @@ std::vector<std::vector<TagDetection>> board_views() {
     for (const auto& offset : offsets) {
       Eigen::Matrix4d T_board_from_camera = synthetic::look_at(centre + offset, centre);
       const double roll = 0.3 * (static_cast<double>(seed % 3) - 1.0);
-      const Eigen::Matrix3d spin = Eigen::AngleAxisd(roll, Eigen::Vector3d::UnitZ()).toRotationMatrix();
+      const Eigen::Matrix3d spin =
+          Eigen::AngleAxisd(roll, Eigen::Vector3d::UnitZ()).toRotationMatrix();
       T_board_from_camera.topLeftCorner<3, 3>() = T_board_from_camera.topLeftCorner<3, 3>() * spin;
       synthetic::RenderOptions render;
       render.seed = seed++;
@@ -91,9 +92,18 @@ TEST(CameraIntrinsics, DropsAViewWithBadCorners) {
 }
 
 TEST(CameraIntrinsics, RefusesTooFewViews) {
-  auto views = board_views();
-  views.resize(2);
-  views.push_back({});  // an image without tags
+  // Two views seeing the whole board, and an image without tags.
+  std::vector<std::vector<TagDetection>> views(3);
+  for (size_t v = 0; v < 2; ++v) {
+    for (const auto& tag : board().tags) {
+      TagDetection det;
+      det.id = tag.id;
+      for (size_t k = 0; k < 4; ++k)
+        det.corners_px[k] = {tag.corners_px[k][0] / 3,
+                             tag.corners_px[k][1] / 3 + static_cast<double>(v)};
+      views[v].push_back(det);
+    }
+  }
   try {
     calibrate_intrinsics(board(), views, {640, 480});
     ADD_FAILURE() << "two views accepted";

@@ -41,44 +41,42 @@ struct PoseCase {
   double up_m;
 };
 
-class ScreenPoseAccuracy : public ::testing::TestWithParam<PoseCase> {};
-
-TEST_P(ScreenPoseAccuracy, RecoversCameraPoseWithinOneMillimetreAndATenthDegree) {
-  static const CameraModel camera = test_camera();
-  static const synthetic::RayGrid grid(camera, 2);
-  static const PatternLayout layout = screen_layout();
-  static const cv::Mat texture = render_layout(layout);
-  const auto c = GetParam();
-  const Eigen::Vector3d centre(layout.display.width_m / 2, layout.display.height_m / 2, 0);
-  const Eigen::Matrix4d truth =
-      synthetic::look_at(centre + Eigen::Vector3d(c.side_m, c.up_m, c.distance_m),
-                         centre + Eigen::Vector3d(0.03, -0.02, 0));
-  const cv::Mat image =
-      synthetic::render_view(grid, layout, texture, truth.inverse(), synthetic::RenderOptions{});
+// One test over all distances: the camera's ray grid is the slow part and is built once.
+TEST(ScreenPose, RecoversCameraPoseWithinOneMillimetreAndATenthDegreeAt06To12m) {
+  const CameraModel camera = test_camera();
+  const synthetic::RayGrid grid(camera, 2);
+  const PatternLayout layout = screen_layout();
+  const cv::Mat texture = render_layout(layout);
   // Decimation biases small tags' corners by up to 0.05 px; calibration detects at full resolution.
   DetectorOptions options;
   options.decimate = 1.0;
   const TagDetector detector(options);
-  const auto detections = detector.detect(image);
-  ASSERT_GE(detections.size(), 20u);
+  for (const auto& c : {PoseCase{0.6, 0.0, 0.0}, PoseCase{0.8, 0.25, 0.1},
+                        PoseCase{1.0, -0.3, -0.15}, PoseCase{1.2, 0.4, 0.2}}) {
+    SCOPED_TRACE(c.distance_m);
+    const Eigen::Vector3d centre(layout.display.width_m / 2, layout.display.height_m / 2, 0);
+    const Eigen::Matrix4d truth =
+        synthetic::look_at(centre + Eigen::Vector3d(c.side_m, c.up_m, c.distance_m),
+                           centre + Eigen::Vector3d(0.03, -0.02, 0));
+    const cv::Mat image =
+        synthetic::render_view(grid, layout, texture, truth.inverse(), synthetic::RenderOptions{});
+    const auto detections = detector.detect(image);
+    ASSERT_GE(detections.size(), 20u);
 
-  const ScreenPose pose = estimate_screen_pose(camera, layout, {detections});
-  const double position_error_mm =
-      1e3 *
-      (pose.T_screen_from_camera.topRightCorner<3, 1>() - truth.topRightCorner<3, 1>()).norm();
-  EXPECT_LT(position_error_mm, 1.0);
-  EXPECT_LT(rotation_error_deg(pose.T_screen_from_camera, truth), 0.1);
-  EXPECT_LT(pose.rms_mm, 1.0);
-  EXPECT_NEAR(pose.distance_m, truth(2, 3), 1e-3);
-  // A tag cut by the image edge can decode (with bit errors) on a wrong quad; the fit drops it.
-  EXPECT_LE(pose.dropped_tag_ids.size(), 1u);
-  EXPECT_EQ(pose.corners_used,
-            4 * static_cast<int>(detections.size() - pose.dropped_tag_ids.size()));
+    const ScreenPose pose = estimate_screen_pose(camera, layout, {detections});
+    const double position_error_mm =
+        1e3 *
+        (pose.T_screen_from_camera.topRightCorner<3, 1>() - truth.topRightCorner<3, 1>()).norm();
+    EXPECT_LT(position_error_mm, 1.0);
+    EXPECT_LT(rotation_error_deg(pose.T_screen_from_camera, truth), 0.1);
+    EXPECT_LT(pose.rms_mm, 1.0);
+    EXPECT_NEAR(pose.distance_m, truth(2, 3), 1e-3);
+    // A tag cut by the image edge can decode (with bit errors) on a wrong quad; the fit drops it.
+    EXPECT_LE(pose.dropped_tag_ids.size(), 1u);
+    EXPECT_EQ(pose.corners_used,
+              4 * static_cast<int>(detections.size() - pose.dropped_tag_ids.size()));
+  }
 }
-
-INSTANTIATE_TEST_SUITE_P(Distances, ScreenPoseAccuracy,
-                         ::testing::Values(PoseCase{0.6, 0.0, 0.0}, PoseCase{0.8, 0.25, 0.1},
-                                           PoseCase{1.0, -0.3, -0.15}, PoseCase{1.2, 0.4, 0.2}));
 
 TEST(ScreenPose, RefusesDetectionsNotInTheLayout) {
   const CameraModel camera = test_camera();

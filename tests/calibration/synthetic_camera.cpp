@@ -20,7 +20,11 @@ RayGrid::RayGrid(const CameraModel& camera, int supersample)
       pixels.emplace_back((x + 0.5) / supersample - 0.5, (y + 0.5) / supersample - 0.5);
     }
   }
-  const auto rays = undistort_normalized(camera, pixels);
+  // A fixed 20 iterations (no per-point error check) converge to 1e-9 for these distortions and
+  // are several times faster than undistort_normalized's criteria over millions of points.
+  std::vector<cv::Point2d> rays;
+  cv::undistortPoints(pixels, rays, camera.K, camera.dist, cv::noArray(), cv::noArray(),
+                      cv::TermCriteria(cv::TermCriteria::COUNT, 20, 0.0));
   rays_ = cv::Mat(h, w, CV_64FC2);
   for (int y = 0; y < h; ++y) {
     for (int x = 0; x < w; ++x) {
