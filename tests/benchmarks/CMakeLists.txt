@@ -6,3 +6,7 @@ chaserig_benchmark(decompose_speed SOURCES decompose_speed.cpp LIBS chaserig_fit
 chaserig_benchmark(model_recovery
   SOURCES model_recovery_bench.cpp
   LIBS chaserig_synthetic_chasing chaserig_fitting)
+# Calibration: AprilTag detection time and screen-pose accuracy against noise.
+chaserig_benchmark(calibration
+  SOURCES calibration_benchmark.cpp ../calibration/synthetic_camera.cpp
+  LIBS chaserig_calibration)

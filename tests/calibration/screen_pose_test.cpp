@@ -6,6 +6,7 @@
 
 #include <Eigen/Dense>
 #include <cmath>
+#include <cstdio>
 
 #include "calibration/layout_json.hpp"
 #include "calibration/tag_detector.hpp"
@@ -67,6 +68,10 @@ TEST(ScreenPose, RecoversCameraPoseWithinOneMillimetreAndATenthDegreeAt06To12m) 
     const double position_error_mm =
         1e3 *
         (pose.T_screen_from_camera.topRightCorner<3, 1>() - truth.topRightCorner<3, 1>()).norm();
+    std::printf("%.1f m: position error %.3f mm, rotation error %.4f deg, rms %.3f mm, %zu tags\n",
+                c.distance_m, position_error_mm,
+                rotation_error_deg(pose.T_screen_from_camera, truth), pose.rms_mm,
+                detections.size());
     EXPECT_LT(position_error_mm, 1.0);
     EXPECT_LT(rotation_error_deg(pose.T_screen_from_camera, truth), 0.1);
     EXPECT_LT(pose.rms_mm, 1.0);
