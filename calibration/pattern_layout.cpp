@@ -13,12 +13,11 @@ namespace chaserig::calibration {
 Point2 pixel_to_screen_m(const DisplayGeometry& d, const Point2& px) {
   const double pitch_x = d.width_m / d.width_px;
   const double pitch_y = d.height_m / d.height_px;
-  return {(px[0] + 0.5) * pitch_x, d.height_m - (px[1] + 0.5) * pitch_y};
+  return {px[0] * pitch_x, d.height_m - px[1] * pitch_y};
 }
 
 Point2 screen_m_to_pixel(const DisplayGeometry& d, const Point2& m) {
-  return {m[0] * d.width_px / d.width_m - 0.5,
-          (d.height_m - m[1]) * d.height_px / d.height_m - 0.5};
+  return {m[0] * d.width_px / d.width_m, (d.height_m - m[1]) * d.height_px / d.height_m};
 }
 
 const TagPlacement* PatternLayout::find(int id) const {
@@ -29,8 +28,8 @@ const TagPlacement* PatternLayout::find(int id) const {
 }
 
 TagPlacement place_tag(const DisplayGeometry& display, int id, int left, int top, int tag_px) {
-  const double l = left - 0.5;
-  const double t = top - 0.5;
+  const double l = left;
+  const double t = top;
   const double r = l + tag_px;
   const double b = t + tag_px;
   TagPlacement tag;

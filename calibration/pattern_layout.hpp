@@ -21,15 +21,19 @@ struct DisplayGeometry {
   double height_m = 0.0;
 };
 
-// Pixel <-> screen frame. Pixels: OpenCV convention, origin top-left, u right, v down, centre of
-// pixel (i, j) at (i, j), so the active area spans [-0.5, width_px - 0.5]. Screen frame: origin at
-// the bottom-left corner of the active area, x right, y up, metres. So pixel (0, 0)'s centre is at
-// (0.5, height_px - 0.5) pixel pitches from the origin.
+// Pixel <-> screen frame. Display pixels are continuous, as in stimulus::DisplayGeometry and as
+// libapriltag 3.3 reports corners: origin at the top-left corner of the top-left pixel, u right,
+// v down, so pixel (i, j) spans [i, i+1] x [j, j+1] and its centre is (i + 0.5, j + 0.5); the
+// active area spans [0, width_px] x [0, height_px]. (Camera images use OpenCV's convention
+// instead, pixel centres at integers: see TagDetection.) Screen frame: origin at the bottom-left
+// corner of the active area, x right, y up, metres.
 Point2 pixel_to_screen_m(const DisplayGeometry& display, const Point2& px);
 Point2 screen_m_to_pixel(const DisplayGeometry& display, const Point2& m);
 
 // One tag: corners in libapriltag's order (see TagDetection: bottom-left, bottom-right, top-right,
-// top-left of the black-border square as seen upright), corners_px in the convention above.
+// top-left of the black-border square as seen upright), corners_px in the display convention
+// above (libapriltag's own, so a raw apriltag_detector_detect on the image returns them directly;
+// TagDetection's OpenCV-convention corners are 0.5 px smaller).
 struct TagPlacement {
   int id = 0;
   std::array<Point2, 4> corners_px;
@@ -46,7 +50,8 @@ struct PatternLayout {
 };
 
 // A tag drawn upright with its black-border square's top-left pixel at integer (left, top) and
-// edge tag_px pixels (whole pixels, so the presenter's drawing is crisp).
+// edge tag_px pixels (whole pixels, so the presenter's drawing is crisp): corners_px are then
+// (left, top + tag_px), (left + tag_px, top + tag_px), (left + tag_px, top), (left, top).
 TagPlacement place_tag(const DisplayGeometry& display, int id, int left, int top, int tag_px);
 
 // A grid of rows x cols tags, ids first_id.. in row-major order from the top-left.

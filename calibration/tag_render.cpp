@@ -24,8 +24,8 @@ std::vector<std::vector<Overlap>> overlaps(int first, int last, double start, do
                                            int modules) {
   std::vector<std::vector<Overlap>> out(static_cast<size_t>(last - first + 1));
   for (int p = first; p <= last; ++p) {
-    const double lo = p - 0.5;
-    const double hi = p + 0.5;
+    const double lo = p;
+    const double hi = p + 1.0;
     const int m_lo = std::max(0, static_cast<int>(std::floor((lo - start) / size)));
     const int m_hi = std::min(modules - 1, static_cast<int>(std::floor((hi - start) / size)));
     for (int m = m_lo; m <= m_hi; ++m) {
@@ -65,10 +65,10 @@ void draw_tag(cv::Mat& canvas, const TagFamily& family, int id, double left_px, 
   const double y0 = top_px - ring_px;
   const double extent = total * module_px;
 
-  const int u_first = std::max(0, static_cast<int>(std::floor(x0 + 0.5)));
-  const int u_last = std::min(canvas.cols - 1, static_cast<int>(std::ceil(x0 + extent - 0.5)));
-  const int v_first = std::max(0, static_cast<int>(std::floor(y0 + 0.5)));
-  const int v_last = std::min(canvas.rows - 1, static_cast<int>(std::ceil(y0 + extent - 0.5)));
+  const int u_first = std::max(0, static_cast<int>(std::floor(x0)));
+  const int u_last = std::min(canvas.cols - 1, static_cast<int>(std::ceil(x0 + extent)) - 1);
+  const int v_first = std::max(0, static_cast<int>(std::floor(y0)));
+  const int v_last = std::min(canvas.rows - 1, static_cast<int>(std::ceil(y0 + extent)) - 1);
   if (u_first > u_last || v_first > v_last) return;
   const auto cols = overlaps(u_first, u_last, x0, module_px, total);
   const auto rows = overlaps(v_first, v_last, y0, module_px, total);

@@ -14,9 +14,9 @@ namespace chaserig::calibration {
 cv::Mat tag_modules(const TagFamily& family, int id);
 
 // Draws tag `id` on a CV_8UC1 canvas so that its black-border square (border_modules() wide) has
-// its top-left corner at (left_px, top_px) and edge tag_px, in OpenCV pixel coordinates (pixel
-// centres at integers: a square starting at pixel column i has left_px = i - 0.5). The quiet ring
-// outside the border is drawn too. Pixels partly covered are area-weighted blends with the canvas.
+// its top-left corner at (left_px, top_px) and edge tag_px, in continuous pixel coordinates (pixel
+// (i, j) spans [i, i+1] x [j, j+1], as in PatternLayout). The quiet ring outside the border is
+// drawn too. Pixels partly covered are area-weighted blends with the canvas.
 void draw_tag(cv::Mat& canvas, const TagFamily& family, int id, double left_px, double top_px,
               double tag_px);
 

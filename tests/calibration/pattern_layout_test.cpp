@@ -20,10 +20,10 @@ std::string temp_path(const std::string& name) {
 void write_text(const std::string& path, const std::string& text) { std::ofstream(path) << text; }
 
 TEST(PatternLayout, PixelAndScreenFramesAgreeAtTheActiveAreaCorners) {
-  const Point2 top_left_edge = pixel_to_screen_m(kDisplay, {-0.5, -0.5});
+  const Point2 top_left_edge = pixel_to_screen_m(kDisplay, {0.0, 0.0});
   EXPECT_NEAR(top_left_edge[0], 0.0, 1e-12);
   EXPECT_NEAR(top_left_edge[1], 0.54, 1e-12);
-  const Point2 bottom_right_edge = pixel_to_screen_m(kDisplay, {1919.5, 1079.5});
+  const Point2 bottom_right_edge = pixel_to_screen_m(kDisplay, {1920.0, 1080.0});
   EXPECT_NEAR(bottom_right_edge[0], 0.96, 1e-12);
   EXPECT_NEAR(bottom_right_edge[1], 0.0, 1e-12);
   const Point2 back = screen_m_to_pixel(kDisplay, pixel_to_screen_m(kDisplay, {12.25, 700.5}));
@@ -33,10 +33,10 @@ TEST(PatternLayout, PixelAndScreenFramesAgreeAtTheActiveAreaCorners) {
 
 TEST(PatternLayout, PlacesTagCornersBottomLeftFirstCounterClockwise) {
   const TagPlacement tag = place_tag(kDisplay, 3, 100, 200, 80);
-  EXPECT_EQ(tag.corners_px[0], (Point2{99.5, 279.5}));
-  EXPECT_EQ(tag.corners_px[1], (Point2{179.5, 279.5}));
-  EXPECT_EQ(tag.corners_px[2], (Point2{179.5, 199.5}));
-  EXPECT_EQ(tag.corners_px[3], (Point2{99.5, 199.5}));
+  EXPECT_EQ(tag.corners_px[0], (Point2{100, 280}));
+  EXPECT_EQ(tag.corners_px[1], (Point2{180, 280}));
+  EXPECT_EQ(tag.corners_px[2], (Point2{180, 200}));
+  EXPECT_EQ(tag.corners_px[3], (Point2{100, 200}));
   EXPECT_NEAR(tag.corners_m[0][0], 0.050, 1e-12);
   EXPECT_NEAR(tag.corners_m[0][1], 0.54 - 0.140, 1e-12);
   EXPECT_NEAR(tag.corners_m[2][0], 0.090, 1e-12);
@@ -55,7 +55,7 @@ TEST(PatternLayout, GridIsRowMajorFromTheTopLeftAndCentred) {
   EXPECT_GT(layout.tags[1].corners_px[3][0], layout.tags[0].corners_px[3][0]);
   EXPECT_GT(layout.tags[3].corners_px[3][1], layout.tags[0].corners_px[3][1]);
   const double width = 3 * 160 + 2 * 40;
-  EXPECT_DOUBLE_EQ(layout.tags[0].corners_px[3][0], (1920 - width) / 2 - 0.5);
+  EXPECT_DOUBLE_EQ(layout.tags[0].corners_px[3][0], (1920 - width) / 2);
 }
 
 TEST(PatternLayout, FillGridUsesWholeModulesAndFits) {

@@ -48,7 +48,7 @@ TEST(TagRender, ModulesAreTheFamilyBitmapWithBlackBorderAndWhiteRing) {
 TEST(TagRender, WholeModuleSizesDrawCrispPixels) {
   const TagFamily family("tag36h11");
   cv::Mat canvas(100, 100, CV_8UC1, cv::Scalar(128));
-  draw_tag(canvas, family, 7, 19.5, 29.5, 40.0);  // border from pixel 20 to 59, 5 px modules
+  draw_tag(canvas, family, 7, 20.0, 30.0, 40.0);  // border on pixels 20..59, 5 px modules
   cv::Mat unique;
   for (int v = 0; v < 100; ++v) {
     for (int u = 0; u < 100; ++u) {
@@ -80,8 +80,11 @@ TEST_P(DetectFamily, DetectsDrawnTagsAtTheLayoutCornersInLibapriltagOrder) {
     ASSERT_NE(tag, nullptr) << det.id;
     for (size_t k = 0; k < 4; ++k) {
       // Axis-aligned edges are libapriltag's worst case: up to 0.21 px measured here.
-      EXPECT_NEAR(det.corners_px[k].x, tag->corners_px[k][0], 0.25) << det.id << " corner " << k;
-      EXPECT_NEAR(det.corners_px[k].y, tag->corners_px[k][1], 0.25) << det.id << " corner " << k;
+      // Layout pixels are continuous (libapriltag's convention), detections OpenCV's.
+      EXPECT_NEAR(det.corners_px[k].x + kAprilTagToOpenCvPx, tag->corners_px[k][0], 0.25)
+          << det.id << " corner " << k;
+      EXPECT_NEAR(det.corners_px[k].y + kAprilTagToOpenCvPx, tag->corners_px[k][1], 0.25)
+          << det.id << " corner " << k;
     }
     // Corner 0 bottom-left, 1 bottom-right, 2 top-right, 3 top-left for an upright tag.
     EXPECT_LT(det.corners_px[0].x, det.corners_px[1].x);
