@@ -37,6 +37,7 @@ struct DetectorOptions {
 // Pixel convention: OpenCV's, the centre of pixel (i, j) is at (u, v) = (i, j); the image spans
 // [-0.5, width - 0.5]. libapriltag 3.3 reports corners with pixel (i, j) centred at (i + 0.5,
 // j + 0.5), so its coordinates are 0.5 px larger; the detector subtracts kAprilTagToOpenCvPx.
+// (Display layouts keep libapriltag's continuous convention: see PatternLayout.)
 struct TagDetection {
   int id = 0;
   int hamming = 0;
