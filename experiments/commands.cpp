@@ -21,9 +21,8 @@ int exit_code() { return g_exit_code; }
 
 const std::vector<AddCommand>& all_commands() {
   static const std::vector<AddCommand> commands = {
-      add_run_command,    add_demo_command,    add_devices_command,
-      add_import_command, add_recover_command, add_version_command,
-      add_board_command,  add_calibrate_command,
+      add_run_command,     add_demo_command,    add_devices_command, add_import_command,
+      add_recover_command, add_version_command, add_board_command,   add_calibrate_command,
   };
   return commands;
 }
