@@ -11,6 +11,8 @@ void add_fit_command(CLI::App& app);
 void add_model_command(CLI::App& app);
 void add_recover_command(CLI::App& app);
 void add_version_command(CLI::App& app);
+void add_board_command(CLI::App& app);
+void add_calibrate_command(CLI::App& app);
 
 namespace {
 int g_exit_code = kExitOk;
@@ -21,8 +23,18 @@ int exit_code() { return g_exit_code; }
 
 const std::vector<AddCommand>& all_commands() {
   static const std::vector<AddCommand> commands = {
-      add_run_command, add_demo_command,  add_devices_command, add_import_command,
-      add_fit_command, add_model_command, add_recover_command, add_version_command,
+      // clang-format off
+      add_run_command,
+      add_demo_command,
+      add_devices_command,
+      add_import_command,
+      add_fit_command,
+      add_model_command,
+      add_recover_command,
+      add_board_command,
+      add_calibrate_command,
+      add_version_command,
+      // clang-format on
   };
   return commands;
 }

@@ -7,3 +7,7 @@ chaserig_benchmark(model_recovery
   SOURCES model_recovery_bench.cpp
   LIBS chaserig_synthetic_chasing chaserig_fitting)
 chaserig_benchmark(soak SOURCES soak_bench.cpp LIBS chaserig_experiments)
+# Calibration: AprilTag detection time and screen-pose accuracy against noise.
+chaserig_benchmark(calibration
+  SOURCES calibration_benchmark.cpp ../calibration/synthetic_camera.cpp
+  LIBS chaserig_calibration)
