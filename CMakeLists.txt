@@ -24,6 +24,8 @@ find_package(nlohmann_json 3.10 REQUIRED)
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
 find_package(CLI11 REQUIRED)
 find_package(GTest REQUIRED)
+# AprilTag is used by calibration, stimulus and their tests: found once, visible everywhere.
+find_package(apriltag REQUIRED)
 if(CHASERIG_BENCHMARKS)
   find_package(benchmark REQUIRED)
 endif()

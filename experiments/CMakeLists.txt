@@ -10,6 +10,8 @@ add_library(chaserig_experiments
   command_import.cpp
   command_recover.cpp
   command_run.cpp
+  command_pattern.cpp
+  command_character.cpp
   command_version.cpp
 )
 target_include_directories(chaserig_experiments PUBLIC ${CHASERIG_SOURCE_ROOT})

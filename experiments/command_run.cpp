@@ -5,6 +5,7 @@
 
 #include "experiments/commands.hpp"
 #include "experiments/session_runner.hpp"
+#include "stimulus/colour.hpp"
 
 namespace chaserig::experiments {
 
@@ -47,12 +48,55 @@ void add_run_command(CLI::App& app) {
   cmd->add_option("--margin-mm", *margin_mm, "Target margin from the display edges, mm")
       ->check(CLI::Range(0.0, 10000.0));
   cmd->add_flag("--realtime", req->realtime, "Follow real time even with sim: or replay:");
+  auto presenter = std::make_shared<std::string>("auto");
+  auto monitor = std::make_shared<int>(-1);
+  auto schedule = std::make_shared<std::string>("random");
+  auto target_colour = std::make_shared<std::string>("white");
+  auto background = std::make_shared<std::string>("black");
+  auto no_intro = std::make_shared<bool>(false);
+  stimulus::WindowPresenterOptions& w = req->window;
+  cmd->add_option("--presenter", *presenter,
+                  "window, headless, or auto: the window when a display is present")
+      ->check(CLI::IsMember({"auto", "window", "headless"}))
+      ->capture_default_str();
+  cmd->add_option("--monitor", *monitor,
+                  "Fullscreen on this monitor (0 = primary); default windowed")
+      ->check(CLI::Range(0, 63));
+  cmd->add_option("--schedule", *schedule,
+                  "random (the jump schedule) or manual (mouse click/drag moves the target)")
+      ->check(CLI::IsMember({"random", "manual"}))
+      ->capture_default_str();
+  cmd->add_option("--target-mm", w.target_diameter_mm, "Target circle diameter, mm")
+      ->check(CLI::Range(0.1, 1000.0))
+      ->capture_default_str();
+  cmd->add_option("--target-colour", *target_colour, "Target colour: #rrggbb or a name")
+      ->capture_default_str();
+  cmd->add_option("--background", *background, "Background colour: #rrggbb or a name")
+      ->capture_default_str();
+  cmd->add_flag("--photodiode", w.photodiode,
+                "Draw a corner square that flips black/white with every target change");
+  cmd->add_option("--photodiode-mm", w.photodiode_mm, "Photodiode square edge, mm")
+      ->check(CLI::Range(1.0, 200.0))
+      ->capture_default_str();
+  cmd->add_flag("--feedback", w.feedback_cursor, "Show a cursor at the tracked fingertip");
+  cmd->add_flag("--no-intro", *no_intro, "Skip the instruction screen and countdown");
+  cmd->add_option("--countdown", w.countdown_s, "Countdown before the first target, s")
+      ->check(CLI::Range(0.0, 60.0))
+      ->capture_default_str();
   cmd->callback([=] {
     RunRequest r = *req;
     if (*duration > 0) r.duration_s = *duration;
     if (*jumps > 0) r.jumps = *jumps;
     if (!display->empty()) r.display_file = *display;
     r.schedule.margin_m = *margin_mm / 1000.0;
+    r.presenter = *presenter == "window"     ? PresenterChoice::Window
+                  : *presenter == "headless" ? PresenterChoice::Headless
+                                             : PresenterChoice::Auto;
+    if (*monitor >= 0) r.monitor = *monitor;
+    r.window.manual = *schedule == "manual";
+    r.window.intro = !*no_intro;
+    r.window.target_colour = stimulus::parse_colour(*target_colour, "--target-colour");
+    r.window.background = stimulus::parse_colour(*background, "--background");
     const RunResult result = run_session(r);
     print_run_summary(result, std::cout);
     if (result.exit_code != 0) {

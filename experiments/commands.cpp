@@ -11,6 +11,8 @@ void add_fit_command(CLI::App& app);
 void add_model_command(CLI::App& app);
 void add_recover_command(CLI::App& app);
 void add_version_command(CLI::App& app);
+void add_pattern_command(CLI::App& app);
+void add_character_command(CLI::App& app);
 
 namespace {
 int g_exit_code = kExitOk;
@@ -21,8 +23,9 @@ int exit_code() { return g_exit_code; }
 
 const std::vector<AddCommand>& all_commands() {
   static const std::vector<AddCommand> commands = {
-      add_run_command, add_demo_command,  add_devices_command, add_import_command,
-      add_fit_command, add_model_command, add_recover_command, add_version_command,
+      add_run_command,       add_demo_command,    add_devices_command, add_import_command,
+      add_fit_command,       add_model_command,   add_recover_command, add_pattern_command,
+      add_character_command, add_version_command,
   };
   return commands;
 }

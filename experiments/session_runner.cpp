@@ -16,7 +16,10 @@
 #include "acquisition/registry.hpp"
 #include "acquisition/sample_guard.hpp"
 #include "experiments/commands.hpp"
+#include "stimulus/frame_log.hpp"
 #include "stimulus/headless_presenter.hpp"
+#include "stimulus/window_display.hpp"
+#include "stimulus/window_presenter.hpp"
 
 namespace chaserig::experiments {
 
@@ -100,6 +103,26 @@ bool reconnect(acq::Source& source, int& attempts_left) {
   return false;
 }
 
+// The window for a run, or nullptr when Auto finds no display. Throws for a monitor or display
+// file that does not work, and (asked for explicitly) for no display.
+std::unique_ptr<stimulus::GlWindow> open_window(
+    const RunRequest& req, const std::optional<stimulus::DisplayGeometry>& file) {
+  if (req.presenter == PresenterChoice::Headless) return nullptr;
+  try {
+    return std::make_unique<stimulus::GlWindow>(stimulus::window_options_for(req.monitor, file));
+  } catch (const stimulus::DisplayUnavailable&) {
+    if (req.presenter == PresenterChoice::Window || req.monitor) throw;
+    return nullptr;
+  }
+}
+
+// Where the window's frame-interval log goes: beside the simulator's truth, under derivatives/,
+// which BIDS leaves to tools.
+fs::path frame_log_path(const acq::SessionPaths& p) {
+  return p.dataset / "derivatives" / "chaserig-stimulus" / ("sub-" + p.subject) /
+         ("ses-" + p.session) / (p.prefix() + "_frames.tsv");
+}
+
 }  // namespace
 
 RunResult run_session(const RunRequest& req) {
@@ -110,9 +133,26 @@ RunResult run_session(const RunRequest& req) {
 
   ReplayStimulus replay;
   if (is_replay) replay = replay_stimulus(uri);
+  std::optional<stimulus::DisplayGeometry> file_display;
+  if (req.display_file) file_display = stimulus::load_display(*req.display_file);
+  if (req.window.manual && req.presenter == PresenterChoice::Headless) {
+    throw std::invalid_argument(
+        "--schedule manual needs the window presenter (--presenter window)");
+  }
+  if (req.window.manual && (req.jumps || is_replay)) {
+    throw std::invalid_argument(
+        "--schedule manual has no schedule: give --duration, not --jumps or a replay");
+  }
+  std::unique_ptr<stimulus::GlWindow> window = open_window(req, file_display);
+  if (!window && req.window.manual) {
+    throw stimulus::DisplayUnavailable("--schedule manual needs a display for its window");
+  }
   stimulus::DisplayGeometry display;
-  if (req.display_file) {
-    display = stimulus::load_display(*req.display_file);
+  if (window) {
+    display = stimulus::window_display(*window, file_display,
+                                       req.display_file ? req.display_file->string() : "");
+  } else if (file_display) {
+    display = *file_display;
   } else if (replay.display) {
     display = *replay.display;
   }
@@ -121,6 +161,8 @@ RunResult run_session(const RunRequest& req) {
   std::vector<stimulus::ScheduledTarget> schedule;
   if (is_replay) {
     schedule = replay.schedule;
+  } else if (req.window.manual) {
+    if (!end_s) end_s = kDefaultDuration_s;
   } else {
     stimulus::ScheduleOptions so = req.schedule;
     so.seed = req.seed;
@@ -130,7 +172,8 @@ RunResult run_session(const RunRequest& req) {
     if (req.jumps) end_s = stimulus::schedule_end_s(schedule);
   }
 
-  const bool realtime = req.realtime || scheme.paced_by_world(uri);
+  // A window follows real time: its frames are the world's.
+  const bool realtime = req.realtime || scheme.paced_by_world(uri) || window != nullptr;
   std::unique_ptr<acq::Clock> clock;
   if (realtime) {
     clock = std::make_unique<acq::SteadyClock>();
@@ -138,10 +181,20 @@ RunResult run_session(const RunRequest& req) {
     clock = std::make_unique<acq::ManualClock>();
   }
 
-  stimulus::HeadlessPresenter presenter(schedule, display);
+  std::unique_ptr<stimulus::Presenter> presenter;
+  stimulus::WindowPresenter* window_presenter = nullptr;  // the same object, for its frame log
+  const char* presenter_name = window ? "window" : "headless";
+  if (window) {
+    auto wp = std::make_unique<stimulus::WindowPresenter>(std::move(window), display, schedule,
+                                                          req.window, *clock);
+    window_presenter = wp.get();
+    presenter = std::move(wp);
+  } else {
+    presenter = std::make_unique<stimulus::HeadlessPresenter>(schedule, display);
+  }
   acq::SourceContext ctx;
   ctx.clock = clock.get();
-  ctx.targets = &presenter;
+  ctx.targets = presenter.get();
   ctx.output = acq::SessionOutput{req.dataset, req.subject, req.session};
   const auto centre = display.centre_m();
   ctx.rest_position_m = {centre[0], centre[1], 0.0};
@@ -162,7 +215,7 @@ RunResult run_session(const RunRequest& req) {
   meta.chaserig = {
       {"Device", req.device_uri},
       {"Seed", req.seed},
-      {"Presenter", "headless"},
+      {"Presenter", presenter_name},
       {"Pacing", realtime ? "realtime" : "asap"},
       {"Schedule",
        {{"MinInterval_s", req.schedule.min_interval_s},
@@ -184,13 +237,17 @@ RunResult run_session(const RunRequest& req) {
 
   RunResult result;
   result.paths = paths;
+  result.presenter = presenter_name;
   StopSignals signals;
+  const bool started = presenter->run_intro();
   const acq::TimeNs t0 = clock->now();
-  presenter.start(t0);
+  presenter->start(t0);
   source->start();
 
+  acq::TimeNs onset_cutoff = INT64_MAX;  // at the end: onsets flipped after the stop are dropped
   auto log_onsets = [&] {
-    for (const auto& o : presenter.take_onsets()) {
+    for (const auto& o : presenter->take_onsets()) {
+      if (o.time_ns >= onset_cutoff) continue;
       writer.finish_last_event(acq::seconds_from_ns(o.time_ns - t0));
       const auto i = static_cast<std::size_t>(o.index);
       writer.write_event(to_event(o, t0, i < schedule.size() ? schedule[i].duration_s : 0.0));
@@ -204,70 +261,155 @@ RunResult run_session(const RunRequest& req) {
   int reconnects_left = kMaxReconnects;
   acq::TimeNs stop_ns = t0;
   acq::Sample s;
-  for (;;) {
-    if (g_stop_requested) {
-      result.stop_reason = "interrupted by signal";
-      stop_ns = clock->now();
-      break;
+  // Writes a sample (after showing what is due at its time, when the source sets the pace);
+  // false when the output failed (a full disk or a lost drive): the session stops cleanly and
+  // what reached the disk stays readable.
+  auto record = [&](const acq::Sample& r, bool update_presenter) {
+    try {
+      if (update_presenter) {
+        presenter->update(r.host_time_ns);
+        log_onsets();
+      }
+      writer.count_dropped(guard.dropped_before_last());
+      writer.write_sample(acq::seconds_from_ns(r.host_time_ns - t0), r.position_m, r.valid);
+      writer.checkpoint();
+    } catch (const std::runtime_error& e) {
+      result.stop_reason = std::string("output failed: ") + e.what();
+      result.exit_code = kExitOutput;
+      output_failed = true;
+      return false;
     }
-    const acq::ReadStatus st = source->read(s, kReadTimeout);
-    if (st == acq::ReadStatus::Ok) {
-      if (s.host_time_ns >= end_ns) {
-        result.stop_reason = "duration reached";
-        stop_ns = end_ns;
+    stop_ns = r.host_time_ns;
+    if (req.window.feedback_cursor) {
+      presenter->show_feedback(
+          r.valid ? std::optional<std::array<double, 2>>({r.position_m[0], r.position_m[1]})
+                  : std::nullopt);
+    }
+    return true;
+  };
+  enum class Next { Retry, Stop };
+  // What a read that returned no sample means: end of stream, or a device error (reconnected
+  // when it can be). Timeouts are the caller's.
+  auto after_failed_read = [&](acq::ReadStatus st) {
+    if (st == acq::ReadStatus::EndOfStream) {
+      result.stop_reason = "end of stream";
+      // A replay ends at its last sample, but its last target was shown until the original end.
+      stop_ns = std::max(stop_ns, t0 + acq::ns_from_seconds(schedule_end_s(schedule)));
+      stop_ns = std::min(stop_ns, end_ns);
+      return Next::Stop;
+    }
+    guard.note_disconnect();
+    const std::string why = source->error();
+    std::cerr << "chaserig: warning: device error: " << why << "\n";
+    if (reconnect(*source, reconnects_left)) {
+      guard.note_reconnect();
+      return Next::Retry;
+    }
+    result.stop_reason = "device error: " + why;
+    result.exit_code = kExitDevice;
+    stop_ns = clock->now();
+    return Next::Stop;
+  };
+  if (!started) {
+    result.stop_reason = "ended by the operator (Esc) before the first target";
+  } else if (presenter->paces_loop()) {
+    // One frame per turn; the source is drained without waiting, its samples keep their times.
+    for (bool done = false; !done;) {
+      if (g_stop_requested) {
+        result.stop_reason = "interrupted by signal";
+        stop_ns = clock->now();
         break;
       }
-      if (!guard.admit(s)) continue;
       try {
-        presenter.update(s.host_time_ns);
+        presenter->update(clock->now());
         log_onsets();
-        writer.count_dropped(guard.dropped_before_last());
-        writer.write_sample(acq::seconds_from_ns(s.host_time_ns - t0), s.position_m, s.valid);
-        writer.checkpoint();
       } catch (const std::runtime_error& e) {
-        // A full disk or a lost drive: stop cleanly; what reached the disk stays readable.
         result.stop_reason = std::string("output failed: ") + e.what();
         result.exit_code = kExitOutput;
         output_failed = true;
         break;
       }
-      stop_ns = s.host_time_ns;
-    } else if (st == acq::ReadStatus::Timeout) {
-      guard.note_silence(clock->now());
-      if (clock->now() >= end_ns) {
-        result.stop_reason = "duration reached";
-        stop_ns = end_ns;
+      if (presenter->quit_requested()) {
+        result.stop_reason = "ended by the operator (Esc)";
+        stop_ns = clock->now();
         break;
       }
-    } else if (st == acq::ReadStatus::EndOfStream) {
-      result.stop_reason = "end of stream";
-      // A replay ends at its last sample, but its last target was shown until the original end.
-      stop_ns = std::max(stop_ns, t0 + acq::ns_from_seconds(schedule_end_s(schedule)));
-      stop_ns = std::min(stop_ns, end_ns);
-      break;
-    } else {
-      guard.note_disconnect();
-      const std::string why = source->error();
-      std::cerr << "chaserig: warning: device error: " << why << "\n";
-      if (reconnect(*source, reconnects_left)) {
-        guard.note_reconnect();
-        continue;
+      for (;;) {
+        const acq::ReadStatus st = source->read(s, 0);
+        if (st == acq::ReadStatus::Timeout) {
+          guard.note_silence(clock->now());
+          break;
+        }
+        if (st != acq::ReadStatus::Ok) {
+          if (after_failed_read(st) == Next::Retry) continue;
+          done = true;
+          break;
+        }
+        if (s.host_time_ns >= end_ns) {
+          result.stop_reason = "duration reached";
+          stop_ns = end_ns;
+          done = true;
+          break;
+        }
+        if (guard.admit(s) && !record(s, false)) {
+          done = true;
+          break;
+        }
       }
-      result.stop_reason = "device error: " + why;
-      result.exit_code = kExitDevice;
-      stop_ns = clock->now();
-      break;
+      if (!done && clock->now() >= end_ns) {
+        result.stop_reason = "duration reached";
+        stop_ns = end_ns;
+        done = true;
+      }
+    }
+  } else {
+    // The source sets the pace: each sample shows what is due at its time.
+    for (;;) {
+      if (g_stop_requested) {
+        result.stop_reason = "interrupted by signal";
+        stop_ns = clock->now();
+        break;
+      }
+      const acq::ReadStatus st = source->read(s, kReadTimeout);
+      if (st == acq::ReadStatus::Ok) {
+        if (s.host_time_ns >= end_ns) {
+          result.stop_reason = "duration reached";
+          stop_ns = end_ns;
+          break;
+        }
+        if (!guard.admit(s)) continue;
+        if (!record(s, true)) break;
+      } else if (st == acq::ReadStatus::Timeout) {
+        guard.note_silence(clock->now());
+        if (clock->now() >= end_ns) {
+          result.stop_reason = "duration reached";
+          stop_ns = end_ns;
+          break;
+        }
+      } else if (after_failed_read(st) == Next::Stop) {
+        break;
+      }
     }
   }
   source->stop();
   result.faults = guard.faults();
   try {
     if (!output_failed) {
-      presenter.update(stop_ns - 1);
+      // A window draws a frame per update, so only the headless presenter is asked to catch up.
+      if (!presenter->paces_loop()) presenter->update(stop_ns - 1);
+      onset_cutoff = stop_ns;
       log_onsets();
     }
     writer.finish_last_event(acq::seconds_from_ns(stop_ns - t0));
-    writer.close({{"StopReason", result.stop_reason}, {"DeviceFaults", result.faults.to_json()}});
+    nlohmann::json facts = presenter->session_facts();
+    facts["StopReason"] = result.stop_reason;
+    facts["DeviceFaults"] = result.faults.to_json();
+    if (const auto hz = presenter->refresh_rate_hz()) writer.set_screen_refresh_rate(*hz);
+    writer.close(facts);
+    if (window_presenter) {
+      result.frame_log = frame_log_path(paths);
+      stimulus::write_frame_log(window_presenter->frame_log(), t0, *result.frame_log);
+    }
   } catch (const std::runtime_error& e) {
     result.stop_reason += std::string("; closing failed: ") + e.what() +
                           " (run chaserig recover on the session when there is space)";
@@ -281,10 +423,12 @@ RunResult run_session(const RunRequest& req) {
 }
 
 void print_run_summary(const RunResult& r, std::ostream& out) {
+  if (r.presenter != "headless") out << "presenter " << r.presenter << "\n";
   out << "session   " << r.paths.session_dir().string() << "\n"
       << "motion    " << r.paths.motion_tsv().string() << "\n"
       << "events    " << r.paths.events_tsv().string() << "\n";
   if (r.truth) out << "truth     " << r.truth->string() << "\n";
+  if (r.frame_log) out << "frames    " << r.frame_log->string() << "\n";
   out << "recorded  " << r.totals.samples << " samples over " << r.duration_s << " s ("
       << r.totals.effective_rate_hz() << " Hz effective), " << r.totals.events << " targets, "
       << r.totals.dropped << " dropped, " << r.totals.invalid << " invalid\n";

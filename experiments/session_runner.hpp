@@ -13,8 +13,12 @@
 #include "acquisition/sample_guard.hpp"
 #include "experiments/commands.hpp"
 #include "stimulus/schedule.hpp"
+#include "stimulus/window_presenter.hpp"
 
 namespace chaserig::experiments {
+
+// Auto: the window when a display is present (DISPLAY set and GLFW initialises), else headless.
+enum class PresenterChoice { Auto, Window, Headless };
 
 struct RunRequest {
   std::string device_uri;
@@ -27,12 +31,17 @@ struct RunRequest {
   std::optional<std::filesystem::path> display_file;
   stimulus::ScheduleOptions schedule;
   bool realtime = false;
+  PresenterChoice presenter = PresenterChoice::Headless;
+  std::optional<int> monitor;               // window: fullscreen on this monitor; unset: windowed
+  stimulus::WindowPresenterOptions window;  // target, colours, photodiode, manual mode, intro
 };
 
 struct RunResult {
   acquisition::SessionPaths paths;
   acquisition::SessionTotals totals;
   std::string stop_reason;
+  std::string presenter;                           // "window" or "headless"
+  std::optional<std::filesystem::path> frame_log;  // the window's frame-interval log
   double duration_s = 0.0;
   std::optional<std::filesystem::path> truth;  // the simulator's ground truth, when there is one
   acquisition::DeviceFaults faults;

@@ -1,9 +1,26 @@
-# stimulus: display geometry, the jump schedule, and the presenters that show it on the rig clock.
+# stimulus: display geometry, the jump schedule, and the presenters that show it on the rig clock
+# (headless, and a GLFW/OpenGL window), plus the AprilTag calibration pattern and its PNG.
+find_package(glfw3 3.3 REQUIRED)
+find_package(OpenGL REQUIRED COMPONENTS OpenGL GLX)
+find_package(PNG REQUIRED)
+
 add_library(chaserig_stimulus
   display_geometry.cpp
   schedule.cpp
   headless_presenter.cpp
+  colour.cpp
+  png_file.cpp
+  tag_bitmap.cpp
+  tag_pattern.cpp
+  gl_window.cpp
+  gl_draw.cpp
+  frame_log.cpp
+  window_display.cpp
+  window_presenter.cpp
+  calibration_screen.cpp
+  character_scene.cpp
 )
 target_include_directories(chaserig_stimulus PUBLIC ${CHASERIG_SOURCE_ROOT})
 target_link_libraries(chaserig_stimulus PUBLIC chaserig_acquisition nlohmann_json::nlohmann_json
-  PRIVATE chaserig_warnings)
+  PRIVATE glfw OpenGL::GL OpenGL::GLX PNG::PNG apriltag::apriltag apriltag::apriltag-utils
+  chaserig_warnings)

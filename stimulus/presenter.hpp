@@ -2,7 +2,9 @@
 // at the frame that showed it. It is also the TargetFeed a simulated subject watches.
 #pragma once
 
+#include <array>
 #include <cstdint>
+#include <nlohmann/json.hpp>
 #include <optional>
 #include <vector>
 
@@ -24,6 +26,9 @@ struct Onset {
 
 class Presenter : public acquisition::TargetFeed {
  public:
+  // Before the session clock starts: an instruction screen and countdown where there is a
+  // screen. False when the operator ended the session there.
+  virtual bool run_intro() { return true; }
   virtual void start(TimeNs session_start_ns) = 0;
   // Shows what is due at `now` (a window also draws and flips). Cheap when nothing changes.
   virtual void update(TimeNs now) = 0;
@@ -32,6 +37,14 @@ class Presenter : public acquisition::TargetFeed {
   // The operator asked to end the session (Esc in a window).
   virtual bool quit_requested() const { return false; }
   virtual void stop() {}
+  // True when update() waits for the display's next frame, so the experiment loop runs once per
+  // frame and drains the source without blocking; false when the source sets the pace.
+  virtual bool paces_loop() const { return false; }
+  // The tracked fingertip in the screen frame (nullopt: not tracked now), for a feedback cursor.
+  virtual void show_feedback(std::optional<std::array<double, 2>> /*fingertip_m*/) {}
+  // Facts for the session's "ChaseRig" object (frames, drops...) and the measured refresh rate.
+  virtual nlohmann::json session_facts() const { return nlohmann::json::object(); }
+  virtual std::optional<double> refresh_rate_hz() const { return std::nullopt; }
 };
 
 }  // namespace chaserig::stimulus

@@ -4,16 +4,21 @@ include(GoogleTest)
 
 get_filename_component(CHASERIG_SHARED_DATA "${CHASERIG_SOURCE_ROOT}/../shared/data" ABSOLUTE)
 
-# chaserig_test(NAME SOURCES... LIBS libs...): one gtest binary, each test its own ctest entry.
+# chaserig_test(NAME [ONE_PROCESS] SOURCES... LIBS libs...): one gtest binary, each test its own
+# ctest entry; ONE_PROCESS makes the binary one entry, for tests sharing a costly fixture (Xvfb).
 function(chaserig_test name)
-  cmake_parse_arguments(T "" "" "SOURCES;LIBS" ${ARGN})
+  cmake_parse_arguments(T "ONE_PROCESS" "" "SOURCES;LIBS" ${ARGN})
   add_executable(test_${name} ${T_SOURCES})
   target_link_libraries(test_${name} PRIVATE ${T_LIBS} GTest::gtest_main GTest::gmock
     chaserig_warnings)
   target_compile_definitions(test_${name} PRIVATE
     CHASERIG_SHARED_DATA="${CHASERIG_SHARED_DATA}"
     CHASERIG_BINARY_DIR="${CMAKE_BINARY_DIR}")
-  gtest_discover_tests(test_${name} DISCOVERY_TIMEOUT 60)
+  if(T_ONE_PROCESS)
+    add_test(NAME ${name} COMMAND test_${name})
+  else()
+    gtest_discover_tests(test_${name} DISCOVERY_TIMEOUT 60)
+  endif()
 endfunction()
 
 # chaserig_benchmark(NAME SOURCES... LIBS libs...): a Google Benchmark program, not a test.

@@ -167,6 +167,7 @@ nlohmann::json SessionWriter::events_sidecar_with_run() const {
         {"SoftwareVersion", "0.1.0"},
         {"ScreenResolution", {metadata_.display["width_px"], metadata_.display["height_px"]}},
         {"ScreenSize", {metadata_.display["width_m"], metadata_.display["height_m"]}}};
+    if (screen_refresh_hz_) j["StimulusPresentation"]["ScreenRefreshRate"] = *screen_refresh_hz_;
     rig["Display"] = metadata_.display;
   }
   rig["Samples"] = totals_.samples;

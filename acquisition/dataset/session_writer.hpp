@@ -7,6 +7,7 @@
 #include <chrono>
 #include <cstdint>
 #include <memory>
+#include <optional>
 #include <nlohmann/json.hpp>
 #include <string>
 #include <vector>
@@ -49,6 +50,8 @@ class SessionWriter {
   // target shown; finish_last_event() records the measured one, and close() rewrites the file.
   void write_event(const TargetEvent& e);
   void finish_last_event(double end_s);
+  // The refresh rate the presenter measured, for StimulusPresentation.ScreenRefreshRate (Hz).
+  void set_screen_refresh_rate(double hz) { screen_refresh_hz_ = hz; }
   // Call after every sample: hands rows to the kernel every kFlushInterval of wall time (so a
   // killed process loses at most that) and fsyncs every kSyncInterval (so a power cut does).
   void checkpoint();
@@ -73,6 +76,7 @@ class SessionWriter {
   SessionTotals totals_;
   std::vector<TargetEvent> events_written_;
   bool events_changed_ = false;
+  std::optional<double> screen_refresh_hz_;
   std::chrono::steady_clock::time_point last_flush_, last_sync_;
   bool closed_ = false;
 };

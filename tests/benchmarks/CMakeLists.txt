@@ -7,3 +7,5 @@ chaserig_benchmark(model_recovery
   SOURCES model_recovery_bench.cpp
   LIBS chaserig_synthetic_chasing chaserig_fitting)
 chaserig_benchmark(soak SOURCES soak_bench.cpp LIBS chaserig_experiments)
+# The window presenter: CPU per frame and a real-time run's refresh rate and drops (Xvfb).
+chaserig_benchmark(presenter_window SOURCES presenter_window_bench.cpp LIBS chaserig_stimulus)

@@ -5,3 +5,7 @@ add_dependencies(test_experiments chaserig)
 target_compile_definitions(test_experiments PRIVATE
   CHASERIG_EXE="$<TARGET_FILE:chaserig>"
   CHASERIG_TOOLS="$ENV{CHASERIG_TOOLS}")
+# The chaserig program's runs with a window, under the test's own Xvfb (one process, one server).
+chaserig_test(experiments_window ONE_PROCESS
+  SOURCES window_run_test.cpp
+  LIBS chaserig_experiments chaserig_window_test_support)

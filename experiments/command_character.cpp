@@ -1,0 +1,58 @@
+// `chaserig character`: the generative model drives a drawn arm whose hand chases the target the
+// user moves with the mouse, in real time, so a fitted subject can be watched chasing.
+#include <CLI/CLI.hpp>
+#include <iostream>
+
+#include "acquisition/clock.hpp"
+#include "experiments/commands.hpp"
+#include "fitting/model_params.hpp"
+#include "stimulus/character_scene.hpp"
+#include "stimulus/display_geometry.hpp"
+#include "stimulus/window_display.hpp"
+
+namespace chaserig::experiments {
+
+void add_character_command(CLI::App& app) {
+  auto* cmd = app.add_subcommand(
+      "character", "Watch the chasing model's arm chase a target you move with the mouse");
+  auto model = std::make_shared<std::string>();
+  auto display = std::make_shared<std::string>();
+  auto monitor = std::make_shared<int>(-1);
+  auto seed = std::make_shared<std::uint64_t>(1);
+  auto duration = std::make_shared<double>(0.0);
+  cmd->add_option("--model", *model, "Model JSON (default: the paper's fitted values)")
+      ->check(CLI::ExistingFile);
+  cmd->add_option("--display", *display, "Display geometry JSON (default: the monitor's)")
+      ->check(CLI::ExistingFile);
+  cmd->add_option("--monitor", *monitor, "Fullscreen on this monitor; default windowed")
+      ->check(CLI::Range(0, 63));
+  cmd->add_option("--seed", *seed, "Seed of the model's jitter")->capture_default_str();
+  cmd->add_option("--duration", *duration, "End after this many seconds (default: at Esc)")
+      ->check(CLI::Range(0.0, 24 * 3600.0));
+  cmd->callback([=] {
+    const fitting::ModelParams params =
+        model->empty() ? fitting::ModelParams{} : fitting::load_model(*model);
+    std::optional<stimulus::DisplayGeometry> file;
+    if (!display->empty()) file = stimulus::load_display(*display);
+    std::optional<int> mon;
+    if (*monitor >= 0) mon = *monitor;
+    stimulus::GlWindow window(stimulus::window_options_for(mon, file));
+    const stimulus::DisplayGeometry d = stimulus::window_display(window, file, *display);
+    acquisition::SteadyClock clock;
+    stimulus::CharacterScene scene(window, d, params, *seed, clock);
+    std::cout << "character: click or drag to move the target; Esc ends\n";
+    const acquisition::TimeNs end =
+        *duration > 0 ? clock.now() + acquisition::ns_from_seconds(*duration) : INT64_MAX;
+    long frames = 0;
+    // Without vsync (Xvfb) frames are paced at 60 Hz here, as the presenter does.
+    const bool pace = window.nominal_refresh_hz() <= 0;
+    for (acquisition::TimeNs next = clock.now(); clock.now() < end && scene.step(); ++frames) {
+      next += 16'666'667;
+      if (pace) clock.sleep_until(next);
+    }
+    std::cout << "character: " << frames << " frames, " << scene.targets_shown()
+              << " target moves\n";
+  });
+}
+
+}  // namespace chaserig::experiments
