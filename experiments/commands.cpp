@@ -13,6 +13,8 @@ void add_recover_command(CLI::App& app);
 void add_version_command(CLI::App& app);
 void add_board_command(CLI::App& app);
 void add_calibrate_command(CLI::App& app);
+void add_pattern_command(CLI::App& app);
+void add_character_command(CLI::App& app);
 
 namespace {
 int g_exit_code = kExitOk;
@@ -33,6 +35,8 @@ const std::vector<AddCommand>& all_commands() {
       add_recover_command,
       add_board_command,
       add_calibrate_command,
+      add_pattern_command,
+      add_character_command,
       add_version_command,
       // clang-format on
   };

@@ -11,3 +11,5 @@ chaserig_benchmark(soak SOURCES soak_bench.cpp LIBS chaserig_experiments)
 chaserig_benchmark(calibration
   SOURCES calibration_benchmark.cpp ../calibration/synthetic_camera.cpp
   LIBS chaserig_calibration)
+# The window presenter: CPU per frame and a real-time run's refresh rate and drops (Xvfb).
+chaserig_benchmark(presenter_window SOURCES presenter_window_bench.cpp LIBS chaserig_stimulus)
