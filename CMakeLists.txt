@@ -26,6 +26,8 @@ find_package(Eigen3 3.4 REQUIRED NO_MODULE)
 find_package(CLI11 REQUIRED)
 find_package(GTest REQUIRED)
 # AprilTag is used by calibration, stimulus and their tests: found once, visible everywhere.
+# Once for the whole tree: calibration and stimulus both use it, and a second call per folder
+# fails with "some but not all targets defined".
 find_package(apriltag REQUIRED)
 if(CHASERIG_BENCHMARKS)
   find_package(benchmark REQUIRED)

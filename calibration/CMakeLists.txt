@@ -1,7 +1,6 @@
 # calibration: AprilTag detection and rendering, pattern layouts, camera intrinsics, screen pose,
 # capture-to-screen point registration and the calibration file. Depends on fitting (Vec3).
 find_package(OpenCV 4 REQUIRED COMPONENTS core imgproc imgcodecs calib3d videoio)
-find_package(apriltag REQUIRED)
 
 add_library(chaserig_calibration
   tag_family.cpp
