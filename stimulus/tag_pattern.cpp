@@ -97,7 +97,7 @@ TagPattern make_tag_grid(const DisplayGeometry& d, const TagGridOptions& o) {
       const std::array<Point2, 4> edges = {Point2{l, bt}, Point2{rt, bt}, Point2{rt, tp},
                                            Point2{l, tp}};
       for (int k = 0; k < 4; ++k) {
-        t.corners_px[k] = {edges[k][0] - 0.5, edges[k][1] - 0.5};
+        t.corners_px[k] = edges[k];
         t.corners_m[k] = d.m_from_px(edges[k][0], edges[k][1]);
       }
       p.tags.push_back(t);

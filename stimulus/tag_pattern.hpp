@@ -27,8 +27,10 @@ struct TagPlacement {
   int left_px = 0, top_px = 0;  // top-left pixel of the bitmap (white ring included)
   int module_px = 0;
   // Black-border square corners in libapriltag's order (bottom-left, bottom-right, top-right,
-  // top-left of the upright tag). corners_px follow the layout file's convention: the centre of
-  // pixel (i, j) is at (i, j), as calibration's detector reports. corners_m: the screen frame.
+  // top-left of the upright tag). corners_px are continuous display pixels, as everywhere in
+  // ChaseRig and in libapriltag's own reports: (0, 0) is the top-left corner of the top-left
+  // pixel (calibration's detector, in OpenCV's convention, reports 0.5 less). corners_m: the
+  // screen frame.
   std::array<Point2, 4> corners_px;
   std::array<Point2, 4> corners_m;
 };

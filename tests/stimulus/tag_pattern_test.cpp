@@ -51,9 +51,9 @@ double worst_corner_error_px(const TagPattern& p, const std::map<int, Detected>&
   for (const auto& t : p.tags) {
     const Detected& d = found.at(t.id);
     for (int c = 0; c < 4; ++c) {
-      // libapriltag puts pixel centres at +0.5; the layout file at integers (as calibration does).
-      worst = std::max(worst, std::hypot(d.corners[c][0] - 0.5 - t.corners_px[c][0],
-                                         d.corners[c][1] - 0.5 - t.corners_px[c][1]));
+      // libapriltag and the layout file share the continuous pixel convention.
+      worst = std::max(worst, std::hypot(d.corners[c][0] - t.corners_px[c][0],
+                                         d.corners[c][1] - t.corners_px[c][1]));
     }
   }
   return worst;
