@@ -48,6 +48,10 @@ void add_run_command(CLI::App& app) {
   cmd->add_option("--margin-mm", *margin_mm, "Target margin from the display edges, mm")
       ->check(CLI::Range(0.0, 10000.0));
   cmd->add_flag("--realtime", req->realtime, "Follow real time even with sim: or replay:");
+  auto calibration = std::make_shared<std::string>();
+  cmd->add_option("--calibration", *calibration,
+                  "CALIB_JSON: record samples in the screen frame through its transform")
+      ->check(CLI::ExistingFile);
   auto presenter = std::make_shared<std::string>("auto");
   auto monitor = std::make_shared<int>(-1);
   auto schedule = std::make_shared<std::string>("random");
@@ -88,6 +92,7 @@ void add_run_command(CLI::App& app) {
     if (*duration > 0) r.duration_s = *duration;
     if (*jumps > 0) r.jumps = *jumps;
     if (!display->empty()) r.display_file = *display;
+    if (!calibration->empty()) r.calibration_file = *calibration;
     r.schedule.margin_m = *margin_mm / 1000.0;
     r.presenter = *presenter == "window"     ? PresenterChoice::Window
                   : *presenter == "headless" ? PresenterChoice::Headless

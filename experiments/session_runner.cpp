@@ -15,6 +15,7 @@
 #include "acquisition/dataset/session_reader.hpp"
 #include "acquisition/registry.hpp"
 #include "acquisition/sample_guard.hpp"
+#include "calibration/calibration_file.hpp"
 #include "experiments/commands.hpp"
 #include "stimulus/frame_log.hpp"
 #include "stimulus/headless_presenter.hpp"
@@ -204,6 +205,9 @@ RunResult run_session(const RunRequest& req) {
   std::unique_ptr<acq::Source> source = scheme.open(uri, ctx);
   const acq::SourceInfo& info = source->info();
 
+  std::optional<calibration::CalibrationFile> calib;
+  if (req.calibration_file) calib = calibration::read_calibration(req.calibration_file->string());
+
   acq::SessionPaths paths{req.dataset, req.subject, req.session,
                           acq::to_bids_label(info.tracking_system)};
   acq::SessionMetadata meta;
@@ -223,6 +227,13 @@ RunResult run_session(const RunRequest& req) {
         {"Margin_m", req.schedule.margin_m},
         {"Targets", schedule.size()}}},
       {"StopReason", "recording (interrupted if this remains)"},
+      {"Calibration",
+       calib ? nlohmann::json{{"File", req.calibration_file->string()},
+                              {"Kind", calib->kind},
+                              {"Rms_mm", calib->rms_mm},
+                              {"Created", calib->created}}
+             : nlohmann::json("none: positions are in the device's own frame unless it is the "
+                              "simulator or a replay")},
       {"StartedAtUnix_s",
        std::chrono::duration<double>(std::chrono::system_clock::now().time_since_epoch()).count()}};
   std::optional<acq::SessionWriter> writer_slot;
@@ -378,6 +389,11 @@ RunResult run_session(const RunRequest& req) {
           break;
         }
         if (!guard.admit(s)) continue;
+        if (calib && s.valid) {
+          const auto p = calibration::apply(calib->T_screen_from_capture,
+                                            {s.position_m[0], s.position_m[1], s.position_m[2]});
+          s.position_m = {p[0], p[1], p[2]};
+        }
         if (!record(s, true)) break;
       } else if (st == acq::ReadStatus::Timeout) {
         guard.note_silence(clock->now());

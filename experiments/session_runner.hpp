@@ -29,6 +29,8 @@ struct RunRequest {
   std::optional<int> jumps;
   std::uint64_t seed = 1;
   std::optional<std::filesystem::path> display_file;
+  // A CALIB_JSON: samples are recorded in the screen frame through its transform.
+  std::optional<std::filesystem::path> calibration_file;
   stimulus::ScheduleOptions schedule;
   bool realtime = false;
   PresenterChoice presenter = PresenterChoice::Headless;

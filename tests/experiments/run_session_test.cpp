@@ -6,6 +6,7 @@
 
 #include "acquisition/dataset/file_io.hpp"
 #include "acquisition/dataset/session_reader.hpp"
+#include "calibration/calibration_file.hpp"
 #include "experiments/session_runner.hpp"
 #include "test_support.hpp"
 
@@ -78,6 +79,32 @@ TEST(RunSession, ReplayOfARecordingGivesTheSameSamplesAndEvents) {
             acquisition::read_text_file(again.paths.motion_tsv()));
   EXPECT_EQ(acquisition::read_text_file(original.paths.events_tsv()),
             acquisition::read_text_file(again.paths.events_tsv()));
+}
+
+TEST(RunSession, CalibrationMapsSamplesIntoTheScreenFrame) {
+  testing_support::TempDir dir("run_calib");
+  calibration::CalibrationFile calib;
+  calib.kind = "points";
+  calib.T_screen_from_capture(0, 3) = 0.1;  // capture frame 10 cm left of the screen frame
+  calib.T_screen_from_capture(2, 3) = -0.02;
+  calib.rms_mm = 1.0;
+  calib.residuals_mm = {1.0, 1.0, 1.0};
+  calib.created = calibration::utc_now_iso8601();
+  calib.device = "test";
+  const auto file = dir.path() / "calib.json";
+  calibration::write_calibration(file.string(), calib);
+  auto plain = sim_request(dir.path(), "plain");
+  auto mapped = sim_request(dir.path(), "mapped");
+  mapped.calibration_file = file;
+  const auto a = acquisition::read_motion(run_session(plain).paths.motion_tsv());
+  const auto b = acquisition::read_motion(run_session(mapped).paths.motion_tsv());
+  ASSERT_EQ(a.latency_s.size(), b.latency_s.size());
+  for (std::size_t i = 0; i < a.latency_s.size(); i += 97) {
+    if (!a.valid[i]) continue;
+    EXPECT_NEAR(b.finger_m[i][0], a.finger_m[i][0] + 0.1, 1e-6);
+    EXPECT_NEAR(b.finger_m[i][1], a.finger_m[i][1], 1e-6);
+    EXPECT_NEAR(b.finger_m[i][2], a.finger_m[i][2] - 0.02, 1e-6);
+  }
 }
 
 TEST(RunSession, JumpsSetTheNumberOfTargets) {
