@@ -10,7 +10,6 @@ add_library(chaserig_stimulus
   headless_presenter.cpp
   colour.cpp
   png_file.cpp
-  tag_bitmap.cpp
   tag_pattern.cpp
   gl_window.cpp
   gl_draw.cpp
@@ -21,6 +20,6 @@ add_library(chaserig_stimulus
   character_scene.cpp
 )
 target_include_directories(chaserig_stimulus PUBLIC ${CHASERIG_SOURCE_ROOT})
-target_link_libraries(chaserig_stimulus PUBLIC chaserig_acquisition nlohmann_json::nlohmann_json
+target_link_libraries(chaserig_stimulus PUBLIC chaserig_calibration chaserig_acquisition nlohmann_json::nlohmann_json
   PRIVATE glfw OpenGL::GL OpenGL::GLX PNG::PNG apriltag::apriltag apriltag::apriltag-utils
   chaserig_warnings)

@@ -8,13 +8,22 @@
 #include <stdexcept>
 #include <string>
 
-#include "stimulus/tag_bitmap.hpp"
+#include "calibration/tag_family.hpp"
+#include "calibration/tag_render.hpp"
 
 namespace chaserig::stimulus {
 
 namespace {
 
 constexpr int kMarginModules = 1;  // beyond the outer white rings
+
+// The pattern is tag36h11, drawn from the family's own bitmaps by calibration's renderer.
+const calibration::TagFamily& family() {
+  static const calibration::TagFamily f("tag36h11");
+  return f;
+}
+const int kTagBorderModules = family().border_modules();  // the square the detector reports
+const int kTagTotalModules = family().total_modules();    // with the white ring
 
 // Modules across `n` tags with their rings and the outer margin.
 int span_modules(int n) { return n * kTagTotalModules + 2 * kMarginModules; }
@@ -65,9 +74,9 @@ TagPattern make_tag_grid(const DisplayGeometry& d, const TagGridOptions& o) {
         (o.tag_mm ? " of " + std::to_string(*o.tag_mm) + " mm" : "") + " does not fit the " +
         std::to_string(d.width_px) + " x " + std::to_string(d.height_px) + " px display");
   }
-  if (o.first_id < 0 || o.first_id + rows * cols > tag36h11_code_count()) {
+  if (o.first_id < 0 || o.first_id + rows * cols > family().code_count()) {
     throw std::invalid_argument("pattern: tag36h11 has only " +
-                                std::to_string(tag36h11_code_count()) + " ids, the grid needs " +
+                                std::to_string(family().code_count()) + " ids, the grid needs " +
                                 std::to_string(rows * cols));
   }
 
@@ -84,10 +93,11 @@ TagPattern make_tag_grid(const DisplayGeometry& d, const TagGridOptions& o) {
       t.left_px = left0 + c * cell_px;
       t.top_px = top0 + r * cell_px;
       t.module_px = module_px;
-      const GreyImage bitmap = tag36h11_bitmap(t.id);
+      const cv::Mat bitmap = calibration::tag_modules(family(), t.id);
       for (int v = 0; v < cell_px; ++v) {
         for (int u = 0; u < cell_px; ++u) {
-          p.image.at(t.left_px + u, t.top_px + v) = bitmap.at(u / module_px, v / module_px);
+          p.image.at(t.left_px + u, t.top_px + v) =
+              bitmap.at<std::uint8_t>(v / module_px, u / module_px);
         }
       }
       // Edges of the black border in continuous pixels (pixel corners at integers).
