@@ -63,16 +63,17 @@ std::string DeviceUri::get_string(const std::string& key, const std::string& fal
   return it == options_.end() ? fallback : it->second;
 }
 
-double DeviceUri::get_double(const std::string& key, double fallback, double min,
-                             double max) const {
+// One numeric option: absent gives the fallback; unparsable, non-finite or out-of-range throws.
+template <typename T>
+T DeviceUri::get_number(const std::string& key, T fallback, T min, T max, const char* kind) const {
   const auto it = options_.find(key);
   if (it == options_.end()) return fallback;
   const std::string& s = it->second;
-  double v = 0.0;
+  T v{};
   const auto [end, ec] = std::from_chars(s.data(), s.data() + s.size(), v);
-  if (ec != std::errc() || end != s.data() + s.size() || !std::isfinite(v)) {
-    throw std::invalid_argument("device '" + text_ + "': option '" + key +
-                                "' must be a number, got '" + s + "'");
+  if (ec != std::errc() || end != s.data() + s.size() || !std::isfinite(static_cast<double>(v))) {
+    throw std::invalid_argument("device '" + text_ + "': option '" + key + "' must be " + kind +
+                                ", got '" + s + "'");
   }
   if (v < min || v > max) {
     throw std::invalid_argument("device '" + text_ + "': option '" + key + "' = " + s +
@@ -82,23 +83,14 @@ double DeviceUri::get_double(const std::string& key, double fallback, double min
   return v;
 }
 
+double DeviceUri::get_double(const std::string& key, double fallback, double min,
+                             double max) const {
+  return get_number(key, fallback, min, max, "a number");
+}
+
 std::int64_t DeviceUri::get_int(const std::string& key, std::int64_t fallback, std::int64_t min,
                                 std::int64_t max) const {
-  const auto it = options_.find(key);
-  if (it == options_.end()) return fallback;
-  const std::string& s = it->second;
-  std::int64_t v = 0;
-  const auto [end, ec] = std::from_chars(s.data(), s.data() + s.size(), v);
-  if (ec != std::errc() || end != s.data() + s.size()) {
-    throw std::invalid_argument("device '" + text_ + "': option '" + key +
-                                "' must be an integer, got '" + s + "'");
-  }
-  if (v < min || v > max) {
-    throw std::invalid_argument("device '" + text_ + "': option '" + key + "' = " + s +
-                                " is outside [" + std::to_string(min) + ", " + std::to_string(max) +
-                                "]");
-  }
-  return v;
+  return get_number(key, fallback, min, max, "an integer");
 }
 
 std::string DeviceUri::get_choice(const std::string& key,

@@ -30,6 +30,9 @@ class DeviceUri {
   void check_known(const std::vector<std::string>& known) const;
 
  private:
+  template <typename T>
+  T get_number(const std::string& key, T fallback, T min, T max, const char* kind) const;
+
   std::string text_, scheme_, path_;
   std::map<std::string, std::string> options_;
 };
