@@ -39,18 +39,21 @@ TEST(CrashSafety, SigkillLosesAtMostAQuarterSecondAndRecoverCloses) {
               static_cast<char*>(nullptr));
       ::_exit(127);
     }
-    // The moment of the kill is what is random; nothing is asserted about how long this takes.
+    const fs::path ses = dir.path() / "sub-01" / ("ses-" + session);
+    const fs::path motion =
+        ses / "motion" / ("sub-01_ses-" + session + "_task-chase_tracksys-sim_motion.tsv");
+    // Wait (bounded) until recording has begun: start-up time on a loaded machine is not what
+    // is tested. Then the moment of the kill is what is random; nothing is asserted about time.
+    for (int i = 0; i < 3000 && !fs::exists(motion); ++i) {
+      std::this_thread::sleep_for(std::chrono::milliseconds(10));
+    }
     std::this_thread::sleep_for(std::chrono::milliseconds(kill_after_ms(rng)));
     const double killed_at = unix_now_s();
     ::kill(pid, SIGKILL);
     int status = 0;
     ::waitpid(pid, &status, 0);
     ASSERT_TRUE(WIFSIGNALED(status));
-
-    const fs::path ses = dir.path() / "sub-01" / ("ses-" + session);
-    const fs::path motion =
-        ses / "motion" / ("sub-01_ses-" + session + "_task-chase_tracksys-sim_motion.tsv");
-    ASSERT_TRUE(fs::exists(motion)) << "killed before the session was created";
+    ASSERT_TRUE(fs::exists(motion)) << "recording had not begun within 30 s";
     const auto events_json = ses / "motion" / ("sub-01_ses-" + session + "_task-chase_events.json");
     const double started_at =
         acquisition::read_json_file(events_json)["ChaseRig"]["StartedAtUnix_s"].get<double>();
