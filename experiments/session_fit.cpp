@@ -81,9 +81,8 @@ fs::path fit_json_path(const fs::path& motion_tsv) {
 DatasetFitResult fit_dataset(const fs::path& dataset, const fitting::DecomposeOptions& options) {
   std::vector<fs::path> motions;
   for (const auto& e : fs::recursive_directory_iterator(dataset)) {
-    const std::string name = e.path().filename().string();
     const bool in_derivatives = e.path().string().find("/derivatives/") != std::string::npos;
-    if (!in_derivatives && name.size() > 11 && name.substr(name.size() - 11) == "_motion.tsv") {
+    if (!in_derivatives && acq::is_motion_tsv(e.path())) {
       motions.push_back(e.path());
     }
   }

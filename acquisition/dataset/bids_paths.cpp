@@ -4,6 +4,7 @@
 #include <cctype>
 #include <regex>
 #include <stdexcept>
+#include <string_view>
 
 namespace chaserig::acquisition {
 
@@ -47,6 +48,12 @@ std::string to_bids_label(const std::string& text) {
     if (std::isalnum(static_cast<unsigned char>(c))) out += c;
   }
   return out.empty() ? "unknown" : out;
+}
+
+bool is_motion_tsv(const fs::path& path) {
+  const std::string name = path.filename().string();
+  constexpr std::string_view suffix = "_motion.tsv";
+  return name.size() > suffix.size() && name.ends_with(suffix);
 }
 
 SessionPaths paths_from_motion_tsv(const fs::path& motion_tsv) {

@@ -31,6 +31,9 @@ void check_bids_label(const std::string& label, const std::string& what);
 // Turns any device name into a valid label ("sim", "replay", "camera0").
 std::string to_bids_label(const std::string& text);
 
+// True for a file named like a session's motion data (..._motion.tsv).
+bool is_motion_tsv(const std::filesystem::path& path);
+
 // Recovers the paths from `.../sub-A/ses-B/motion/sub-A_ses-B_task-chase_tracksys-T_motion.tsv`;
 // throws std::invalid_argument when the name does not follow that pattern.
 SessionPaths paths_from_motion_tsv(const std::filesystem::path& motion_tsv);

@@ -44,10 +44,7 @@ RecoveryReport recover_session(const fs::path& session_dir) {
   }
   RecoveryReport report;
   for (const auto& entry : fs::directory_iterator(motion_dir)) {
-    const std::string name = entry.path().filename().string();
-    if (name.size() > 11 && name.substr(name.size() - 11) == "_motion.tsv") {
-      report.motion_files.push_back(entry.path());
-    }
+    if (is_motion_tsv(entry.path())) report.motion_files.push_back(entry.path());
   }
   if (report.motion_files.empty()) {
     throw std::runtime_error(motion_dir.string() + ": no _motion.tsv file to recover");
