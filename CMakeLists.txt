@@ -14,6 +14,25 @@ endif()
 option(CHASERIG_WERROR "Treat warnings as errors" ON)
 option(CHASERIG_BENCHMARKS "Build the benchmark programs" ON)
 option(CHASERIG_FUZZ "Build the libFuzzer targets (clang only; see scripts/fuzz)" OFF)
+set(CHASERIG_SANITIZE "" CACHE STRING
+  "Build everything under sanitizers: address (ASan + UBSan) or thread (see scripts/sanitize)")
+
+# Sanitizers apply to every target, libraries included, so a report points into our code.
+if(CHASERIG_SANITIZE STREQUAL "address")
+  add_compile_options(-fsanitize=address,undefined -fno-sanitize-recover=undefined
+    -fno-omit-frame-pointer)
+  add_link_options(-fsanitize=address,undefined)
+elseif(CHASERIG_SANITIZE STREQUAL "thread")
+  add_compile_options(-fsanitize=thread -fno-omit-frame-pointer)
+  add_link_options(-fsanitize=thread)
+elseif(NOT CHASERIG_SANITIZE STREQUAL "")
+  message(FATAL_ERROR "CHASERIG_SANITIZE must be address, thread or empty, not '${CHASERIG_SANITIZE}'")
+endif()
+# Fuzzers need coverage feedback from the parsers in our libraries, not only from the harness.
+if(CHASERIG_FUZZ)
+  add_compile_options(-fsanitize=fuzzer-no-link)
+  add_link_options(-fsanitize=fuzzer-no-link)
+endif()
 
 # Every target of ours gets the same warnings through this interface library.
 add_library(chaserig_warnings INTERFACE)

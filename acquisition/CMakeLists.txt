@@ -14,6 +14,7 @@ add_library(chaserig_acquisition
   dataset/session_reader.cpp
   dataset/session_recovery.cpp
   dataset/session_writer.cpp
+  sim/capture_frame.cpp
   sim/sim_source.cpp
   sim/sim_truth.cpp
   replay/replay_source.cpp

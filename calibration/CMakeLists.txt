@@ -5,6 +5,7 @@ find_package(OpenCV 4 REQUIRED COMPONENTS core imgproc imgcodecs calib3d videoio
 add_library(chaserig_calibration
   tag_family.cpp
   tag_detector.cpp
+  display_geometry.cpp
   tag_render.cpp
   pattern_layout.cpp
   json_fields.cpp
@@ -14,6 +15,7 @@ add_library(chaserig_calibration
   screen_pose.cpp
   point_registration.cpp
   point_table.cpp
+  point_targets.cpp
   still_window.cpp
   calibration_file.cpp
   frame_grabber.cpp

@@ -37,27 +37,17 @@ nlohmann::json layout_to_json(const PatternLayout& layout) {
                     {"corners_px", corners_to_json(tag.corners_px)},
                     {"corners_m", corners_to_json(tag.corners_m)}});
   }
-  return {{"display",
-           {{"width_px", layout.display.width_px},
-            {"height_px", layout.display.height_px},
-            {"width_m", layout.display.width_m},
-            {"height_m", layout.display.height_m}}},
-          {"family", layout.family},
-          {"tags", tags}};
+  return {{"display", display_to_json(layout.display)}, {"family", layout.family}, {"tags", tags}};
 }
 
 PatternLayout layout_from_json(const nlohmann::json& json, const std::string& where) {
   PatternLayout layout;
   const auto& display = jf::member(json, "display", where);
   const std::string dw = where + ": display";
-  layout.display.width_px = jf::integer(jf::member(display, "width_px", dw), dw + ".width_px");
-  layout.display.height_px = jf::integer(jf::member(display, "height_px", dw), dw + ".height_px");
-  layout.display.width_m = jf::number(jf::member(display, "width_m", dw), dw + ".width_m");
-  layout.display.height_m = jf::number(jf::member(display, "height_m", dw), dw + ".height_m");
-  if (layout.display.width_px <= 0 || layout.display.height_px <= 0 ||
-      !(layout.display.width_m > 0) || !(layout.display.height_m > 0)) {
-    throw std::runtime_error(dw + ": sizes must be positive");
-  }
+  layout.display = display_from_json(display, dw);
+  // A layout states its display in full: a missing field is an error, not the default panel.
+  for (const char* key : {"width_px", "height_px", "width_m", "height_m"})
+    jf::member(display, key, dw);
   layout.family = jf::string(jf::member(json, "family", where), where + ": family");
   const TagFamily family(layout.family);  // rejects unknown families with the known list
   const auto& tags = jf::array(jf::member(json, "tags", where), where + ": tags");

@@ -1,4 +1,4 @@
-// Builds tag grids on a display, converts pixel and screen-metre corners, renders a layout.
+// Builds tag grids on a display and renders a layout.
 #include "calibration/pattern_layout.hpp"
 
 #include <algorithm>
@@ -9,16 +9,6 @@
 #include "calibration/tag_render.hpp"
 
 namespace chaserig::calibration {
-
-Point2 pixel_to_screen_m(const DisplayGeometry& d, const Point2& px) {
-  const double pitch_x = d.width_m / d.width_px;
-  const double pitch_y = d.height_m / d.height_px;
-  return {px[0] * pitch_x, d.height_m - px[1] * pitch_y};
-}
-
-Point2 screen_m_to_pixel(const DisplayGeometry& d, const Point2& m) {
-  return {m[0] * d.width_px / d.width_m, (d.height_m - m[1]) * d.height_px / d.height_m};
-}
 
 const TagPlacement* PatternLayout::find(int id) const {
   for (const auto& tag : tags) {
@@ -35,7 +25,8 @@ TagPlacement place_tag(const DisplayGeometry& display, int id, int left, int top
   TagPlacement tag;
   tag.id = id;
   tag.corners_px = {Point2{l, b}, Point2{r, b}, Point2{r, t}, Point2{l, t}};
-  for (size_t k = 0; k < 4; ++k) tag.corners_m[k] = pixel_to_screen_m(display, tag.corners_px[k]);
+  for (size_t k = 0; k < 4; ++k)
+    tag.corners_m[k] = display.m_from_px(tag.corners_px[k][0], tag.corners_px[k][1]);
   return tag;
 }
 

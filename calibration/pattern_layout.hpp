@@ -7,33 +7,17 @@
 #include <string>
 #include <vector>
 
+#include "calibration/display_geometry.hpp"
 #include "calibration/tag_family.hpp"
 
 namespace chaserig::calibration {
 
 using Point2 = std::array<double, 2>;
 
-// A display's active area (or a printed sheet): pixel size and physical size.
-struct DisplayGeometry {
-  int width_px = 0;
-  int height_px = 0;
-  double width_m = 0.0;
-  double height_m = 0.0;
-};
-
-// Pixel <-> screen frame. Display pixels are continuous, as in stimulus::DisplayGeometry and as
-// libapriltag 3.3 reports corners: origin at the top-left corner of the top-left pixel, u right,
-// v down, so pixel (i, j) spans [i, i+1] x [j, j+1] and its centre is (i + 0.5, j + 0.5); the
-// active area spans [0, width_px] x [0, height_px]. (Camera images use OpenCV's convention
-// instead, pixel centres at integers: see TagDetection.) Screen frame: origin at the bottom-left
-// corner of the active area, x right, y up, metres.
-Point2 pixel_to_screen_m(const DisplayGeometry& display, const Point2& px);
-Point2 screen_m_to_pixel(const DisplayGeometry& display, const Point2& m);
-
 // One tag: corners in libapriltag's order (see TagDetection: bottom-left, bottom-right, top-right,
-// top-left of the black-border square as seen upright), corners_px in the display convention
-// above (libapriltag's own, so a raw apriltag_detector_detect on the image returns them directly;
-// TagDetection's OpenCV-convention corners are 0.5 px smaller).
+// top-left of the black-border square as seen upright), corners_px in DisplayGeometry's
+// continuous convention (libapriltag's own, so a raw apriltag_detector_detect on the image returns
+// them directly; TagDetection's OpenCV-convention corners are 0.5 px smaller).
 struct TagPlacement {
   int id = 0;
   std::array<Point2, 4> corners_px;

@@ -1,8 +1,9 @@
-// Parses the point-pair table line by line.
+// Parses the point-pair table line by line, and writes one.
 #include "calibration/point_table.hpp"
 
 #include <cmath>
 #include <fstream>
+#include <iomanip>
 #include <sstream>
 #include <stdexcept>
 
@@ -48,6 +49,17 @@ std::vector<PointPair> read_point_table(const std::string& path) {
     pairs.push_back({{v[0], v[1], v[2]}, {v[3], v[4], v[5]}});
   }
   return pairs;
+}
+
+void write_point_table(const std::string& path, const std::vector<PointPair>& pairs) {
+  std::ofstream out(path);
+  out << "capture_x,capture_y,capture_z,screen_x,screen_y,screen_z\n" << std::setprecision(9);
+  for (const auto& p : pairs) {
+    out << p.capture_m[0] << "," << p.capture_m[1] << "," << p.capture_m[2] << "," << p.screen_m[0]
+        << "," << p.screen_m[1] << "," << p.screen_m[2] << "\n";
+  }
+  out.close();
+  if (!out) throw std::runtime_error(path + ": cannot write point table");
 }
 
 }  // namespace chaserig::calibration

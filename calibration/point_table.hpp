@@ -1,4 +1,5 @@
-// The point-pair table read by `chaserig calibrate points --points FILE`: one pair per line,
+// The point-pair table read by `chaserig calibrate points --points FILE` (and written by its live
+// capture with --save-points): one pair per line,
 // "capture_x,capture_y,capture_z,screen_x,screen_y,screen_z" in metres, separated by commas, tabs
 // or spaces; lines starting with '#' and a first line starting with "capture_x" are skipped.
 #pragma once
@@ -12,5 +13,7 @@ namespace chaserig::calibration {
 
 // Throws std::runtime_error naming the file and line of the first malformed line.
 std::vector<PointPair> read_point_table(const std::string& path);
+// Writes pairs in the format read_point_table reads, with a header line; throws on a write error.
+void write_point_table(const std::string& path, const std::vector<PointPair>& pairs);
 
 }  // namespace chaserig::calibration

@@ -2,6 +2,9 @@
 # library so the tests can drive them in-process as well as through the executable.
 add_library(chaserig_experiments
   commands.cpp
+  presenter_choice.cpp
+  point_screens.cpp
+  point_capture.cpp
   session_runner.cpp
   session_fit.cpp
   command_fit.cpp

@@ -11,6 +11,8 @@
 #include <memory>
 #include <set>
 
+#include "acquisition/clock.hpp"
+#include "acquisition/registry.hpp"
 #include "calibration/calibration_file.hpp"
 #include "calibration/camera_intrinsics.hpp"
 #include "calibration/camera_model.hpp"
@@ -18,13 +20,18 @@
 #include "calibration/layout_json.hpp"
 #include "calibration/point_registration.hpp"
 #include "calibration/point_table.hpp"
+#include "calibration/point_targets.hpp"
 #include "calibration/screen_pose.hpp"
 #include "calibration/tag_detector.hpp"
 #include "experiments/commands.hpp"
+#include "experiments/point_capture.hpp"
+#include "experiments/presenter_choice.hpp"
+#include "stimulus/window_display.hpp"
 
 namespace chaserig::experiments {
 namespace {
 namespace cal = chaserig::calibration;
+namespace acq = chaserig::acquisition;
 namespace fs = std::filesystem;
 
 // Detector settings shared by the camera and screen commands. Full resolution by default:
@@ -51,10 +58,10 @@ cal::TagDetector make_detector(const DetectOptions& d, const std::string& family
   return cal::TagDetector(options);
 }
 
-// Exactly one of --images and --device.
-void require_one_source(bool images, bool device) {
-  if (images == device) {
-    throw CommandFailed("give exactly one of --images and --device", kExitUsage);
+// Exactly one of a file source (--images, --points) and --device.
+void require_one_source(bool files, bool device, const std::string& files_option = "--images") {
+  if (files == device) {
+    throw CommandFailed("give exactly one of " + files_option + " and --device", kExitUsage);
   }
 }
 
@@ -242,20 +249,93 @@ void run_screen(const ScreenOptions& o) {
 
 struct PointsOptions {
   std::string points;
+  std::string device;
   std::string out;
+  std::string save_points;
+  std::string display;
   bool with_scale = false;
+  int targets = 9;
+  double margin_mm = 50.0;
+  std::uint64_t seed = 1;
+  PresenterOptions presenter;
+  PointCaptureOptions capture;
   cal::RegistrationOptions registration;
 };
 
+// The live half of `calibrate points`: show the targets, capture a still point on each.
+std::vector<cal::PointPair> capture_live(const PointsOptions& o) {
+  const acq::DeviceUri uri = acq::DeviceUri::parse(o.device);
+  const acq::DeviceScheme& scheme = acq::find_scheme(uri);
+  uri.check_known(acq::option_names(scheme));
+  std::optional<cal::DisplayGeometry> file_display;
+  if (!o.display.empty()) file_display = cal::load_display(o.display);
+  auto window = open_window(o.presenter.choice(), o.presenter.monitor_index(), file_display);
+  const cal::DisplayGeometry display =
+      window ? stimulus::window_display(*window, file_display, o.display)
+             : file_display.value_or(cal::DisplayGeometry{});
+  const auto targets = cal::point_targets(display, o.targets, o.margin_mm * 1e-3);
+
+  // As in `run`: a manual clock lets a simulated subject go as fast as it can.
+  std::unique_ptr<acq::Clock> clock;
+  if (window || scheme.paced_by_world(uri)) {
+    clock = std::make_unique<acq::SteadyClock>();
+  } else {
+    clock = std::make_unique<acq::ManualClock>();
+  }
+  std::unique_ptr<PointScreen> screen;
+  if (window) {
+    screen = std::make_unique<WindowPointScreen>(std::move(window), display, *clock);
+  } else {
+    screen = std::make_unique<HeadlessPointScreen>(*clock);
+  }
+  acq::SourceContext ctx;
+  ctx.clock = clock.get();
+  ctx.targets = screen.get();
+  const auto centre = display.centre_m();
+  ctx.rest_position_m = {centre[0], centre[1], 0.0};
+  ctx.seed = o.seed;
+  std::unique_ptr<acq::Source> source;
+  try {
+    source = scheme.open(uri, ctx);
+    source->start();
+  } catch (const std::invalid_argument&) {
+    throw;
+  } catch (const std::runtime_error& e) {
+    throw CommandFailed(e.what(), kExitDevice);
+  }
+  std::cerr << "point calibration with " << o.device << ": " << targets.size()
+            << " targets; hold the fingertip still on each until it is captured"
+            << (screen->paces_loop() ? " (Space skips a target, Esc cancels)" : "") << "\n";
+  const PointCapture capture =
+      capture_points(*source, *clock, *screen, targets, o.capture, std::cerr);
+  source->stop();
+  if (capture.cancelled) {
+    throw CommandFailed("point calibration cancelled; nothing written", kExitFailure);
+  }
+  if (capture.faults.any()) std::cerr << "device faults: " << capture.faults.to_json() << "\n";
+  if (capture.pairs.size() < 3) {
+    throw CommandFailed("point calibration: only " + std::to_string(capture.pairs.size()) + " of " +
+                            std::to_string(targets.size()) +
+                            " targets captured; 3 or more are needed",
+                        kExitFailure);
+  }
+  return capture.pairs;
+}
+
 void run_points(const PointsOptions& o) {
-  const auto pairs = cal::read_point_table(o.points);
+  require_one_source(!o.points.empty(), !o.device.empty(), "--points");
+  const auto pairs = o.points.empty() ? capture_live(o) : cal::read_point_table(o.points);
+  const std::string source = o.points.empty() ? o.device : o.points;
+  if (!o.save_points.empty()) {
+    write_output(o.save_points, [&] { cal::write_point_table(o.save_points, pairs); });
+  }
   cal::RegistrationOptions options = o.registration;
   options.with_scale = o.with_scale;
   cal::Registration reg;
   try {
     reg = cal::register_points(pairs, options);
   } catch (const std::invalid_argument& e) {
-    throw CommandFailed(o.points + ": " + e.what(), kExitFailure);
+    throw CommandFailed(source + ": " + e.what(), kExitFailure);
   }
   std::cout << std::fixed << std::setprecision(3);
   for (size_t i = 0; i < pairs.size(); ++i) {
@@ -272,7 +352,7 @@ void run_points(const PointsOptions& o) {
   file.rms_mm = reg.rms_mm;
   file.residuals_mm = reg.residuals_mm;
   file.created = cal::utc_now_iso8601();
-  file.device = o.points;
+  file.device = source;
   write_output(o.out, [&] { cal::write_calibration(o.out, file); });
 }
 
@@ -352,8 +432,37 @@ void add_calibrate_command(CLI::App& app) {
   auto* points =
       calibrate->add_subcommand("points", "Capture-to-screen registration from point pairs");
   points->add_option("--points", p->points, "Table: capture_x,y,z,screen_x,y,z per line (m)")
-      ->required()
       ->check(CLI::ExistingFile);
+  points->add_option("--device", p->device,
+                     "Live: the tracked fingertip's device URI; targets are shown one at a time");
+  points->add_option("--targets", p->targets, "Live: number of targets")
+      ->capture_default_str()
+      ->check(CLI::Range(3, 100));
+  points->add_option("--margin-mm", p->margin_mm, "Live: target margin from the display edges")
+      ->capture_default_str()
+      ->check(CLI::Range(0.0, 1000.0));
+  points->add_option("--hold-s", p->capture.still.window_s, "Live: how long a point is held")
+      ->capture_default_str()
+      ->check(CLI::Range(0.05, 10.0));
+  points
+      ->add_option("--max-spread-mm", p->capture.still.max_spread_mm,
+                   "Live: every held sample within this of the held mean")
+      ->capture_default_str()
+      ->check(CLI::Range(0.01, 100.0));
+  points
+      ->add_option("--min-move-mm", p->capture.min_move_mm,
+                   "Live: the fingertip must first move this far after a target appears")
+      ->capture_default_str()
+      ->check(CLI::Range(0.0, 1000.0));
+  points->add_option("--timeout-s", p->capture.timeout_s, "Live: skip a target after this")
+      ->capture_default_str()
+      ->check(CLI::Range(1.0, 3600.0));
+  points->add_option("--display", p->display, "Live: display geometry JSON")
+      ->check(CLI::ExistingFile);
+  points->add_option("--seed", p->seed, "Live: seed for a simulated device")->capture_default_str();
+  add_presenter_options(points, p->presenter);
+  points->add_option("--save-points", p->save_points,
+                     "Live: also write the captured pairs as a --points table");
   points->add_flag("--scale", p->with_scale, "Also estimate a scale (capture units not metres)");
   points->add_option("--inlier-mm", p->registration.inlier_mm, "Pairs further off are outliers")
       ->capture_default_str();

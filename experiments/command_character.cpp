@@ -4,10 +4,10 @@
 #include <iostream>
 
 #include "acquisition/clock.hpp"
+#include "calibration/display_geometry.hpp"
 #include "experiments/commands.hpp"
 #include "fitting/model_params.hpp"
 #include "stimulus/character_scene.hpp"
-#include "stimulus/display_geometry.hpp"
 #include "stimulus/window_display.hpp"
 
 namespace chaserig::experiments {
@@ -32,12 +32,12 @@ void add_character_command(CLI::App& app) {
   cmd->callback([=] {
     const fitting::ModelParams params =
         model->empty() ? fitting::ModelParams{} : fitting::load_model(*model);
-    std::optional<stimulus::DisplayGeometry> file;
-    if (!display->empty()) file = stimulus::load_display(*display);
+    std::optional<calibration::DisplayGeometry> file;
+    if (!display->empty()) file = calibration::load_display(*display);
     std::optional<int> mon;
     if (*monitor >= 0) mon = *monitor;
     stimulus::GlWindow window(stimulus::window_options_for(mon, file));
-    const stimulus::DisplayGeometry d = stimulus::window_display(window, file, *display);
+    const calibration::DisplayGeometry d = stimulus::window_display(window, file, *display);
     acquisition::SteadyClock clock;
     stimulus::CharacterScene scene(window, d, params, *seed, clock);
     std::cout << "character: click or drag to move the target; Esc ends\n";

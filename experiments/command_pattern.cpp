@@ -30,8 +30,8 @@ void add_pattern_command(CLI::App& app) {
   cmd->add_option("--tag-mm", *tag_mm, "Black-border edge of each tag, mm (default: largest fit)")
       ->check(CLI::Range(0.1, 10000.0));
   cmd->callback([=] {
-    const stimulus::DisplayGeometry d =
-        display->empty() ? stimulus::DisplayGeometry{} : stimulus::load_display(*display);
+    const calibration::DisplayGeometry d =
+        display->empty() ? calibration::DisplayGeometry{} : calibration::load_display(*display);
     stimulus::TagGridOptions o;
     if (*rows > 0) o.rows = *rows;
     if (*cols > 0) o.cols = *cols;

@@ -52,20 +52,13 @@ void add_run_command(CLI::App& app) {
   cmd->add_option("--calibration", *calibration,
                   "CALIB_JSON: record samples in the screen frame through its transform")
       ->check(CLI::ExistingFile);
-  auto presenter = std::make_shared<std::string>("auto");
-  auto monitor = std::make_shared<int>(-1);
+  auto presenter = std::make_shared<PresenterOptions>();
   auto schedule = std::make_shared<std::string>("random");
   auto target_colour = std::make_shared<std::string>("white");
   auto background = std::make_shared<std::string>("black");
   auto no_intro = std::make_shared<bool>(false);
   stimulus::WindowPresenterOptions& w = req->window;
-  cmd->add_option("--presenter", *presenter,
-                  "window, headless, or auto: the window when a display is present")
-      ->check(CLI::IsMember({"auto", "window", "headless"}))
-      ->capture_default_str();
-  cmd->add_option("--monitor", *monitor,
-                  "Fullscreen on this monitor (0 = primary); default windowed")
-      ->check(CLI::Range(0, 63));
+  add_presenter_options(cmd, *presenter);
   cmd->add_option("--schedule", *schedule,
                   "random (the jump schedule) or manual (mouse click/drag moves the target)")
       ->check(CLI::IsMember({"random", "manual"}))
@@ -94,10 +87,8 @@ void add_run_command(CLI::App& app) {
     if (!display->empty()) r.display_file = *display;
     if (!calibration->empty()) r.calibration_file = *calibration;
     r.schedule.margin_m = *margin_mm / 1000.0;
-    r.presenter = *presenter == "window"     ? PresenterChoice::Window
-                  : *presenter == "headless" ? PresenterChoice::Headless
-                                             : PresenterChoice::Auto;
-    if (*monitor >= 0) r.monitor = *monitor;
+    r.presenter = presenter->choice();
+    r.monitor = presenter->monitor_index();
     r.window.manual = *schedule == "manual";
     r.window.intro = !*no_intro;
     r.window.target_colour = stimulus::parse_colour(*target_colour, "--target-colour");

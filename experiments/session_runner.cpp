@@ -52,7 +52,7 @@ class StopSignals {
 
 struct ReplayStimulus {
   std::vector<stimulus::ScheduledTarget> schedule;
-  std::optional<stimulus::DisplayGeometry> display;
+  std::optional<calibration::DisplayGeometry> display;
 };
 
 // A replayed session brings its own schedule (its events) and display geometry.
@@ -67,7 +67,7 @@ ReplayStimulus replay_stimulus(const acq::DeviceUri& uri) {
   if (fs::exists(original.events_json())) {
     const auto sidecar = acq::read_json_file(original.events_json());
     if (sidecar.contains("ChaseRig") && sidecar["ChaseRig"].contains("Display")) {
-      r.display = stimulus::display_from_json(
+      r.display = calibration::display_from_json(
           sidecar["ChaseRig"]["Display"], original.events_json().string() + " ChaseRig.Display");
     }
   }
@@ -104,19 +104,6 @@ bool reconnect(acq::Source& source, int& attempts_left) {
   return false;
 }
 
-// The window for a run, or nullptr when Auto finds no display. Throws for a monitor or display
-// file that does not work, and (asked for explicitly) for no display.
-std::unique_ptr<stimulus::GlWindow> open_window(
-    const RunRequest& req, const std::optional<stimulus::DisplayGeometry>& file) {
-  if (req.presenter == PresenterChoice::Headless) return nullptr;
-  try {
-    return std::make_unique<stimulus::GlWindow>(stimulus::window_options_for(req.monitor, file));
-  } catch (const stimulus::DisplayUnavailable&) {
-    if (req.presenter == PresenterChoice::Window || req.monitor) throw;
-    return nullptr;
-  }
-}
-
 // Where the window's frame-interval log goes: beside the simulator's truth, under derivatives/,
 // which BIDS leaves to tools.
 fs::path frame_log_path(const acq::SessionPaths& p) {
@@ -134,8 +121,8 @@ RunResult run_session(const RunRequest& req) {
 
   ReplayStimulus replay;
   if (is_replay) replay = replay_stimulus(uri);
-  std::optional<stimulus::DisplayGeometry> file_display;
-  if (req.display_file) file_display = stimulus::load_display(*req.display_file);
+  std::optional<calibration::DisplayGeometry> file_display;
+  if (req.display_file) file_display = calibration::load_display(*req.display_file);
   if (req.window.manual && req.presenter == PresenterChoice::Headless) {
     throw std::invalid_argument(
         "--schedule manual needs the window presenter (--presenter window)");
@@ -144,11 +131,12 @@ RunResult run_session(const RunRequest& req) {
     throw std::invalid_argument(
         "--schedule manual has no schedule: give --duration, not --jumps or a replay");
   }
-  std::unique_ptr<stimulus::GlWindow> window = open_window(req, file_display);
+  std::unique_ptr<stimulus::GlWindow> window =
+      open_window(req.presenter, req.monitor, file_display);
   if (!window && req.window.manual) {
     throw stimulus::DisplayUnavailable("--schedule manual needs a display for its window");
   }
-  stimulus::DisplayGeometry display;
+  calibration::DisplayGeometry display;
   if (window) {
     display = stimulus::window_display(*window, file_display,
                                        req.display_file ? req.display_file->string() : "");
@@ -215,7 +203,7 @@ RunResult run_session(const RunRequest& req) {
   meta.manufacturer = info.manufacturer;
   meta.model = info.model;
   meta.nominal_rate_hz = info.nominal_rate_hz;
-  meta.display = stimulus::display_to_json(display);
+  meta.display = calibration::display_to_json(display);
   meta.chaserig = {
       {"Device", req.device_uri},
       {"Seed", req.seed},

@@ -12,13 +12,11 @@
 #include "acquisition/dataset/session_writer.hpp"
 #include "acquisition/sample_guard.hpp"
 #include "experiments/commands.hpp"
+#include "experiments/presenter_choice.hpp"
 #include "stimulus/schedule.hpp"
 #include "stimulus/window_presenter.hpp"
 
 namespace chaserig::experiments {
-
-// Auto: the window when a display is present (DISPLAY set and GLFW initialises), else headless.
-enum class PresenterChoice { Auto, Window, Headless };
 
 struct RunRequest {
   std::string device_uri;

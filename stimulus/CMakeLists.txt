@@ -5,7 +5,6 @@ find_package(OpenGL REQUIRED COMPONENTS OpenGL GLX)
 find_package(PNG REQUIRED)
 
 add_library(chaserig_stimulus
-  display_geometry.cpp
   schedule.cpp
   headless_presenter.cpp
   colour.cpp

@@ -7,7 +7,7 @@
 
 namespace chaserig::stimulus {
 
-CalibrationScreen::CalibrationScreen(GlWindow& window, DisplayGeometry display,
+CalibrationScreen::CalibrationScreen(GlWindow& window, calibration::DisplayGeometry display,
                                      acquisition::Clock& clock, PointTargetStyle style)
     : window_(window), display_(display), clock_(clock), style_(style) {}
 

@@ -18,8 +18,8 @@ struct PointTargetStyle {
 class CalibrationScreen {
  public:
   // The window must show `display` pixel for pixel (see window_display()).
-  CalibrationScreen(GlWindow& window, DisplayGeometry display, acquisition::Clock& clock,
-                    PointTargetStyle style = {});
+  CalibrationScreen(GlWindow& window, calibration::DisplayGeometry display,
+                    acquisition::Clock& clock, PointTargetStyle style = {});
 
   // Throws std::invalid_argument when the pattern was laid out for another display.
   FlipStamp show_pattern(const TagPattern& pattern);
@@ -33,7 +33,7 @@ class CalibrationScreen {
  private:
   FlipStamp present();
   GlWindow& window_;
-  DisplayGeometry display_;
+  calibration::DisplayGeometry display_;
   acquisition::Clock& clock_;
   PointTargetStyle style_;
   bool capture_ = false;

@@ -28,7 +28,7 @@ ArmPose arm_pose(Point2m s, double l1, double l2, Point2m h) {
   return p;
 }
 
-CharacterScene::CharacterScene(GlWindow& window, DisplayGeometry display,
+CharacterScene::CharacterScene(GlWindow& window, calibration::DisplayGeometry display,
                                const fitting::ModelParams& model, std::uint64_t seed,
                                acquisition::Clock& clock)
     : window_(window),

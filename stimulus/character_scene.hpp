@@ -7,9 +7,9 @@
 #include <optional>
 
 #include "acquisition/clock.hpp"
+#include "calibration/display_geometry.hpp"
 #include "fitting/chasing_subject.hpp"
 #include "stimulus/colour.hpp"
-#include "stimulus/display_geometry.hpp"
 #include "stimulus/gl_window.hpp"
 
 namespace chaserig::stimulus {
@@ -27,8 +27,8 @@ class CharacterScene {
  public:
   // The window must show `display` pixel for pixel. The arm's shoulder sits at the bottom centre
   // and its links reach every corner.
-  CharacterScene(GlWindow& window, DisplayGeometry display, const fitting::ModelParams& model,
-                 std::uint64_t seed, acquisition::Clock& clock);
+  CharacterScene(GlWindow& window, calibration::DisplayGeometry display,
+                 const fitting::ModelParams& model, std::uint64_t seed, acquisition::Clock& clock);
 
   // One frame: input (click/drag moves the target, Esc ends), model, draw, flip. False once the
   // user asked to end.
@@ -44,7 +44,7 @@ class CharacterScene {
 
  private:
   GlWindow& window_;
-  DisplayGeometry display_;
+  calibration::DisplayGeometry display_;
   acquisition::Clock& clock_;
   fitting::ChasingSubject subject_;
   TimeNs t0_;

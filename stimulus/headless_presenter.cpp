@@ -6,7 +6,8 @@
 
 namespace chaserig::stimulus {
 
-HeadlessPresenter::HeadlessPresenter(std::vector<ScheduledTarget> schedule, DisplayGeometry display)
+HeadlessPresenter::HeadlessPresenter(std::vector<ScheduledTarget> schedule,
+                                     calibration::DisplayGeometry display)
     : schedule_(std::move(schedule)), display_(display) {}
 
 void HeadlessPresenter::start(TimeNs session_start_ns) {

@@ -8,7 +8,7 @@ namespace chaserig::stimulus {
 
 class HeadlessPresenter final : public Presenter {
  public:
-  HeadlessPresenter(std::vector<ScheduledTarget> schedule, DisplayGeometry display);
+  HeadlessPresenter(std::vector<ScheduledTarget> schedule, calibration::DisplayGeometry display);
 
   void start(TimeNs session_start_ns) override;
   void update(TimeNs now) override;
@@ -17,7 +17,7 @@ class HeadlessPresenter final : public Presenter {
 
  private:
   std::vector<ScheduledTarget> schedule_;
-  DisplayGeometry display_;
+  calibration::DisplayGeometry display_;
   std::vector<Onset> shown_;
   TimeNs start_ns_ = 0;
   std::size_t taken_ = 0;  // onsets handed to take_onsets()

@@ -9,7 +9,7 @@
 #include <vector>
 
 #include "acquisition/target_feed.hpp"
-#include "stimulus/display_geometry.hpp"
+#include "calibration/display_geometry.hpp"
 #include "stimulus/schedule.hpp"
 
 namespace chaserig::stimulus {

@@ -10,7 +10,7 @@
 namespace chaserig::stimulus {
 
 std::vector<ScheduledTarget> generate_schedule(const ScheduleOptions& o,
-                                               const DisplayGeometry& display,
+                                               const calibration::DisplayGeometry& display,
                                                std::optional<int> jumps,
                                                std::optional<double> duration_s) {
   if (jumps.has_value() == duration_s.has_value()) {

@@ -6,7 +6,7 @@
 #include <optional>
 #include <vector>
 
-#include "stimulus/display_geometry.hpp"
+#include "calibration/display_geometry.hpp"
 
 namespace chaserig::stimulus {
 
@@ -27,7 +27,7 @@ struct ScheduleOptions {
 // Exactly one of `jumps` (targets shown) or `duration_s` (the last target is cut at it).
 // Throws std::invalid_argument for inconsistent options (min > max, margin too large...).
 std::vector<ScheduledTarget> generate_schedule(const ScheduleOptions& options,
-                                               const DisplayGeometry& display,
+                                               const calibration::DisplayGeometry& display,
                                                std::optional<int> jumps,
                                                std::optional<double> duration_s);
 

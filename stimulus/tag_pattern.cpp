@@ -37,7 +37,7 @@ void check_count(const std::optional<int>& n, const char* what) {
 
 }  // namespace
 
-TagPattern make_tag_grid(const DisplayGeometry& d, const TagGridOptions& o) {
+TagPattern make_tag_grid(const calibration::DisplayGeometry& d, const TagGridOptions& o) {
   check_count(o.rows, "--rows");
   check_count(o.cols, "--cols");
   const double pitch_m = d.width_m / d.width_px;  // square pixels assumed for the module size
@@ -126,7 +126,8 @@ nlohmann::json layout_to_json(const TagPattern& p) {
     }
     tags.push_back({{"id", t.id}, {"corners_px", px}, {"corners_m", m}});
   }
-  return {{"display", display_to_json(p.display)}, {"family", "tag36h11"}, {"tags", tags}};
+  return {
+      {"display", calibration::display_to_json(p.display)}, {"family", "tag36h11"}, {"tags", tags}};
 }
 
 }  // namespace chaserig::stimulus

@@ -7,7 +7,7 @@
 #include <optional>
 #include <vector>
 
-#include "stimulus/display_geometry.hpp"
+#include "calibration/display_geometry.hpp"
 #include "stimulus/image.hpp"
 
 namespace chaserig::stimulus {
@@ -36,13 +36,14 @@ struct TagPlacement {
 };
 
 struct TagPattern {
-  DisplayGeometry display;
+  calibration::DisplayGeometry display;
   std::vector<TagPlacement> tags;
   GreyImage image;  // display.width_px x display.height_px, white with the tags drawn in
 };
 
 // Throws std::invalid_argument naming the option when the grid does not fit the display.
-TagPattern make_tag_grid(const DisplayGeometry& display, const TagGridOptions& options);
+TagPattern make_tag_grid(const calibration::DisplayGeometry& display,
+                         const TagGridOptions& options);
 
 // {"display": {...}, "family": "tag36h11", "tags": [{"id", "corners_px", "corners_m"}]}
 nlohmann::json layout_to_json(const TagPattern& pattern);

@@ -7,7 +7,7 @@
 namespace chaserig::stimulus {
 
 WindowOptions window_options_for(std::optional<int> monitor,
-                                 const std::optional<DisplayGeometry>& file) {
+                                 const std::optional<calibration::DisplayGeometry>& file) {
   WindowOptions o;
   o.monitor = monitor;
   if (file) {
@@ -17,8 +17,9 @@ WindowOptions window_options_for(std::optional<int> monitor,
   return o;
 }
 
-DisplayGeometry window_display(const GlWindow& w, const std::optional<DisplayGeometry>& file,
-                               const std::string& file_name) {
+calibration::DisplayGeometry window_display(const GlWindow& w,
+                                            const std::optional<calibration::DisplayGeometry>& file,
+                                            const std::string& file_name) {
   if (file) {
     if (file->width_px != w.width_px() || file->height_px != w.height_px()) {
       throw std::runtime_error(file_name + ": the display file says " +
@@ -34,7 +35,7 @@ DisplayGeometry window_display(const GlWindow& w, const std::optional<DisplayGeo
         "the monitor does not report its physical size; give --display FILE with width_m and "
         "height_m measured on the glass");
   }
-  DisplayGeometry d;
+  calibration::DisplayGeometry d;
   d.width_px = w.width_px();
   d.height_px = w.height_px();
   d.width_m = w.monitor_width_mm() * 1e-3 * w.width_px() / w.monitor_width_px();

@@ -5,7 +5,7 @@
 #include <optional>
 #include <string>
 
-#include "stimulus/display_geometry.hpp"
+#include "calibration/display_geometry.hpp"
 #include "stimulus/gl_window.hpp"
 
 namespace chaserig::stimulus {
@@ -13,11 +13,12 @@ namespace chaserig::stimulus {
 // The window options that show `file` (if any) pixel for pixel: a windowed window of the file's
 // size, or fullscreen on `monitor`.
 WindowOptions window_options_for(std::optional<int> monitor,
-                                 const std::optional<DisplayGeometry>& file);
+                                 const std::optional<calibration::DisplayGeometry>& file);
 
 // Throws std::runtime_error naming `file_name` when the file's pixels are not the window's, and
 // asking for a display file when the monitor reports no physical size.
-DisplayGeometry window_display(const GlWindow& window, const std::optional<DisplayGeometry>& file,
-                               const std::string& file_name);
+calibration::DisplayGeometry window_display(const GlWindow& window,
+                                            const std::optional<calibration::DisplayGeometry>& file,
+                                            const std::string& file_name);
 
 }  // namespace chaserig::stimulus

@@ -23,7 +23,8 @@ std::string colour_text(Rgb c) {
 
 }  // namespace
 
-WindowPresenter::WindowPresenter(std::unique_ptr<GlWindow> window, DisplayGeometry display,
+WindowPresenter::WindowPresenter(std::unique_ptr<GlWindow> window,
+                                 calibration::DisplayGeometry display,
                                  std::vector<ScheduledTarget> schedule,
                                  WindowPresenterOptions options, acquisition::Clock& clock)
     : window_(std::move(window)),

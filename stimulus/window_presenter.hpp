@@ -31,7 +31,7 @@ struct WindowPresenterOptions {
 class WindowPresenter final : public Presenter {
  public:
   // `clock` is the rig clock (steady for a live run, manual in tests, which then advance it).
-  WindowPresenter(std::unique_ptr<GlWindow> window, DisplayGeometry display,
+  WindowPresenter(std::unique_ptr<GlWindow> window, calibration::DisplayGeometry display,
                   std::vector<ScheduledTarget> schedule, WindowPresenterOptions options,
                   acquisition::Clock& clock);
 
@@ -50,7 +50,7 @@ class WindowPresenter final : public Presenter {
 
   bool paused() const { return paused_; }
   const FrameLog& frame_log() const { return log_; }
-  const DisplayGeometry& display() const { return display_; }
+  const calibration::DisplayGeometry& display() const { return display_; }
   GlWindow& window() { return *window_; }
   // Tests: keep the back buffer of the last frame drawn, read just before its flip.
   void capture_frames(bool on) { capture_ = on; }
@@ -68,7 +68,7 @@ class WindowPresenter final : public Presenter {
   TimeNs frame_ns() const;  // the nominal frame period, or the fallback's
 
   std::unique_ptr<GlWindow> window_;
-  DisplayGeometry display_;
+  calibration::DisplayGeometry display_;
   std::vector<ScheduledTarget> schedule_;
   WindowPresenterOptions options_;
   acquisition::Clock& clock_;

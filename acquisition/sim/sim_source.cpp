@@ -2,9 +2,11 @@
 // sampling on the rig clock, sensor noise, occlusions and transport drops, and the ground truth.
 #include "acquisition/sim/sim_source.hpp"
 
+#include <cmath>
 #include <random>
 
 #include "acquisition/dataset/file_io.hpp"
+#include "acquisition/sim/capture_frame.hpp"
 #include "acquisition/sim/sim_truth.hpp"
 #include "fitting/chasing_subject.hpp"
 
@@ -19,7 +21,8 @@ struct SimOptions {
   double hover_mm = 20.0;
   double dropout = 0.0;  // chance per sample that an occlusion (n/a samples) starts
   double dropout_ms = 20.0;
-  double drop = 0.0;  // chance per sample of a transport drop (a sequence gap)
+  double drop = 0.0;   // chance per sample of a transport drop (a sequence gap)
+  CaptureFrame frame;  // positions are reported in this frame; the truth stays in the screen's
 };
 
 class SimSource final : public Source {
@@ -81,7 +84,8 @@ class SimSource final : public Source {
       out.device_time_ns = std::nullopt;
       out.sequence = seq;
       out.valid = t_s >= occluded_until_s_;
-      out.position_m = {p[0] + n0, p[1] + n1, p[2] + n2};
+      const fitting::Vec3 c = opt_.frame.from_screen(p);
+      out.position_m = {c[0] + n0, c[1] + n1, c[2] + n2};
       return ReadStatus::Ok;
     }
   }
@@ -145,6 +149,12 @@ DeviceScheme sim_scheme() {
       {"dropout", "0", "chance per sample that the marker is lost (n/a samples)"},
       {"dropout_ms", "20", "how long a marker loss lasts, ms"},
       {"drop", "0", "chance per sample of a transport drop (a sequence gap)"},
+      {"frame_x_mm", "0", "capture frame origin in the screen frame, x, mm (uncalibrated tracker)"},
+      {"frame_y_mm", "0", "capture frame origin, y, mm"},
+      {"frame_z_mm", "0", "capture frame origin, z, mm"},
+      {"frame_rx_deg", "0", "capture frame rotation about the screen's x axis, degrees"},
+      {"frame_ry_deg", "0", "then about y, degrees"},
+      {"frame_rz_deg", "0", "then about z, degrees"},
   };
   s.open = [](const DeviceUri& uri, const SourceContext& ctx) -> std::unique_ptr<Source> {
     SimOptions o;
@@ -157,6 +167,13 @@ DeviceScheme sim_scheme() {
     o.dropout = uri.get_double("dropout", 0.0, 0.0, 1.0);
     o.dropout_ms = uri.get_double("dropout_ms", 20.0, 0.0, 10000.0);
     o.drop = uri.get_double("drop", 0.0, 0.0, 0.99);
+    constexpr double kDeg = M_PI / 180.0;
+    o.frame = CaptureFrame({1e-3 * uri.get_double("frame_x_mm", 0.0, -1e4, 1e4),
+                            1e-3 * uri.get_double("frame_y_mm", 0.0, -1e4, 1e4),
+                            1e-3 * uri.get_double("frame_z_mm", 0.0, -1e4, 1e4)},
+                           kDeg * uri.get_double("frame_rx_deg", 0.0, -360.0, 360.0),
+                           kDeg * uri.get_double("frame_ry_deg", 0.0, -360.0, 360.0),
+                           kDeg * uri.get_double("frame_rz_deg", 0.0, -360.0, 360.0));
     if (!ctx.clock) throw std::invalid_argument("sim: needs a rig clock");
     return std::make_unique<SimSource>(uri, ctx, o);
   };

@@ -30,7 +30,7 @@ std::unique_ptr<stimulus::WindowPresenter> make(std::optional<int> monitor, int 
   o.width_px = w;
   o.height_px = h;
   auto window = std::make_unique<stimulus::GlWindow>(o);
-  const stimulus::DisplayGeometry d = stimulus::window_display(*window, std::nullopt, "");
+  const calibration::DisplayGeometry d = stimulus::window_display(*window, std::nullopt, "");
   stimulus::ScheduleOptions so;
   so.margin_m = 0.03;
   auto schedule = stimulus::generate_schedule(so, d, std::nullopt, seconds);

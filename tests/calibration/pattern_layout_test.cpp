@@ -20,13 +20,14 @@ std::string temp_path(const std::string& name) {
 void write_text(const std::string& path, const std::string& text) { std::ofstream(path) << text; }
 
 TEST(PatternLayout, PixelAndScreenFramesAgreeAtTheActiveAreaCorners) {
-  const Point2 top_left_edge = pixel_to_screen_m(kDisplay, {0.0, 0.0});
+  const Point2 top_left_edge = kDisplay.m_from_px(0.0, 0.0);
   EXPECT_NEAR(top_left_edge[0], 0.0, 1e-12);
   EXPECT_NEAR(top_left_edge[1], 0.54, 1e-12);
-  const Point2 bottom_right_edge = pixel_to_screen_m(kDisplay, {1920.0, 1080.0});
+  const Point2 bottom_right_edge = kDisplay.m_from_px(1920.0, 1080.0);
   EXPECT_NEAR(bottom_right_edge[0], 0.96, 1e-12);
   EXPECT_NEAR(bottom_right_edge[1], 0.0, 1e-12);
-  const Point2 back = screen_m_to_pixel(kDisplay, pixel_to_screen_m(kDisplay, {12.25, 700.5}));
+  const Point2 back =
+      kDisplay.px_from_m(kDisplay.m_from_px(12.25, 700.5)[0], kDisplay.m_from_px(12.25, 700.5)[1]);
   EXPECT_NEAR(back[0], 12.25, 1e-9);
   EXPECT_NEAR(back[1], 700.5, 1e-9);
 }
@@ -124,7 +125,7 @@ TEST(LayoutJson, NamesTheBadField) {
   expect_error_naming(
       "{" + display + R"(, "family": "tag36h11", "tags": [)" + tag + "," + tag + "]}",
       "appears twice");
-  expect_error_naming(R"({"display": {"width_px": "x"}})", "display.width_px");
+  expect_error_naming(R"({"display": {"width_px": "x"}})", "display: field 'width_px'");
 }
 
 }  // namespace

@@ -48,7 +48,7 @@ cv::Mat render_view(const RayGrid& grid, const PatternLayout& layout, const cv::
       const Eigen::Vector3d d = R * Eigen::Vector3d(r[0], r[1], 1.0);
       const double s = -o.z() / d.z();
       Point2 px{-1e6, -1e6};
-      if (s > 0) px = screen_m_to_pixel(layout.display, {o.x() + s * d.x(), o.y() + s * d.y()});
+      if (s > 0) px = layout.display.px_from_m(o.x() + s * d.x(), o.y() + s * d.y());
       // remap samples texel centres at integers (OpenCV); the layout's pixels are continuous.
       map_x.at<float>(y, x) = static_cast<float>(px[0] - 0.5);
       map_y.at<float>(y, x) = static_cast<float>(px[1] - 0.5);

@@ -1,5 +1,5 @@
 chaserig_test(experiments
-  SOURCES run_session_test.cpp cli_test.cpp import_test.cpp device_faults_test.cpp crash_safety_test.cpp fit_commands_test.cpp disk_full_test.cpp
+  SOURCES run_session_test.cpp cli_test.cpp import_test.cpp device_faults_test.cpp crash_safety_test.cpp fit_commands_test.cpp disk_full_test.cpp point_calibration_test.cpp
   LIBS chaserig_experiments)
 add_dependencies(test_experiments chaserig)
 target_compile_definitions(test_experiments PRIVATE
@@ -7,5 +7,5 @@ target_compile_definitions(test_experiments PRIVATE
   CHASERIG_TOOLS="$ENV{CHASERIG_TOOLS}")
 # The chaserig program's runs with a window, under the test's own Xvfb (one process, one server).
 chaserig_test(experiments_window ONE_PROCESS
-  SOURCES window_run_test.cpp
+  SOURCES window_run_test.cpp window_calibration_test.cpp
   LIBS chaserig_experiments chaserig_window_test_support)

@@ -1,5 +1,5 @@
 chaserig_test(stimulus
-  SOURCES schedule_test.cpp display_geometry_test.cpp headless_presenter_test.cpp
+  SOURCES schedule_test.cpp headless_presenter_test.cpp
     frame_log_test.cpp tag_pattern_test.cpp
   LIBS chaserig_stimulus apriltag::apriltag apriltag::apriltag-utils)
 

@@ -11,7 +11,7 @@ namespace {
 
 TEST(CalibrationScreen, ShowsThePatternImagePixelForPixel) {
   auto w = testing::open_test_window(800, 450);
-  const DisplayGeometry d = window_display(*w, std::nullopt, "");
+  const calibration::DisplayGeometry d = window_display(*w, std::nullopt, "");
   acquisition::ManualClock clock;
   CalibrationScreen screen(*w, d, clock);
   screen.capture_frames(true);
@@ -30,7 +30,7 @@ TEST(CalibrationScreen, ShowsThePatternImagePixelForPixel) {
 
 TEST(CalibrationScreen, PointTargetIsCentredWhereAsked) {
   auto w = testing::open_test_window(640, 360);
-  const DisplayGeometry d = window_display(*w, std::nullopt, "");
+  const calibration::DisplayGeometry d = window_display(*w, std::nullopt, "");
   acquisition::ManualClock clock;
   CalibrationScreen screen(*w, d, clock, {12.0, {0, 255, 0}, {0, 0, 0}});
   screen.capture_frames(true);

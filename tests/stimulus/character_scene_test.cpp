@@ -26,7 +26,7 @@ TEST(CharacterScene, ArmPoseKeepsLinkLengthsAndReachesTheHand) {
 
 TEST(CharacterScene, HandChasesTheClickedTarget) {
   auto w = testing::open_test_window(640, 360);
-  const DisplayGeometry d = window_display(*w, std::nullopt, "");
+  const calibration::DisplayGeometry d = window_display(*w, std::nullopt, "");
   fitting::ModelParams exact;  // no jitter: the hand must end on the target
   exact.eps_reach_s = 0.0;
   exact.eps_target_h = 0.0;

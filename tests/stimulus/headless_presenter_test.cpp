@@ -10,7 +10,7 @@ namespace {
 TEST(HeadlessPresenter, ShowsTargetsAtScheduledTimes) {
   std::vector<ScheduledTarget> s = {
       {0, 0.0, 0.5, 0.1, 0.1}, {1, 0.5, 0.7, 0.2, 0.3}, {2, 1.2, 0.3, 0.4, 0.2}};
-  HeadlessPresenter p(s, DisplayGeometry{});
+  HeadlessPresenter p(s, calibration::DisplayGeometry{});
   const TimeNs t0 = 1'000'000'000;
   p.start(t0);
   std::vector<acquisition::ShownTarget> fed;

@@ -8,7 +8,7 @@ namespace chaserig::stimulus {
 namespace {
 
 TEST(Schedule, IntervalsAndPositionsStayInRange) {
-  DisplayGeometry d;
+  calibration::DisplayGeometry d;
   ScheduleOptions o;
   o.seed = 9;
   const auto s = generate_schedule(o, d, 2000, std::nullopt);
@@ -33,7 +33,7 @@ TEST(Schedule, IntervalsAndPositionsStayInRange) {
 }
 
 TEST(Schedule, DeterministicBySeedWhateverTheLength) {
-  DisplayGeometry d;
+  calibration::DisplayGeometry d;
   ScheduleOptions o;
   o.seed = 4;
   const auto a = generate_schedule(o, d, std::nullopt, 30.0);

@@ -60,7 +60,7 @@ double worst_corner_error_px(const TagPattern& p, const std::map<int, Detected>&
 }
 
 TEST(TagPattern, DefaultGridFillsTheDisplayAndDecodesFromThePng) {
-  const DisplayGeometry d;  // 1920 x 1080
+  const calibration::DisplayGeometry d;  // 1920 x 1080
   const TagPattern p = make_tag_grid(d, {});
   EXPECT_EQ(p.tags.size(), 28u);  // 4 rows x 7 columns
   const auto png = std::filesystem::path(CHASERIG_BINARY_DIR) / "tag_pattern_test.png";
@@ -75,7 +75,7 @@ TEST(TagPattern, DefaultGridFillsTheDisplayAndDecodesFromThePng) {
 }
 
 TEST(TagPattern, GivenTagSizeAndCountsAreHonoured) {
-  DisplayGeometry d;
+  calibration::DisplayGeometry d;
   d.width_px = 1280;
   d.height_px = 800;
   d.width_m = 0.30;
@@ -98,7 +98,7 @@ TEST(TagPattern, GivenTagSizeAndCountsAreHonoured) {
 }
 
 TEST(TagPattern, CornersMetresAreTheScreenFrame) {
-  const DisplayGeometry d;
+  const calibration::DisplayGeometry d;
   const TagPattern p = make_tag_grid(d, {});
   for (const auto& t : p.tags) {
     // Corner 0 is bottom-left: smallest x, smallest y (y up in the screen frame).
@@ -119,7 +119,7 @@ TEST(TagPattern, GridThatDoesNotFitIsRefusedByName) {
   o.cols = 20;
   o.tag_mm = 100.0;
   try {
-    make_tag_grid(DisplayGeometry{}, o);
+    make_tag_grid(calibration::DisplayGeometry{}, o);
     FAIL();
   } catch (const std::invalid_argument& e) {
     EXPECT_NE(std::string(e.what()).find("does not fit"), std::string::npos) << e.what();

@@ -49,7 +49,7 @@ TEST(WindowErrors, WindowLargerThanTheMonitorIsRefused) {
 
 TEST(WindowErrors, DisplayFileThatIsNotTheWindowNamesFileAndFields) {
   auto w = testing::open_test_window(640, 360);
-  DisplayGeometry file;  // 1920 x 1080
+  calibration::DisplayGeometry file;  // 1920 x 1080
   const std::string m =
       message_of<std::runtime_error>([&] { window_display(*w, file, "rig/display.json"); });
   EXPECT_NE(m.find("rig/display.json"), std::string::npos) << m;
@@ -64,10 +64,10 @@ TEST(WindowErrors, FullscreenOnAMonitorUsesItsModeAndPhysicalSize) {
   EXPECT_TRUE(w.fullscreen());
   EXPECT_EQ(w.width_px(), 1920);
   EXPECT_EQ(w.height_px(), 1080);
-  const DisplayGeometry d = window_display(w, std::nullopt, "");
+  const calibration::DisplayGeometry d = window_display(w, std::nullopt, "");
   EXPECT_NEAR(d.width_m, w.monitor_width_mm() * 1e-3, 1e-12);
   // A display file of the right size overrides the metres (EDID sizes are often rounded).
-  DisplayGeometry file;
+  calibration::DisplayGeometry file;
   file.width_m = 0.5;
   file.height_m = 0.3;
   EXPECT_EQ(window_display(w, file, "f").width_m, 0.5);

@@ -29,7 +29,7 @@ std::unique_ptr<Rig> make_rig(const std::vector<std::array<double, 2>>& targets,
                               WindowPresenterOptions o = {}) {
   auto rig = std::make_unique<Rig>();
   auto window = open_test_window();
-  const DisplayGeometry d = window_display(*window, std::nullopt, "");
+  const calibration::DisplayGeometry d = window_display(*window, std::nullopt, "");
   std::vector<ScheduledTarget> schedule;
   for (std::size_t k = 0; k < targets.size(); ++k) {
     schedule.push_back({static_cast<int>(k), 0.1 * static_cast<double>(k), 0.1,
@@ -49,7 +49,7 @@ TEST(WindowPresenter, TargetCentreLandsOnItsPixelForManyPositions) {
                                                     {0.2, 0.85}, {0.8731, 0.6172}, {0.333, 0.41}};
   auto rig = make_rig(where);
   WindowPresenter& p = *rig->presenter;
-  const DisplayGeometry& d = p.display();
+  const calibration::DisplayGeometry& d = p.display();
   const double r_px = 10.0 * 1e-3 / 2 * d.width_px / d.width_m;
   for (std::size_t k = 0; k < where.size(); ++k) {
     p.update(rig->clock.now());
@@ -70,7 +70,7 @@ TEST(WindowPresenter, TargetCentreLandsOnItsPixelForManyPositions) {
 
 TEST(WindowPresenter, OnsetsAreStampedAtTheirFlipsInScheduleOrder) {
   auto window = open_test_window();
-  const DisplayGeometry d = window_display(*window, std::nullopt, "");
+  const calibration::DisplayGeometry d = window_display(*window, std::nullopt, "");
   ScheduleOptions so;
   so.seed = 11;
   so.margin_m = 0.02;
@@ -156,7 +156,7 @@ TEST(WindowPresenter, ManualModeClickAndDragMoveTheTarget) {
   o.manual = true;
   auto rig = make_rig({}, o);
   WindowPresenter& p = *rig->presenter;
-  const DisplayGeometry& d = p.display();
+  const calibration::DisplayGeometry& d = p.display();
   p.update(rig->clock.now());
   auto onsets = p.take_onsets();
   ASSERT_EQ(onsets.size(), 1u) << "manual mode starts with the target at the centre";
@@ -212,7 +212,7 @@ TEST(WindowPresenter, FeedbackCursorIsDrawnAtTheFingertip) {
   o.feedback_cursor = true;
   auto rig = make_rig({{0.2, 0.2}}, o);
   WindowPresenter& p = *rig->presenter;
-  const DisplayGeometry& d = p.display();
+  const calibration::DisplayGeometry& d = p.display();
   p.show_feedback(std::array<double, 2>{0.7 * d.width_m, 0.6 * d.height_m});
   p.update(rig->clock.now());
   const auto blob = find_colour(p.last_frame(), {255, 200, 0});
@@ -224,7 +224,7 @@ TEST(WindowPresenter, FeedbackCursorIsDrawnAtTheFingertip) {
 
 TEST(WindowPresenter, IntroWaitsForSpaceThenCountsDown) {
   auto window = open_test_window();
-  const DisplayGeometry d = window_display(*window, std::nullopt, "");
+  const calibration::DisplayGeometry d = window_display(*window, std::nullopt, "");
   acq::ManualClock clock;
   WindowPresenterOptions o;
   o.countdown_s = 1.0;
@@ -237,7 +237,7 @@ TEST(WindowPresenter, IntroWaitsForSpaceThenCountsDown) {
 
 TEST(WindowPresenter, EscapeDuringTheIntroEndsTheSession) {
   auto window = open_test_window();
-  const DisplayGeometry d = window_display(*window, std::nullopt, "");
+  const calibration::DisplayGeometry d = window_display(*window, std::nullopt, "");
   acq::ManualClock clock;
   WindowPresenter p(std::move(window), d, {}, {}, clock);
   p.window().inject({InputEvent::Kind::Key, Key::Escape, true});

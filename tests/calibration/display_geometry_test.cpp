@@ -1,11 +1,11 @@
 // Display geometry: the paper's panel by default, the metre/pixel mapping, and the file checks.
-#include "stimulus/display_geometry.hpp"
+#include "calibration/display_geometry.hpp"
 
 #include <gtest/gtest.h>
 
 #include <nlohmann/json.hpp>
 
-namespace chaserig::stimulus {
+namespace chaserig::calibration {
 namespace {
 
 TEST(DisplayGeometry, DefaultIsThePapersPanel) {
@@ -45,4 +45,4 @@ TEST(DisplayGeometry, FileFieldsAreChecked) {
 }
 
 }  // namespace
-}  // namespace chaserig::stimulus
+}  // namespace chaserig::calibration

@@ -1,12 +1,12 @@
 // Display geometry: pixel/metre mapping and its validated JSON file.
-#include "stimulus/display_geometry.hpp"
+#include "calibration/display_geometry.hpp"
 
 #include <cmath>
 #include <fstream>
 #include <nlohmann/json.hpp>
 #include <stdexcept>
 
-namespace chaserig::stimulus {
+namespace chaserig::calibration {
 
 std::array<double, 2> DisplayGeometry::px_from_m(double x_m, double y_m) const {
   return {x_m / width_m * width_px, (1.0 - y_m / height_m) * height_px};
@@ -64,4 +64,4 @@ DisplayGeometry load_display(const std::filesystem::path& path) {
   return display_from_json(j, path.string());
 }
 
-}  // namespace chaserig::stimulus
+}  // namespace chaserig::calibration

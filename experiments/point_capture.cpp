@@ -1,0 +1,148 @@
+// The capture loop: per target, wait for movement, then for a still window; time-outs skip.
+#include "experiments/point_capture.hpp"
+
+#include <cmath>
+#include <deque>
+#include <iomanip>
+#include <limits>
+#include <optional>
+#include <ostream>
+
+#include "experiments/commands.hpp"
+
+namespace chaserig::experiments {
+namespace acq = acquisition;
+namespace cal = calibration;
+
+namespace {
+
+constexpr acq::TimeNs kReadTimeout = 100'000'000;  // 0.1 s: time-outs are noticed promptly
+constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
+
+enum class Outcome { Captured, Skipped, Cancelled };
+
+// One target's state: first the wait for the fingertip to leave where it was, then the window.
+class TargetWatch {
+ public:
+  TargetWatch(const PointCaptureOptions& options) : options_(options) {}
+
+  // Feeds one admitted sample; the still point once the target has been held.
+  std::optional<cal::StillPoint> add(const acq::Sample& s) {
+    const fitting::Vec3 p = s.valid
+                                ? fitting::Vec3{s.position_m[0], s.position_m[1], s.position_m[2]}
+                                : fitting::Vec3{kNaN, kNaN, kNaN};
+    if (!moved_) {
+      if (!s.valid) return std::nullopt;
+      if (!start_) start_ = p;
+      if (1e3 * fitting::norm(fitting::operator-(p, *start_)) < options_.min_move_mm) {
+        return std::nullopt;
+      }
+      moved_ = true;
+    }
+    window_.push_back({s.host_time_ns, p});
+    // Only the trailing window matters; keep a little more so its start is always covered.
+    const auto keep_ns = static_cast<acq::TimeNs>(2e9 * options_.still.window_s);
+    while (window_.size() > 1 && s.host_time_ns - window_[1].time_ns > keep_ns) {
+      window_.pop_front();
+    }
+    buffer_.assign(window_.begin(), window_.end());
+    return cal::still_average(buffer_, options_.still);
+  }
+
+ private:
+  const PointCaptureOptions& options_;
+  std::optional<fitting::Vec3> start_;
+  bool moved_ = false;
+  std::deque<cal::TimedPoint> window_;
+  std::vector<cal::TimedPoint> buffer_;
+};
+
+}  // namespace
+
+PointCapture capture_points(acq::Source& source, acq::Clock& clock, PointScreen& screen,
+                            const std::vector<std::array<double, 2>>& targets,
+                            const PointCaptureOptions& options, std::ostream& progress) {
+  PointCapture result;
+  acq::SampleGuard guard;
+  progress << std::fixed << std::setprecision(1);
+  const auto timeout_ns = acq::ns_from_seconds(options.timeout_s);
+  for (size_t i = 0; i < targets.size() && !result.cancelled; ++i) {
+    const auto [x, y] = targets[i];
+    const int index = static_cast<int>(i);
+    progress << "target " << i + 1 << "/" << targets.size() << " at (" << 1e3 * x << ", " << 1e3 * y
+             << ") mm: move the fingertip onto it and hold still\n";
+    const acq::TimeNs onset = screen.show(index, x, y);
+    const acq::TimeNs deadline = onset + timeout_ns;
+    TargetWatch watch(options);
+    std::optional<cal::StillPoint> still;
+    Outcome outcome = Outcome::Skipped;
+    bool operator_skipped = false;
+    for (bool done = false; !done;) {
+      switch (screen.refresh()) {
+        case PointScreen::Operator::Cancel:
+          outcome = Outcome::Cancelled;
+          done = true;
+          continue;
+        case PointScreen::Operator::Skip:
+          operator_skipped = true;
+          done = true;
+          continue;
+        case PointScreen::Operator::None:
+          break;
+      }
+      // A window turn drains what has arrived; otherwise one sample (or time-out) per turn.
+      for (;;) {
+        acq::Sample s;
+        const acq::ReadStatus st = source.read(s, screen.paces_loop() ? 0 : kReadTimeout);
+        if (st == acq::ReadStatus::Timeout) {
+          guard.note_silence(clock.now());
+          if (clock.now() >= deadline) done = true;
+          break;
+        }
+        if (st == acq::ReadStatus::EndOfStream) {
+          throw CommandFailed(source.info().uri + ": the device's stream ended at target " +
+                                  std::to_string(i + 1) + " of " + std::to_string(targets.size()),
+                              kExitDevice);
+        }
+        if (st != acq::ReadStatus::Ok) {
+          throw CommandFailed(source.info().uri + ": device error at target " +
+                                  std::to_string(i + 1) + ": " + source.error(),
+                              kExitDevice);
+        }
+        if (!guard.admit(s) || s.host_time_ns < onset) continue;
+        if (s.host_time_ns >= deadline) {
+          done = true;
+          break;
+        }
+        still = watch.add(s);
+        if (still) {
+          outcome = Outcome::Captured;
+          done = true;
+          break;
+        }
+        if (!screen.paces_loop()) break;
+      }
+    }
+    if (outcome == Outcome::Captured) {
+      result.pairs.push_back({still->mean_m, {x, y, 0.0}});
+      result.captured.push_back(index);
+      progress << "  captured: " << still->samples << " samples, spread " << std::setprecision(2)
+               << still->spread_mm << std::setprecision(1) << " mm\n";
+    } else if (outcome == Outcome::Skipped) {
+      result.skipped.push_back(index);
+      progress << "  skipped: ";
+      if (operator_skipped) {
+        progress << "by the operator\n";
+      } else {
+        progress << "not held still within " << options.timeout_s << " s\n";
+      }
+    } else {
+      result.cancelled = true;
+      progress << "  cancelled by the operator\n";
+    }
+  }
+  result.faults = guard.faults();
+  return result;
+}
+
+}  // namespace chaserig::experiments
