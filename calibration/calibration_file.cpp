@@ -17,7 +17,10 @@ double transform_scale(const Eigen::Matrix4d& T) {
 }
 
 CalibrationFile read_calibration(const std::string& path) {
-  const auto json = jf::read_file(path);
+  return calibration_from_json(jf::read_file(path), path);
+}
+
+CalibrationFile calibration_from_json(const nlohmann::json& json, const std::string& path) {
   CalibrationFile out;
   out.version = jf::integer(jf::member(json, "version", path), path + ": version");
   if (out.version != 1) {

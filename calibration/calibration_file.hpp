@@ -4,6 +4,7 @@
 #pragma once
 
 #include <Eigen/Core>
+#include <nlohmann/json_fwd.hpp>
 #include <string>
 #include <vector>
 
@@ -25,6 +26,8 @@ struct CalibrationFile {
 
 // Reads and validates; throws std::runtime_error naming the file and the field.
 CalibrationFile read_calibration(const std::string& path);
+// The same checks on JSON already parsed; `where` names it in messages.
+CalibrationFile calibration_from_json(const nlohmann::json& json, const std::string& where);
 void write_calibration(const std::string& path, const CalibrationFile& calibration);
 
 // The current UTC time as ISO 8601, for `created`.

@@ -20,7 +20,10 @@ std::vector<cv::Point2d> undistort_normalized(const CameraModel& camera,
 }
 
 CameraModel read_camera(const std::string& path) {
-  const auto json = jf::read_file(path);
+  return camera_from_json(jf::read_file(path), path);
+}
+
+CameraModel camera_from_json(const nlohmann::json& json, const std::string& path) {
   CameraModel camera;
   camera.width = jf::integer(jf::member(json, "width", path), path + ": width");
   camera.height = jf::integer(jf::member(json, "height", path), path + ": height");

@@ -3,6 +3,7 @@
 #pragma once
 
 #include <array>
+#include <nlohmann/json_fwd.hpp>
 #include <opencv2/core.hpp>
 #include <string>
 #include <vector>
@@ -22,6 +23,7 @@ std::vector<cv::Point2d> undistort_normalized(const CameraModel& camera,
                                               const std::vector<cv::Point2d>& pixels);
 
 CameraModel read_camera(const std::string& path);  // throws naming the field
+CameraModel camera_from_json(const nlohmann::json& json, const std::string& where);
 void write_camera(const std::string& path, const CameraModel& camera);
 
 }  // namespace chaserig::calibration

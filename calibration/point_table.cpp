@@ -12,6 +12,10 @@ namespace chaserig::calibration {
 std::vector<PointPair> read_point_table(const std::string& path) {
   std::ifstream in(path);
   if (!in) throw std::runtime_error(path + ": cannot open file");
+  return parse_point_table(in, path);
+}
+
+std::vector<PointPair> parse_point_table(std::istream& in, const std::string& path) {
   std::vector<PointPair> pairs;
   std::string line;
   for (int number = 1; std::getline(in, line); ++number) {

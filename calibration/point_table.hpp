@@ -4,6 +4,7 @@
 // or spaces; lines starting with '#' and a first line starting with "capture_x" are skipped.
 #pragma once
 
+#include <istream>
 #include <string>
 #include <vector>
 
@@ -13,6 +14,7 @@ namespace chaserig::calibration {
 
 // Throws std::runtime_error naming the file and line of the first malformed line.
 std::vector<PointPair> read_point_table(const std::string& path);
+std::vector<PointPair> parse_point_table(std::istream& in, const std::string& where);
 // Writes pairs in the format read_point_table reads, with a header line; throws on a write error.
 void write_point_table(const std::string& path, const std::vector<PointPair>& pairs);
 

@@ -4,18 +4,23 @@ include(GoogleTest)
 
 get_filename_component(CHASERIG_SHARED_DATA "${CHASERIG_SOURCE_ROOT}/../shared/data" ABSOLUTE)
 
-# chaserig_test(NAME [ONE_PROCESS] SOURCES... LIBS libs...): one gtest binary, each test its own
-# ctest entry; ONE_PROCESS makes the binary one entry, for tests sharing a costly fixture (Xvfb).
+# chaserig_test(NAME [WINDOW] SOURCES... LIBS libs...): one gtest binary, each test its own ctest
+# entry. WINDOW: the binary starts its own Xvfb and draws through Mesa, so it is one entry (one
+# server); under ASan its leak check is off, since Mesa's driver leaks at exit and is unloaded
+# before LeakSanitizer can name it (address and undefined-behaviour checks stay on).
 function(chaserig_test name)
-  cmake_parse_arguments(T "ONE_PROCESS" "" "SOURCES;LIBS" ${ARGN})
+  cmake_parse_arguments(T "WINDOW" "" "SOURCES;LIBS" ${ARGN})
   add_executable(test_${name} ${T_SOURCES})
   target_link_libraries(test_${name} PRIVATE ${T_LIBS} GTest::gtest_main GTest::gmock
     chaserig_warnings)
   target_compile_definitions(test_${name} PRIVATE
     CHASERIG_SHARED_DATA="${CHASERIG_SHARED_DATA}"
     CHASERIG_BINARY_DIR="${CMAKE_BINARY_DIR}")
-  if(T_ONE_PROCESS)
+  if(T_WINDOW)
     add_test(NAME ${name} COMMAND test_${name})
+    if(CHASERIG_SANITIZE STREQUAL "address")
+      set_tests_properties(${name} PROPERTIES ENVIRONMENT "ASAN_OPTIONS=detect_leaks=0:abort_on_error=1")
+    endif()
   else()
     gtest_discover_tests(test_${name} DISCOVERY_TIMEOUT 60)
   endif()

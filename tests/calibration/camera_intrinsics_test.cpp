@@ -85,7 +85,10 @@ TEST(CameraIntrinsics, DropsAViewWithBadCorners) {
   std::mt19937 rng(3);
   std::normal_distribution<double> jitter(0.0, 4.0);
   for (auto& det : views[3]) {
-    for (auto& c : det.corners_px) c += cv::Point2d(jitter(rng), jitter(rng));
+    for (auto& c : det.corners_px) {
+      const double du = jitter(rng), dv = jitter(rng);  // in this order on every compiler
+      c += cv::Point2d(du, dv);
+    }
   }
   const auto result = calibrate_intrinsics(board(), views, {640, 480});
   ASSERT_EQ(result.dropped_views, std::vector<int>{3});

@@ -44,7 +44,9 @@ std::vector<PointPair> make_pairs(const Eigen::Matrix4d& T, int n, double noise_
   const Eigen::Matrix4d inv = T.inverse();
   std::vector<PointPair> pairs;
   for (int i = 0; i < n; ++i) {
-    const Eigen::Vector4d screen(0.8 * u(rng), 0.45 * u(rng), 0.05 * u(rng), 1.0);
+    // One draw per statement: the order of function arguments is up to the compiler.
+    const double x = 0.8 * u(rng), y = 0.45 * u(rng), z = 0.05 * u(rng);
+    const Eigen::Vector4d screen(x, y, z, 1.0);
     Eigen::Vector4d capture = inv * screen;
     pairs.push_back({{capture.x() + noise(rng), capture.y() + noise(rng), capture.z() + noise(rng)},
                      {screen.x(), screen.y(), screen.z()}});
@@ -73,7 +75,8 @@ TEST(Registration, NoisyPointsGiveResidualsAtTheNoiseLevel) {
   EXPECT_EQ(reg.inlier_count, 25);
   EXPECT_GT(reg.rms_mm, 1.0);  // sqrt(3) mm expected, less the fit's degrees of freedom
   EXPECT_LT(reg.rms_mm, 2.2);
-  EXPECT_LT(mapping_error_mm(reg.T_screen_from_capture, T, make_pairs(T, 25, 1.0, 3)), 1.0);
+  // The fit's own error is about sigma sqrt(6 / n) ~ 0.5 mm; three times that at the worst point.
+  EXPECT_LT(mapping_error_mm(reg.T_screen_from_capture, T, make_pairs(T, 25, 1.0, 3)), 1.5);
   EXPECT_EQ(reg.residuals_mm.size(), 25u);
 }
 

@@ -6,6 +6,6 @@ target_compile_definitions(test_experiments PRIVATE
   CHASERIG_EXE="$<TARGET_FILE:chaserig>"
   CHASERIG_TOOLS="$ENV{CHASERIG_TOOLS}")
 # The chaserig program's runs with a window, under the test's own Xvfb (one process, one server).
-chaserig_test(experiments_window ONE_PROCESS
+chaserig_test(experiments_window WINDOW
   SOURCES window_run_test.cpp window_calibration_test.cpp
   LIBS chaserig_experiments chaserig_window_test_support)

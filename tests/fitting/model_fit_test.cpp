@@ -45,7 +45,8 @@ TEST(ReachLawFit, ExactLineAndUniformSpread) {
   d.clear();
   for (int i = 0; i < 5000; ++i) {
     l.push_back(dist(rng));
-    d.push_back(0.5 * l.back() + 0.25 + 0.1 * u(rng) + noise(rng));
+    const double jitter = 0.1 * u(rng), measured = noise(rng);  // in this order on every compiler
+    d.push_back(0.5 * l.back() + 0.25 + jitter + measured);
   }
   d[0] = 5.0;  // a merged pair or a missed primary: trimmed, not fitted
   ReachLawOptions o;

@@ -8,7 +8,7 @@ chaserig_test(stimulus
 add_library(chaserig_window_test_support STATIC xvfb_display.cpp window_test_support.cpp)
 target_link_libraries(chaserig_window_test_support PUBLIC chaserig_stimulus GTest::gtest
   PRIVATE chaserig_warnings)
-chaserig_test(stimulus_window ONE_PROCESS
+chaserig_test(stimulus_window WINDOW
   SOURCES window_presenter_test.cpp window_errors_test.cpp calibration_screen_test.cpp
     character_scene_test.cpp xvfb_environment.cpp
   LIBS chaserig_window_test_support)
