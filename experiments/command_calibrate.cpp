@@ -296,10 +296,8 @@ std::vector<cal::PointPair> capture_live(const PointsOptions& o) {
   ctx.seed = o.seed;
   std::unique_ptr<acq::Source> source;
   try {
-    source = scheme.open(uri, ctx);
+    source = scheme.open(uri, ctx);  // a bad option throws std::invalid_argument: input, exit 3
     source->start();
-  } catch (const std::invalid_argument&) {
-    throw;
   } catch (const std::runtime_error& e) {
     throw CommandFailed(e.what(), kExitDevice);
   }

@@ -24,11 +24,14 @@ std::string read_text_file(const fs::path& path) {
 
 nlohmann::json read_json_file(const fs::path& path) {
   const std::string text = read_text_file(path);
+  nlohmann::json j;
   try {
-    return nlohmann::json::parse(text);
+    j = nlohmann::json::parse(text);
   } catch (const nlohmann::json::parse_error& e) {
     throw std::runtime_error(path.string() + ": not valid JSON (" + e.what() + ")");
   }
+  if (!j.is_object()) throw std::runtime_error(path.string() + ": expected a JSON object");
+  return j;
 }
 
 void write_file_atomically(const fs::path& path, const std::string& content) {

@@ -9,6 +9,7 @@
 namespace chaserig::acquisition {
 
 std::string read_text_file(const std::filesystem::path& path);  // throws naming the path
+// Throws naming the path when the file is not valid JSON or not a JSON object.
 nlohmann::json read_json_file(const std::filesystem::path& path);
 void write_file_atomically(const std::filesystem::path& path, const std::string& content);
 void write_json_atomically(const std::filesystem::path& path, const nlohmann::json& j);

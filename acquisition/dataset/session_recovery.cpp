@@ -11,6 +11,7 @@
 #include "acquisition/dataset/file_io.hpp"
 #include "acquisition/dataset/session_format.hpp"
 #include "acquisition/dataset/session_reader.hpp"
+#include "acquisition/dataset/session_writer.hpp"
 
 namespace chaserig::acquisition {
 
@@ -55,6 +56,9 @@ RecoveryReport recover_session(const fs::path& session_dir) {
     throw std::runtime_error(paths.events_json().string() + ": missing; cannot tell the state");
   }
   nlohmann::json events_sidecar = read_json_file(paths.events_json());
+  if (events_sidecar.contains("ChaseRig") && !events_sidecar["ChaseRig"].is_object()) {
+    throw std::runtime_error(paths.events_json().string() + ": field 'ChaseRig' must be an object");
+  }
   if (!in_progress(events_sidecar)) {
     report.was_complete = true;
     return report;
@@ -77,12 +81,18 @@ RecoveryReport recover_session(const fs::path& session_dir) {
     const SessionPaths p = paths_from_motion_tsv(motion);
     nlohmann::json sidecar =
         fs::exists(p.motion_json()) ? read_json_file(p.motion_json()) : nlohmann::json::object();
-    const double span = rec.latency_s.empty() ? 0.0 : rec.latency_s.back() - rec.latency_s.front();
     if (!sidecar.contains("TaskName")) sidecar["TaskName"] = kTaskLabel;
     if (!sidecar.contains("SamplingFrequency")) sidecar["SamplingFrequency"] = 0.0;
     sidecar["RecordingDuration"] = rec.latency_s.empty() ? 0.0 : rec.latency_s.back();
-    if (rec.latency_s.size() > 1 && span > 0) {
-      sidecar["SamplingFrequencyEffective"] = static_cast<double>(rec.latency_s.size() - 1) / span;
+    // The rows on disk are all that is known now: transport drops were counted in memory only.
+    SessionTotals totals;
+    totals.samples = rec.latency_s.size();
+    if (!rec.latency_s.empty()) {
+      totals.first_latency_s = rec.latency_s.front();
+      totals.last_latency_s = rec.latency_s.back();
+    }
+    if (totals.effective_rate_hz() > 0) {
+      sidecar["SamplingFrequencyEffective"] = totals.effective_rate_hz();
     }
     write_json_atomically(p.motion_json(), sidecar);
   }

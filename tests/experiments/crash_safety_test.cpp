@@ -7,6 +7,7 @@
 #include <unistd.h>
 
 #include <chrono>
+#include <fstream>
 #include <random>
 #include <thread>
 
@@ -80,6 +81,25 @@ TEST(CrashSafety, RecoverRefusesWhatIsNotASession) {
   const auto r = run_command(std::string(CHASERIG_EXE) + " recover " + dir.path().string());
   EXPECT_EQ(r.exit_code, 3);
   EXPECT_NE(r.output.find("not a session folder"), std::string::npos) << r.output;
+}
+
+TEST(CrashSafety, RecoverNamesASidecarThatIsNotAnObject) {
+  testing_support::TempDir dir("recover_sidecar");
+  const std::string exe = CHASERIG_EXE;
+  ASSERT_EQ(run_command(exe + " run --device sim: --duration 1 --subject 1 --session 1 --out " +
+                        dir.path().string())
+                .exit_code,
+            0);
+  const auto session = dir.path() / "sub-1" / "ses-1";
+  const auto events_json = session / "motion" / "sub-1_ses-1_task-chase_events.json";
+  std::ofstream(events_json) << "[1, 2]";
+  auto r = run_command(exe + " recover " + session.string());
+  EXPECT_EQ(r.exit_code, 3);
+  EXPECT_NE(r.output.find("_events.json: expected a JSON object"), std::string::npos) << r.output;
+  std::ofstream(events_json) << R"({"ChaseRig": "interrupted"})";
+  r = run_command(exe + " recover " + session.string());
+  EXPECT_EQ(r.exit_code, 3);
+  EXPECT_NE(r.output.find("field 'ChaseRig' must be an object"), std::string::npos) << r.output;
 }
 
 }  // namespace
