@@ -1,8 +1,10 @@
 # Benchmark programs: run them by hand (see README for the figures and commands); not tests.
 chaserig_benchmark(recorder SOURCES recorder_bench.cpp LIBS chaserig_experiments)
 # The decomposition: accuracy against synthetic ground truth (a table) and speed (Google Benchmark).
-chaserig_benchmark(decompose_accuracy SOURCES decompose_accuracy.cpp LIBS chaserig_fitting)
-chaserig_benchmark(decompose_speed SOURCES decompose_speed.cpp LIBS chaserig_fitting)
+chaserig_benchmark(decompose_accuracy SOURCES decompose_accuracy.cpp
+  LIBS chaserig_synthetic_chasing chaserig_fitting)
+chaserig_benchmark(decompose_speed SOURCES decompose_speed.cpp
+  LIBS chaserig_synthetic_chasing chaserig_fitting)
 chaserig_benchmark(model_recovery
   SOURCES model_recovery_bench.cpp
   LIBS chaserig_synthetic_chasing chaserig_fitting)

@@ -8,7 +8,7 @@
 
 #include "fitting/decompose.hpp"
 #include "tests/fitting/decomposition_score.hpp"
-#include "tests/fitting/synthetic_session.hpp"
+#include "tests/fitting/synthetic_chasing.hpp"
 
 namespace {
 
@@ -69,23 +69,21 @@ int main(int argc, char** argv) {
       testing::ScoreTally tally;
       double cpu = 0.0, e_norm = 0.0;
       for (int seed = 1; seed <= seeds; ++seed) {
-        testing::SessionSpec spec;
-        spec.params = c.params;
-        spec.duration_s = duration_s;
-        spec.rate_hz = c.rate_hz;
-        spec.noise_m = c.noise_m;
-        spec.seed = static_cast<std::uint64_t>(seed);
-        const testing::SyntheticSession s = testing::make_session(spec);
+        const auto u_seed = static_cast<std::uint64_t>(seed);
+        const synthetic::SyntheticSession s =
+            synthetic::simulate_session(c.params, u_seed, {.duration_s = duration_s});
+        const RawTrajectory raw = synthetic::sample_trajectory(
+            s, duration_s, {.rate_hz = c.rate_hz, .noise_m = c.noise_m, .seed = u_seed});
         DecomposeOptions o = base;
         o.method = method;
         const double t0 = cpu_s();
-        const Decomposition d = decompose(s.raw, o);
+        const Decomposition d = decompose(raw, o);
         cpu += cpu_s() - t0;
         e_norm += d.e_normalized / seeds;
         testing::ScoreOptions so;
         so.begin_s = 0.5;
         so.end_s = duration_s - 1.6;
-        testing::score(s.reaches, d.submovements, s.raw.t_s, so, tally);
+        testing::score(s.reaches, d.submovements, raw.t_s, so, tally);
       }
       std::printf("%-22s %-6s %5d %5d %5d %6.3f %8.3f %8.3f %8.4f %9.2e %7.3f\n", c.name.c_str(),
                   method_name(method), tally.true_pos, tally.false_pos, tally.false_neg, tally.f1(),

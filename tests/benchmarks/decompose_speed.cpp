@@ -4,29 +4,29 @@
 #include <benchmark/benchmark.h>
 
 #include "fitting/decompose.hpp"
-#include "tests/fitting/synthetic_session.hpp"
+#include "tests/fitting/synthetic_chasing.hpp"
 
 namespace {
 
 using namespace chaserig::fitting;
 
 void decompose_session(benchmark::State& state, Method method) {
-  testing::SessionSpec spec;
-  spec.duration_s = static_cast<double>(state.range(0));
-  spec.seed = 11;
-  const testing::SyntheticSession s = testing::make_session(spec);
+  const auto duration_s = static_cast<double>(state.range(0));
+  const RawTrajectory raw = synthetic::sample_trajectory(
+      synthetic::simulate_session(ModelParams{}, 11, {.duration_s = duration_s}), duration_s,
+      {.seed = 11});
   DecomposeOptions o;
   o.method = method;
   std::size_t found = 0;
   for (auto _ : state) {
-    const Decomposition d = decompose(s.raw, o);
+    const Decomposition d = decompose(raw, o);
     found = d.submovements.size();
     benchmark::DoNotOptimize(found);
   }
   state.counters["submovements"] = static_cast<double>(found);
   // Seconds of input per iteration, as a rate: 1 / this is CPU time per second of input.
   state.counters["input_s"] =
-      benchmark::Counter(spec.duration_s, benchmark::Counter::kIsIterationInvariantRate);
+      benchmark::Counter(duration_s, benchmark::Counter::kIsIterationInvariantRate);
 }
 
 void vector_method(benchmark::State& state) { decompose_session(state, Method::Vector); }
@@ -36,10 +36,9 @@ void paper_method(benchmark::State& state) { decompose_session(state, Method::Pa
 void batch(benchmark::State& state) {
   std::vector<RawTrajectory> raws;
   for (std::uint64_t seed = 1; seed <= 4; ++seed) {
-    testing::SessionSpec spec;
-    spec.duration_s = 60.0;
-    spec.seed = seed;
-    raws.push_back(testing::make_session(spec).raw);
+    raws.push_back(synthetic::sample_trajectory(
+        synthetic::simulate_session(ModelParams{}, seed, {.duration_s = 60.0}), 60.0,
+        {.seed = seed}));
   }
   const auto threads = static_cast<unsigned>(state.range(0));
   for (auto _ : state) {

@@ -9,7 +9,7 @@
 
 #include "fitting/min_jerk.hpp"
 #include "tests/fitting/decomposition_score.hpp"
-#include "tests/fitting/synthetic_session.hpp"
+#include "tests/fitting/synthetic_chasing.hpp"
 
 namespace chaserig::fitting {
 namespace {
@@ -88,22 +88,23 @@ TEST(Decompose, VectorMethodSeparatesOverlappingReachesInDifferentDirections) {
 }
 
 TEST(Decompose, SyntheticSessionIsFittedBelowTheThresholdAndMatchesTruth) {
-  testing::SessionSpec spec;
-  spec.duration_s = 20.0;
-  spec.seed = 5;
-  spec.noise_m = 0.2e-3;  // a noise floor below the default window threshold
-  const testing::SyntheticSession s = testing::make_session(spec);
-  const Decomposition d = decompose(s.raw);
+  constexpr double kDuration_s = 20.0;
+  const synthetic::SyntheticSession s =
+      synthetic::simulate_session(ModelParams{}, 5, {.duration_s = kDuration_s});
+  // A noise floor below the default window threshold.
+  const RawTrajectory raw =
+      synthetic::sample_trajectory(s, kDuration_s, {.noise_m = 0.2e-3, .seed = 5});
+  const Decomposition d = decompose(raw);
   EXPECT_LE(d.e_normalized, DecomposeOptions{}.window_threshold);
   testing::ScoreOptions so;
   so.begin_s = 0.5;
-  so.end_s = spec.duration_s - 1.6;
+  so.end_s = kDuration_s - 1.6;
   testing::ScoreTally tally;
-  testing::score(s.reaches, d.submovements, s.raw.t_s, so, tally);
+  testing::score(s.reaches, d.submovements, raw.t_s, so, tally);
   EXPECT_GE(tally.f1(), 0.95);
-  // At 8.0 s of this session the target jumps back: a 31 cm reach and a 46 cm reach 0.18 s later
-  // nearly cancel, and the fit settles on smaller pulses (R^2 0.85 here, 1.00 on seeds 1-7
-  // otherwise): a known local minimum, kept visible rather than hidden by choosing the seed.
+  // Seeds 1-8 of this session give F1 and amplitude R^2 of 1.00 except seed 3 (F1 0.94, R^2
+  // 0.79): where the target jumps back, a reach and the one undoing it 0.2 s later nearly cancel
+  // and the fit settles on smaller pulses, a known local minimum (see bench_decompose_accuracy).
   EXPECT_GE(testing::ScoreTally::r2(tally.amplitude), 0.8);
   EXPECT_GE(testing::ScoreTally::r2(tally.speed), 0.99);
   // Submovements come in onset order, each starting where the previous one aimed: each start

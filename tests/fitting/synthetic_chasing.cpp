@@ -1,5 +1,6 @@
-// Synthetic sessions: a uniform random schedule shown to ChasingSubject, and perturbations that
-// act on the chain of reach targets (onset, duration, goal), re-deriving starts and amplitudes.
+// Synthetic sessions: a uniform random schedule shown to ChasingSubject, the sampled hand, and
+// perturbations that act on the chain of reach targets (onset, duration, goal), re-deriving starts
+// and amplitudes.
 #include "synthetic_chasing.hpp"
 
 #include <algorithm>
@@ -32,6 +33,7 @@ SyntheticSession simulate_session(const ModelParams& params, std::uint64_t seed,
   const Vec3 centre{spec.screen_width_m / 2, spec.screen_height_m / 2, spec.hover_z_m};
   ChasingSubject subject(params, seed ^ 0x9e3779b97f4a7c15ULL, centre);
   SyntheticSession session;
+  session.initial_hand = centre;
   double t = 0.5;
   for (int i = 0; t < spec.duration_s; ++i, t += interval(rng)) {
     const double px = x(rng), py = y(rng);
@@ -44,6 +46,34 @@ SyntheticSession simulate_session(const ModelParams& params, std::uint64_t seed,
     session.submovements.push_back(make_submovement(r.onset_s, r.duration_s, r.start, r.end()));
   }
   return session;
+}
+
+RawTrajectory sample_trajectory(const SyntheticSession& session, double duration_s,
+                                const Sampling& sampling) {
+  std::mt19937_64 rng(sampling.seed);
+  std::normal_distribution<double> noise(0.0, sampling.noise_m);
+  const auto& reaches = session.reaches;  // in onset order
+  RawTrajectory raw;
+  const auto n = static_cast<std::size_t>(duration_s * sampling.rate_hz);
+  raw.t_s.reserve(n);
+  raw.position_m.reserve(n);
+  // Reaches before `first` have all ended: their displacements are summed once into `settled`.
+  Vec3 settled = session.initial_hand;
+  std::size_t first = 0;
+  for (std::size_t i = 0; i < n; ++i) {
+    const double t = static_cast<double>(i) / sampling.rate_hz;
+    while (first < reaches.size() && reaches[first].end_s() <= t) {
+      settled = settled + reaches[first++].displacement;
+    }
+    Vec3 p = settled;
+    for (std::size_t k = first; k < reaches.size() && reaches[k].onset_s <= t; ++k) {
+      p = p + reaches[k].offset_at(t);
+    }
+    for (double& c : p) c += noise(rng);
+    raw.t_s.push_back(t);
+    raw.position_m.push_back(p);
+  }
+  return raw;
 }
 
 PerturbedSubmovements perturb(const std::vector<Submovement>& truth, std::uint64_t seed,

@@ -1,13 +1,14 @@
-// Synthetic chasing sessions for the matching and model-fit tests and the recovery benchmark: the
-// generative model run on a random schedule, its reaches as submovements, and decomposition-like
-// perturbations of those (onset and duration errors, missed small submovements, spurious ones,
-// long reaches split in two through a via point).
+// Synthetic chasing sessions for the fitting tests and benchmarks: the generative model run on a
+// random schedule, its reaches as submovements, the hand sampled with tracker noise (for the
+// decomposition), and decomposition-like perturbations of the submovements (onset and duration
+// errors, missed small submovements, spurious ones, long reaches split in two through a via point).
 #pragma once
 
 #include <cstdint>
 #include <vector>
 
 #include "fitting/chasing_subject.hpp"
+#include "fitting/preprocess.hpp"
 #include "fitting/stimulus.hpp"
 #include "fitting/submovement.hpp"
 
@@ -27,10 +28,21 @@ struct SyntheticSession {
   std::vector<Stimulus> stimuli;          // z = 0: the screen plane, as an events file records them
   std::vector<PlannedReach> reaches;      // ground truth, in onset order
   std::vector<Submovement> submovements;  // the reaches as a perfect decomposition gives them
+  Vec3 initial_hand{};                    // the screen centre, at the hover height
 };
 
 SyntheticSession simulate_session(const ModelParams& params, std::uint64_t seed,
                                   const SessionSpec& spec = {});
+
+struct Sampling {
+  double rate_hz = 240.0;
+  double noise_m = 0.5e-3;  // Gaussian, per axis
+  std::uint64_t seed = 1;
+};
+
+// The session's hand from t = 0 to duration_s, as a tracker samples it.
+RawTrajectory sample_trajectory(const SyntheticSession& session, double duration_s,
+                                const Sampling& sampling = {});
 
 struct Perturbation {
   double onset_sd_s = 0.01;
