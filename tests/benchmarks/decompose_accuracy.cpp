@@ -40,14 +40,16 @@ double cpu_s() { return static_cast<double>(std::clock()) / CLOCKS_PER_SEC; }
 int main(int argc, char** argv) {
   const int seeds = argc > 1 ? std::stoi(argv[1]) : 3;
   const double duration_s = argc > 2 ? std::stod(argv[2]) : 60.0;
+  // Seeds first_seed .. first_seed + seeds - 1: develop on 1-10, check on 11-20 as held-out data.
+  const int first_seed = argc > 3 ? std::stoi(argv[3]) : 1;
   DecomposeOptions base;
-  if (argc > 3) base.threshold = std::stod(argv[3]);
-  if (argc > 4) base.noise_gain_factor = std::stod(argv[4]);
-  if (argc > 5) base.cancellation_weight = std::stod(argv[5]);
-  if (argc > 6) base.local_refine_s = std::stod(argv[6]);
-  if (argc > 7) base.max_iterations = std::stoi(argv[7]);
-  if (argc > 8) base.window_s = std::stod(argv[8]);
-  if (argc > 9) base.commit_s = std::stod(argv[9]);
+  if (argc > 4) base.threshold = std::stod(argv[4]);
+  if (argc > 5) base.noise_gain_factor = std::stod(argv[5]);
+  if (argc > 6) base.cancellation_weight = std::stod(argv[6]);
+  if (argc > 7) base.local_refine_s = std::stod(argv[7]);
+  if (argc > 8) base.max_iterations = std::stoi(argv[8]);
+  if (argc > 9) base.window_s = std::stod(argv[9]);
+  if (argc > 10) base.commit_s = std::stod(argv[10]);
   const ModelParams paper;
   const ModelParams fast = params(0.12, 0.30, 0.25, 0.06, 0.3, 0.03, 0.05);
   const ModelParams slow = params(0.22, 0.60, 0.45, 0.20, 0.6, 0.08, 0.10);
@@ -59,16 +61,17 @@ int main(int argc, char** argv) {
       {"paper 250Hz 0.3mm", paper, 250, 0.3e-3}, {"slow 250Hz 0.3mm", slow, 250, 0.3e-3},
   };
   std::printf(
-      "%d seeds x %.0f s per condition; submovements >= 1 cm; match = onset within 40 ms\n"
+      "%d seeds (from %d) x %.0f s per condition; submovements >= 1 cm; match = onset within "
+      "40 ms\n"
       "threshold %g, noise gain factor %g, cancellation weight %g\n",
-      seeds, duration_s, base.threshold, base.noise_gain_factor, base.cancellation_weight);
+      seeds, first_seed, duration_s, base.threshold, base.noise_gain_factor, base.cancellation_weight);
   std::printf("%-22s %-6s %5s %5s %5s %6s %8s %8s %8s %9s %7s\n", "condition", "method", "TP", "FP",
               "FN", "F1", "R2 dur", "R2 amp", "R2 speed", "E_norm", "ms/s");
   for (const Condition& c : conditions) {
     for (Method method : {Method::Vector, Method::Paper}) {
       testing::ScoreTally tally;
       double cpu = 0.0, e_norm = 0.0;
-      for (int seed = 1; seed <= seeds; ++seed) {
+      for (int seed = first_seed; seed < first_seed + seeds; ++seed) {
         const auto u_seed = static_cast<std::uint64_t>(seed);
         const synthetic::SyntheticSession s =
             synthetic::simulate_session(c.params, u_seed, {.duration_s = duration_s});
