@@ -39,6 +39,8 @@ std::string fmt(double v) {
 
 // A residual bump wider than this is usually two reaches merged; a shorter seed can still grow.
 constexpr double kMaxSeedDuration_s = 0.6;
+// A pulse overlapping one this many times its amplitude may be a patch over a local minimum.
+constexpr double kNestedRatio = 2.0;
 
 double bell(double t_s, double onset_s, double duration_s) {
   return min_jerk_velocity_shape((t_s - onset_s) / duration_s) / duration_s;
@@ -242,6 +244,7 @@ class SegmentDecomposer {
     if (added > 0) {  // the greedy steps moved neighbourhoods; now everything together
       sse = fit.refine(pulses);
       if (!vector_) drop_negative(fit, pulses, sse, -1e300, 1e300);
+      if (vector_) sse = simplify(fit, pulses, sse);
     }
 
     std::vector<double> area(pulses.size());
@@ -273,6 +276,60 @@ class SegmentDecomposer {
       const bool cut_off = (last && middle > t1) || (first && middle < t0);
       (cut_off ? out_.truncated : out_.pulses).push_back(f);
     }
+  }
+
+  // Greedy additions can settle where a small pulse nested in larger ones props up a mis-sized
+  // neighbour: two reaches fitted as one plus small patches, or a reach cut short and completed by
+  // patches. Each nested pulse, smallest first, is removed (alone, or with its largest neighbour
+  // split in two) when that does not raise the penalised cost: the objective plus min_gain per
+  // pulse, which is the greedy's own acceptance test.
+  double simplify(PulseFit& fit, std::vector<Pulse>& pulses, double sse) const {
+    const auto amplitude = [](const Pulse& p) {
+      return std::hypot(p.coef[0], p.coef[1], p.coef[2]);
+    };
+    const auto overlap = [](const Pulse& a, const Pulse& b) {
+      return std::min(a.onset_s + a.duration_s, b.onset_s + b.duration_s) -
+             std::max(a.onset_s, b.onset_s);
+    };
+    double cost = objective(fit, sse) + min_gain_ * static_cast<double>(pulses.size());
+    std::vector<double> tried;  // onsets of pulses already tried
+    for (int moves = 0; moves < 2 * static_cast<int>(pulses.size()) + 4; ++moves) {
+      std::size_t pick = pulses.size(), host = pulses.size();
+      for (std::size_t j = 0; j < pulses.size(); ++j) {
+        const Pulse& q = pulses[j];
+        if (std::find(tried.begin(), tried.end(), q.onset_s) != tried.end()) continue;
+        if (pick < pulses.size() && amplitude(q) >= amplitude(pulses[pick])) continue;
+        std::size_t big = pulses.size();
+        for (std::size_t i = 0; i < pulses.size(); ++i) {
+          if (i == j || amplitude(pulses[i]) < kNestedRatio * amplitude(q) ||
+              overlap(pulses[i], q) < 0.5 * q.duration_s) {
+            continue;
+          }
+          if (big == pulses.size() || amplitude(pulses[i]) > amplitude(pulses[big])) big = i;
+        }
+        if (big == pulses.size()) continue;
+        pick = j;
+        host = big;
+      }
+      if (pick == pulses.size()) break;
+      const Pulse small = pulses[pick];
+      tried.push_back(small.onset_s);
+      std::vector<Pulse> removed = pulses;
+      removed.erase(removed.begin() + static_cast<std::ptrdiff_t>(pick));
+      const double from = std::min(small.onset_s, pulses[host].onset_s) - o_.local_refine_s;
+      const double to = std::max(small.onset_s + small.duration_s,
+                                 pulses[host].onset_s + pulses[host].duration_s) +
+                        o_.local_refine_s;
+      const double cand_sse = fit.refine(removed, from, to);
+      const double cand_cost =
+          objective(fit, cand_sse) + min_gain_ * static_cast<double>(removed.size());
+      if (cand_cost >= cost) continue;
+      cost = cand_cost;
+      sse = cand_sse;
+      pulses = std::move(removed);
+      tried.clear();
+    }
+    return fit.solve(pulses);
   }
 
   // Speed bells have positive areas; one that turned negative is removed and the rest refitted.
