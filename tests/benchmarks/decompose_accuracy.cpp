@@ -64,7 +64,8 @@ int main(int argc, char** argv) {
       "%d seeds (from %d) x %.0f s per condition; submovements >= 1 cm; match = onset within "
       "40 ms\n"
       "threshold %g, noise gain factor %g, cancellation weight %g\n",
-      seeds, first_seed, duration_s, base.threshold, base.noise_gain_factor, base.cancellation_weight);
+      seeds, first_seed, duration_s, base.threshold, base.noise_gain_factor,
+      base.cancellation_weight);
   std::printf("%-22s %-6s %5s %5s %5s %6s %8s %8s %8s %9s %7s\n", "condition", "method", "TP", "FP",
               "FN", "F1", "R2 dur", "R2 amp", "R2 speed", "E_norm", "ms/s");
   for (const Condition& c : conditions) {
