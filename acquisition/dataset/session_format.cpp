@@ -2,6 +2,7 @@
 #include "acquisition/dataset/session_format.hpp"
 
 #include <cstdio>
+#include <stdexcept>
 
 namespace chaserig::acquisition {
 
@@ -54,19 +55,33 @@ nlohmann::json events_sidecar() {
   };
 }
 
-std::string motion_row(double latency_s, const std::array<double, 3>& p, bool valid) {
+namespace {
+
+// printf into a string: a stack buffer for the usual row, the exact size when a value is huge
+// (an imported file may hold anything finite).
+template <typename... Args>
+std::string format(const char* fmt, Args... args) {
   char buf[128];
-  int n = valid ? std::snprintf(buf, sizeof buf, "%.6f\t%.7f\t%.7f\t%.7f\n", latency_s, p[0], p[1],
-                                p[2])
-                : std::snprintf(buf, sizeof buf, "%.6f\tn/a\tn/a\tn/a\n", latency_s);
-  return std::string(buf, static_cast<std::size_t>(n));
+  const int n = std::snprintf(buf, sizeof buf, fmt, args...);
+  if (n < 0) throw std::runtime_error("cannot format a session row");
+  if (static_cast<std::size_t>(n) < sizeof buf)
+    return std::string(buf, static_cast<std::size_t>(n));
+  std::string out(static_cast<std::size_t>(n) + 1, '\0');
+  std::snprintf(out.data(), out.size(), fmt, args...);
+  out.resize(static_cast<std::size_t>(n));
+  return out;
+}
+
+}  // namespace
+
+std::string motion_row(double latency_s, const std::array<double, 3>& p, bool valid) {
+  return valid ? format("%.6f\t%.7f\t%.7f\t%.7f\n", latency_s, p[0], p[1], p[2])
+               : format("%.6f\tn/a\tn/a\tn/a\n", latency_s);
 }
 
 std::string event_row(const TargetEvent& e) {
-  char buf[256];
-  int n = std::snprintf(buf, sizeof buf, "%.6f\t%.6f\ttarget\t%.6f\t%.6f\t%.2f\t%.2f\t", e.onset_s,
-                        e.duration_s, e.x_m, e.y_m, e.px_x, e.px_y);
-  std::string row(buf, static_cast<std::size_t>(n));
+  std::string row = format("%.6f\t%.6f\ttarget\t%.6f\t%.6f\t%.2f\t%.2f\t", e.onset_s, e.duration_s,
+                           e.x_m, e.y_m, e.px_x, e.px_y);
   row += e.frame ? std::to_string(*e.frame) : "n/a";
   return row + "\n";
 }

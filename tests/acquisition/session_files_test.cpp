@@ -5,6 +5,7 @@
 #include <fstream>
 
 #include "acquisition/dataset/file_io.hpp"
+#include "acquisition/dataset/session_format.hpp"
 #include "acquisition/dataset/session_reader.hpp"
 #include "acquisition/dataset/session_writer.hpp"
 
@@ -117,6 +118,21 @@ TEST_F(SessionFiles, ColumnsAreFoundThroughChannelsNotPosition) {
   const auto rec = read_motion(paths().motion_tsv());
   EXPECT_DOUBLE_EQ(rec.latency_s[0], 0.5);
   EXPECT_EQ(rec.finger_m[0], (std::array<double, 3>{1, 2, 3}));
+}
+
+TEST(SessionFormat, RowsOfHugeValuesAreWrittenWhole) {
+  // An imported file may hold any finite number; its row must not be cut (a fuzzer found the
+  // fixed-size buffer once).
+  const std::string row = motion_row(1e30, {4.4e40, -1.0, 0.5}, true);
+  EXPECT_EQ(row.back(), '\n');
+  const auto fields = split_tsv(row.substr(0, row.size() - 1));
+  ASSERT_EQ(fields.size(), 4u);
+  double v = 0;
+  ASSERT_TRUE(parse_double(fields[1], v)) << fields[1];
+  EXPECT_DOUBLE_EQ(v, 4.4e40);
+  TargetEvent e;
+  e.onset_s = 1e200;
+  EXPECT_NE(event_row(e).find("target"), std::string::npos);
 }
 
 TEST(BidsPaths, RecoversSessionFromMotionPath) {
