@@ -2,7 +2,9 @@
 #include <CLI/CLI.hpp>
 #include <iostream>
 
+#include "acquisition/dataset/bids_paths.hpp"
 #include "acquisition/dataset/session_recovery.hpp"
+#include "acquisition/sim/sim_truth.hpp"
 #include "experiments/commands.hpp"
 
 namespace chaserig::experiments {
@@ -16,6 +18,12 @@ void add_recover_command(CLI::App& app) {
       ->check(CLI::ExistingDirectory);
   cmd->callback([dir] {
     const auto r = acquisition::recover_session(*dir);
+    // A killed simulation leaves its ground truth in parts: what reached the disk is kept.
+    const auto paths = acquisition::paths_from_motion_tsv(r.motion_files.front());
+    if (acquisition::finish_sim_truth(paths)) {
+      std::cout << "truth     " << paths.sim_truth_json().string()
+                << " (reaches planned and targets seen before the interruption)\n";
+    }
     if (r.was_complete) {
       std::cout << *dir << ": session was closed normally; nothing to recover\n";
       return;

@@ -16,9 +16,10 @@ ChasingSubject::ChasingSubject(const ModelParams& params, std::uint64_t seed, Ve
       settled_(initial_hand) {}
 
 void ChasingSubject::show_target(int index, double onset_s, Vec3 position) {
-  if (!targets_.empty() && onset_s < targets_.back().onset_s) {
+  if (onset_s < last_onset_s_) {
     throw std::invalid_argument("ChasingSubject: target onsets must not decrease");
   }
+  last_onset_s_ = onset_s;
   targets_.push_back({index, onset_s, position});
 }
 
@@ -37,6 +38,7 @@ void ChasingSubject::plan_reach(double onset_s, const Target& target, bool corre
   r.target_index = target.index;
   r.corrective = corrective;
   reaches_.push_back(r);
+  if (on_reach_planned_) on_reach_planned_(r);
   last_goal_ = goal;
   correction_pending_ = true;
 }
@@ -81,27 +83,40 @@ void ChasingSubject::advance_to(double t_s) {
     corrections_for_target_ = 0;
     plan_reach(activation, target, false);
   }
+  forget_unservable_targets();
+}
+
+// A new reach serves either a target not yet activated or, as a correction, the target of the
+// last reach while its end is still to be checked; no other target can be needed again.
+void ChasingSubject::forget_unservable_targets() {
+  std::size_t keep_from = next_activation_;
+  if (correction_pending_) {
+    const int served = reaches_.back().target_index;
+    const auto it = std::find_if(targets_.begin(), targets_.end(),
+                                 [&](const Target& g) { return g.index == served; });
+    keep_from = std::min(keep_from, static_cast<std::size_t>(it - targets_.begin()));
+  }
+  targets_.erase(targets_.begin(), targets_.begin() + static_cast<std::ptrdiff_t>(keep_from));
+  next_activation_ -= keep_from;
 }
 
 Vec3 ChasingSubject::position_at(double t_s) {
   advance_to(t_s);
-  while (first_running_ < reaches_.size() && reaches_[first_running_].end_s() <= t_s) {
-    settled_ = settled_ + reaches_[first_running_].displacement;
-    ++first_running_;
+  // A reach whose correction is still pending ends after t (advance_to took every earlier end),
+  // so the last reach stays while advance_to may need it.
+  while (!reaches_.empty() && reaches_.front().end_s() <= t_s) {
+    settled_ = settled_ + reaches_.front().displacement;
+    reaches_.pop_front();
   }
   Vec3 p = settled_;
-  for (std::size_t i = first_running_; i < reaches_.size(); ++i) {
-    p = p + reaches_[i].offset_at(t_s);
-  }
+  for (const auto& r : reaches_) p = p + r.offset_at(t_s);
   return p;
 }
 
 Vec3 ChasingSubject::velocity_at(double t_s) {
   advance_to(t_s);
   Vec3 v{};
-  for (std::size_t i = first_running_; i < reaches_.size(); ++i) {
-    v = v + reaches_[i].velocity_at(t_s);
-  }
+  for (const auto& r : reaches_) v = v + r.velocity_at(t_s);
   return v;
 }
 

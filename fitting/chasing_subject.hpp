@@ -3,6 +3,8 @@
 #pragma once
 
 #include <cstdint>
+#include <deque>
+#include <functional>
 #include <random>
 #include <vector>
 
@@ -28,7 +30,14 @@ class ChasingSubject {
   Vec3 position_at(double t_s);  // advance_to(t), then the superposition of eq. 17
   Vec3 velocity_at(double t_s);
 
-  const std::vector<PlannedReach>& reaches() const { return reaches_; }
+  // Called with each reach as it is planned (a planned reach never changes), so a caller can
+  // keep or stream the whole history: the subject itself forgets reaches once they have ended
+  // and targets once no reach can serve them, so its memory does not grow with the session.
+  void on_reach_planned(std::function<void(const PlannedReach&)> listener) {
+    on_reach_planned_ = std::move(listener);
+  }
+  // The reaches that may still move the hand: planned, not yet folded into the settled offset.
+  const std::deque<PlannedReach>& running_reaches() const { return reaches_; }
   const ModelParams& params() const { return params_; }
   Vec3 initial_hand() const { return initial_hand_; }
 
@@ -44,6 +53,7 @@ class ChasingSubject {
     Vec3 position;
   };
   void plan_reach(double onset_s, const Target& target, bool corrective);
+  void forget_unservable_targets();
   double uniform() { return uniform_(rng_); }
 
   ModelParams params_;
@@ -51,15 +61,18 @@ class ChasingSubject {
   std::uniform_real_distribution<double> uniform_{-1.0, 1.0};
   Vec3 initial_hand_;
   Vec3 last_goal_;
-  std::vector<Target> targets_;
+  // Targets from the last reach's (while its correction is pending) or the next to activate on.
+  std::deque<Target> targets_;
+  double last_onset_s_ = -1e300;
   std::size_t next_activation_ = 0;  // first target not yet entered into the reach list
   bool correction_pending_ = false;  // the last reach has not yet been checked at its end
   int corrections_for_target_ = 0;
   double planned_until_s_ = -1e300;
-  // Reaches before first_running_ have all ended; their displacements are folded into settled_.
-  std::vector<PlannedReach> reaches_;
-  std::size_t first_running_ = 0;
+  // Reaches that ended, in planning order up to the first still running, are dropped from the
+  // front with their displacements folded into settled_.
+  std::deque<PlannedReach> reaches_;
   Vec3 settled_;
+  std::function<void(const PlannedReach&)> on_reach_planned_;
 };
 
 // Hand position of the superposed reaches at any time, for analysis and tests.

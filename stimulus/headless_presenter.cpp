@@ -1,10 +1,18 @@
-// Headless presentation: schedule times are the onset stamps; two cursors let the event log and
-// the simulated subject consume the same onsets independently.
+// Headless presentation: schedule times are the onset stamps; the event log takes onsets as they
+// are shown and the simulated subject reads the schedule with its own cursor, independently.
 #include "stimulus/headless_presenter.hpp"
+
+#include <utility>
 
 #include "acquisition/clock.hpp"
 
 namespace chaserig::stimulus {
+
+namespace {
+TimeNs onset_ns(TimeNs start_ns, const ScheduledTarget& s) {
+  return start_ns + acquisition::ns_from_seconds(s.onset_s);
+}
+}  // namespace
 
 HeadlessPresenter::HeadlessPresenter(std::vector<ScheduledTarget> schedule,
                                      calibration::DisplayGeometry display)
@@ -12,30 +20,28 @@ HeadlessPresenter::HeadlessPresenter(std::vector<ScheduledTarget> schedule,
 
 void HeadlessPresenter::start(TimeNs session_start_ns) {
   start_ns_ = session_start_ns;
-  shown_.clear();
-  taken_ = fed_ = 0;
+  untaken_.clear();
+  shown_ = fed_ = 0;
 }
 
 void HeadlessPresenter::update(TimeNs now) {
-  while (shown_.size() < schedule_.size()) {
-    const ScheduledTarget& s = schedule_[shown_.size()];
-    const TimeNs at = start_ns_ + acquisition::ns_from_seconds(s.onset_s);
+  for (; shown_ < schedule_.size(); ++shown_) {
+    const ScheduledTarget& s = schedule_[shown_];
+    const TimeNs at = onset_ns(start_ns_, s);
     if (at > now) break;
     const auto px = display_.px_from_m(s.x_m, s.y_m);
-    shown_.push_back({s.index, at, std::nullopt, s.x_m, s.y_m, px[0], px[1]});
+    untaken_.push_back({s.index, at, std::nullopt, s.x_m, s.y_m, px[0], px[1]});
   }
 }
 
-std::vector<Onset> HeadlessPresenter::take_onsets() {
-  std::vector<Onset> out(shown_.begin() + static_cast<std::ptrdiff_t>(taken_), shown_.end());
-  taken_ = shown_.size();
-  return out;
-}
+std::vector<Onset> HeadlessPresenter::take_onsets() { return std::exchange(untaken_, {}); }
 
 void HeadlessPresenter::targets_shown_until(TimeNs t, std::vector<acquisition::ShownTarget>& out) {
   update(t);
-  for (; fed_ < shown_.size() && shown_[fed_].time_ns <= t; ++fed_) {
-    out.push_back({shown_[fed_].index, shown_[fed_].time_ns, {shown_[fed_].x_m, shown_[fed_].y_m}});
+  // Everything due by t is shown now, so the feed reads the schedule with its own cursor.
+  for (; fed_ < shown_ && onset_ns(start_ns_, schedule_[fed_]) <= t; ++fed_) {
+    const ScheduledTarget& s = schedule_[fed_];
+    out.push_back({s.index, onset_ns(start_ns_, s), {s.x_m, s.y_m}});
   }
 }
 

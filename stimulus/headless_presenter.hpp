@@ -18,10 +18,10 @@ class HeadlessPresenter final : public Presenter {
  private:
   std::vector<ScheduledTarget> schedule_;
   calibration::DisplayGeometry display_;
-  std::vector<Onset> shown_;
   TimeNs start_ns_ = 0;
-  std::size_t taken_ = 0;  // onsets handed to take_onsets()
-  std::size_t fed_ = 0;    // onsets handed to the target feed
+  std::size_t shown_ = 0;       // scheduled targets shown so far
+  std::vector<Onset> untaken_;  // shown since the last take_onsets(), so memory stays bounded
+  std::size_t fed_ = 0;         // scheduled targets handed to the target feed
 };
 
 }  // namespace chaserig::stimulus

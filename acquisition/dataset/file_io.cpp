@@ -1,4 +1,4 @@
-// Whole-file reads and atomic, durable replacement of small files.
+// Whole-file reads and atomic, durable replacement of files (whole or streamed).
 #include "acquisition/dataset/file_io.hpp"
 
 #include <fcntl.h>
@@ -51,6 +51,17 @@ void write_file_atomically(const fs::path& path, const std::string& content) {
   const bool synced = ::fsync(fd) == 0;
   ::close(fd);
   if (!synced) throw std::runtime_error(path.string() + ": fsync failed");
+  fs::rename(tmp, path);
+}
+
+void write_stream_atomically(const fs::path& path, const std::function<void(AppendFile&)>& write) {
+  const fs::path tmp = path.string() + ".tmp";
+  fs::remove(tmp);
+  {
+    AppendFile out(tmp);
+    write(out);
+    out.close();  // fsyncs, so the rename never exposes a file whose bytes are not on disk
+  }
   fs::rename(tmp, path);
 }
 

@@ -3,8 +3,11 @@
 #pragma once
 
 #include <filesystem>
+#include <functional>
 #include <nlohmann/json.hpp>
 #include <string>
+
+#include "acquisition/dataset/append_file.hpp"
 
 namespace chaserig::acquisition {
 
@@ -12,5 +15,8 @@ std::string read_text_file(const std::filesystem::path& path);  // throws naming
 nlohmann::json read_json_file(const std::filesystem::path& path);
 void write_file_atomically(const std::filesystem::path& path, const std::string& content);
 void write_json_atomically(const std::filesystem::path& path, const nlohmann::json& j);
+// The same for a file too large to hold in memory: `write` appends its text piece by piece.
+void write_stream_atomically(const std::filesystem::path& path,
+                             const std::function<void(AppendFile&)>& write);
 
 }  // namespace chaserig::acquisition

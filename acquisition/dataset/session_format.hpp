@@ -5,6 +5,7 @@
 #include <array>
 #include <nlohmann/json.hpp>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include "acquisition/dataset/target_event.hpp"
@@ -26,5 +27,8 @@ nlohmann::json events_sidecar();
 // Latency to the microsecond, positions to 0.1 micrometre; invalid positions are n/a.
 std::string motion_row(double latency_s, const std::array<double, 3>& position_m, bool valid);
 std::string event_row(const TargetEvent& e);
+// A printed event row (without its newline) with the duration column printed anew, byte for byte
+// as event_row() prints it: the writer finishes durations without keeping every event.
+std::string with_event_duration(std::string_view row, double duration_s);
 
 }  // namespace chaserig::acquisition

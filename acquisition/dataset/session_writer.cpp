@@ -99,19 +99,21 @@ void SessionWriter::write_sample(double latency_s, const std::array<double, 3>& 
 void SessionWriter::write_event(const TargetEvent& e) {
   events_->append(event_row(e));
   events_->flush();
-  events_written_.push_back(e);
+  last_event_ = e;
+  durations_.push_back(e.duration_s);
   ++totals_.events;
 }
 
 void SessionWriter::finish_last_event(double end_s) {
-  if (events_written_.empty()) return;
-  TargetEvent& e = events_written_.back();
+  if (!last_event_) return;
+  TargetEvent& e = *last_event_;
   const double measured = end_s - e.onset_s;
   if (event_row(e) !=
       event_row({e.index, e.onset_s, measured, e.x_m, e.y_m, e.px_x, e.px_y, e.frame})) {
     events_changed_ = true;
   }
   e.duration_s = measured;
+  durations_.back() = measured;
 }
 
 void SessionWriter::checkpoint() {
@@ -184,9 +186,14 @@ void SessionWriter::close(const nlohmann::json& extra) {
   motion_->close();
   events_->close();
   if (events_changed_) {
-    std::string table = events_header();
-    for (const auto& e : events_written_) table += event_row(e);
-    write_file_atomically(paths_.events_tsv(), table);
+    std::ifstream appended(paths_.events_tsv(), std::ios::binary);
+    write_stream_atomically(paths_.events_tsv(), [&](AppendFile& out) {
+      std::string line;
+      if (std::getline(appended, line)) out.append(line + "\n");  // the header
+      for (std::size_t k = 0; k < durations_.size() && std::getline(appended, line); ++k) {
+        out.append(with_event_duration(line, durations_[k]) + "\n");
+      }
+    });
   }
   if (extra.is_object()) {
     if (metadata_.chaserig.is_null()) metadata_.chaserig = nlohmann::json::object();

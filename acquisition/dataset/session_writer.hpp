@@ -74,7 +74,10 @@ class SessionWriter {
   std::unique_ptr<AppendFile> motion_;
   std::unique_ptr<AppendFile> events_;
   SessionTotals totals_;
-  std::vector<TargetEvent> events_written_;
+  std::optional<TargetEvent> last_event_;
+  // Every event's duration as finally known (8 bytes a target): close() rewrites the appended
+  // rows with them, streaming, when one changed.
+  std::vector<double> durations_;
   bool events_changed_ = false;
   std::optional<double> screen_refresh_hz_;
   std::chrono::steady_clock::time_point last_flush_, last_sync_;

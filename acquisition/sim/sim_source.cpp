@@ -3,7 +3,9 @@
 #include "acquisition/sim/sim_source.hpp"
 
 #include <cmath>
+#include <iostream>
 #include <random>
+#include <utility>
 
 #include "acquisition/dataset/file_io.hpp"
 #include "acquisition/sim/capture_frame.hpp"
@@ -54,8 +56,17 @@ class SimSource final : public Source {
   const SourceInfo& info() const override { return info_; }
 
   void start() override {
-    t0_ = ctx_.clock->now();
+    t0_ = ctx_.clock->now();  // first: the session clock started just before this call
     k_ = 0;
+    if (ctx_.output && !truth_ && !stopped_) {
+      SessionPaths paths{ctx_.output->dataset, ctx_.output->subject, ctx_.output->session, "sim"};
+      truth_ = std::make_unique<SimTruthWriter>(
+          paths, params_, subject_.initial_hand(),
+          SimTruthInfo{opt_.seed, opt_.rate_hz, opt_.noise_mm, opt_.hover_mm});
+      subject_.on_reach_planned([this](const fitting::PlannedReach& r) {
+        if (truth_) keep_truth([&] { truth_->add_reach(r); });
+      });
+    }
     started_ = true;
   }
 
@@ -93,16 +104,25 @@ class SimSource final : public Source {
   void stop() override {
     if (!started_ || stopped_) return;
     stopped_ = true;
-    if (ctx_.output) {
-      SessionPaths paths{ctx_.output->dataset, ctx_.output->subject, ctx_.output->session, "sim"};
-      write_sim_truth(paths, subject_, targets_seen_,
-                      SimTruthInfo{opt_.seed, opt_.rate_hz, opt_.noise_mm, opt_.hover_mm});
-    }
+    subject_.on_reach_planned(nullptr);
+    if (truth_) std::exchange(truth_, nullptr)->finish();
   }
 
  private:
   static fitting::Vec3 hand_start(const SourceContext& ctx, const SimOptions& o) {
     return {ctx.rest_position_m[0], ctx.rest_position_m[1], o.hover_mm * 1e-3};
+  }
+
+  // A truth that cannot be written (a full disk) must not end the recording: it stops where it
+  // failed, its parts stay on disk for `chaserig recover`, and the operator is told.
+  template <typename Write>
+  void keep_truth(const Write& write) {
+    try {
+      write();
+    } catch (const std::runtime_error& e) {
+      std::cerr << "chaserig: warning: ground truth stopped: " << e.what() << "\n";
+      truth_.reset();
+    }
   }
 
   void watch_targets(TimeNs t) {
@@ -113,7 +133,7 @@ class SimSource final : public Source {
       const fitting::Vec3 pos{g.position_m[0], g.position_m[1], opt_.hover_mm * 1e-3};
       const double onset_s = seconds_from_ns(g.onset_ns - t0_);
       subject_.show_target(g.index, onset_s, pos);
-      targets_seen_.push_back({g.index, onset_s, pos});
+      if (truth_) keep_truth([&] { truth_->add_target({g.index, onset_s, pos}); });
     }
   }
 
@@ -126,7 +146,7 @@ class SimSource final : public Source {
   std::normal_distribution<double> noise_;
   std::uniform_real_distribution<double> unit_{0.0, 1.0};
   std::vector<ShownTarget> pending_;
-  std::vector<SimTruthTarget> targets_seen_;
+  std::unique_ptr<SimTruthWriter> truth_;  // streams reaches and targets as they happen
   TimeNs t0_ = 0;
   std::uint64_t k_ = 0;
   double occluded_until_s_ = -1.0;

@@ -5,6 +5,7 @@
 #include <fstream>
 
 #include "acquisition/dataset/file_io.hpp"
+#include "acquisition/dataset/session_format.hpp"
 #include "acquisition/dataset/session_reader.hpp"
 #include "acquisition/dataset/session_writer.hpp"
 
@@ -70,6 +71,29 @@ TEST_F(SessionFiles, WritesAndReadsBack) {
   EXPECT_DOUBLE_EQ(events[0].duration_s, 0.5);
   EXPECT_TRUE(fs::exists(root_ / "dataset_description.json"));
   EXPECT_NE(read_text_file(root_ / "participants.tsv").find("sub-01"), std::string::npos);
+}
+
+TEST_F(SessionFiles, MeasuredDurationsRewriteTheEventRowsAtClose) {
+  const std::vector<TargetEvent> planned = {{0, 0.0, 0.5, 0.1, 0.2, 1.0, 2.0, std::nullopt},
+                                            {1, 0.75, 0.4, 0.3, 0.1, 7.25, 3.5, 42},
+                                            {2, 1.5, 0.9, 0.05, 0.45, 12.0, 99.5, 43}};
+  {
+    SessionWriter w(paths(), SessionMetadata{});
+    for (const auto& e : planned) {
+      w.finish_last_event(e.onset_s);
+      w.write_event(e);
+    }
+    w.finish_last_event(2.0);  // the session stops before the last target's planned end
+    w.close();
+  }
+  std::string expected = events_header();
+  const double measured[] = {0.75, 0.75, 0.5};
+  for (std::size_t k = 0; k < planned.size(); ++k) {
+    TargetEvent e = planned[k];
+    e.duration_s = measured[k];
+    expected += event_row(e);
+  }
+  EXPECT_EQ(read_text_file(paths().events_tsv()), expected);
 }
 
 TEST_F(SessionFiles, RefusesToRecordASessionTwice) {

@@ -55,6 +55,7 @@ TEST(CrashSafety, SigkillLosesAtMostAQuarterSecondAndRecoverCloses) {
     ASSERT_TRUE(WIFSIGNALED(status));
     ASSERT_TRUE(fs::exists(motion)) << "recording had not begun within 30 s";
     const auto events_json = ses / "motion" / ("sub-01_ses-" + session + "_task-chase_events.json");
+    const auto events_tsv = ses / "motion" / ("sub-01_ses-" + session + "_task-chase_events.tsv");
     const double started_at =
         acquisition::read_json_file(events_json)["ChaseRig"]["StartedAtUnix_s"].get<double>();
 
@@ -68,6 +69,18 @@ TEST(CrashSafety, SigkillLosesAtMostAQuarterSecondAndRecoverCloses) {
     EXPECT_NEAR(static_cast<double>(rec.latency_s.size()), rec.latency_s.back() * 240.0 + 1, 1.0);
     const auto sidecar = acquisition::read_json_file(events_json);
     EXPECT_TRUE(sidecar["ChaseRig"].contains("Interruption"));
+    // The ground truth streamed until the kill is assembled from its parts: every target in the
+    // events was seen by the subject (each is handed to the kernel before its event row is).
+    const fs::path truth = dir.path() / "derivatives" / "chaserig-sim" / "sub-01" /
+                           ("ses-" + session) /
+                           ("sub-01_ses-" + session + "_task-chase_truth.json");
+    EXPECT_NE(r.output.find("truth"), std::string::npos) << r.output;
+    const auto truth_json = acquisition::read_json_file(truth);
+    EXPECT_GE(truth_json["targets"].size(), acquisition::read_events(events_tsv).size());
+    if (rec.latency_s.back() > 0.5) {
+      EXPECT_FALSE(truth_json["reaches"].empty());
+    }
+    EXPECT_FALSE(fs::exists(truth.string() + ".head.part"));
     const auto again = run_command(std::string(CHASERIG_EXE) + " recover " + ses.string());
     EXPECT_NE(again.output.find("nothing to recover"), std::string::npos) << again.output;
   }

@@ -4,6 +4,10 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <memory>
+#include <random>
+
 namespace chaserig::fitting {
 namespace {
 
@@ -15,13 +19,22 @@ ModelParams no_jitter() {
   return m;
 }
 
+// The subject forgets ended reaches; a caller that needs the history keeps it from the listener.
+std::shared_ptr<std::vector<PlannedReach>> record_reaches(ChasingSubject& s) {
+  auto planned = std::make_shared<std::vector<PlannedReach>>();
+  s.on_reach_planned([planned](const PlannedReach& r) { planned->push_back(r); });
+  return planned;
+}
+
 TEST(ChasingSubject, ReachStartsAfterReactionTimeAndLandsOnTarget) {
   ChasingSubject s(no_jitter(), 1, {0, 0, 0});
+  const auto history = record_reaches(s);
+  const auto& reaches = *history;
   s.show_target(0, 1.0, {0.3, 0.0, 0.0});
   EXPECT_EQ(s.position_at(1.0 + 0.155 - 1e-9)[0], 0.0);
   const Vec3 end = s.position_at(10.0);
-  ASSERT_EQ(s.reaches().size(), 1u);
-  const auto& r = s.reaches()[0];
+  ASSERT_EQ(reaches.size(), 1u);
+  const auto& r = reaches[0];
   EXPECT_DOUBLE_EQ(r.onset_s, 1.155);
   EXPECT_NEAR(r.duration_s, 0.4008 * 0.3 + 0.3637, 1e-12);
   EXPECT_NEAR(end[0], 0.3, 1e-12);
@@ -30,21 +43,25 @@ TEST(ChasingSubject, ReachStartsAfterReactionTimeAndLandsOnTarget) {
 
 TEST(ChasingSubject, TargetThatMovesBeforeReactionIsNeverReached) {
   ChasingSubject s(no_jitter(), 1, {0, 0, 0});
+  const auto history = record_reaches(s);
+  const auto& reaches = *history;
   s.show_target(0, 1.0, {0.3, 0.0, 0.0});
   s.show_target(1, 1.1, {0.0, 0.2, 0.0});  // 0.1 s later: before the 0.155 s reaction
   s.advance_to(5.0);
-  ASSERT_EQ(s.reaches().size(), 1u);
-  EXPECT_EQ(s.reaches()[0].target_index, 1);
-  EXPECT_DOUBLE_EQ(s.reaches()[0].onset_s, 1.1 + 0.155);
+  ASSERT_EQ(reaches.size(), 1u);
+  EXPECT_EQ(reaches[0].target_index, 1);
+  EXPECT_DOUBLE_EQ(reaches[0].onset_s, 1.1 + 0.155);
 }
 
 TEST(ChasingSubject, JumpMidReachSuperposesFromPreviousGoal) {
   ChasingSubject s(no_jitter(), 1, {0, 0, 0});
+  const auto history = record_reaches(s);
+  const auto& reaches = *history;
   s.show_target(0, 0.0, {0.3, 0.0, 0.0});
   s.show_target(1, 0.3, {0.3, 0.2, 0.0});  // first reach runs 0.155..0.639 s
   s.advance_to(0.5);
-  ASSERT_EQ(s.reaches().size(), 2u);
-  const auto& second = s.reaches()[1];
+  ASSERT_EQ(reaches.size(), 2u);
+  const auto& second = reaches[1];
   EXPECT_DOUBLE_EQ(second.onset_s, 0.455);
   // Displacement is measured from the previous goal, not from where the hand is.
   EXPECT_NEAR(second.start[0], 0.3, 1e-12);
@@ -52,7 +69,7 @@ TEST(ChasingSubject, JumpMidReachSuperposesFromPreviousGoal) {
   EXPECT_NEAR(second.displacement[1], 0.2, 1e-12);
   // Mid-overlap the hand is the sum of both running reaches.
   const double t = 0.55;
-  const Vec3 expected = s.reaches()[0].offset_at(t) + second.offset_at(t);
+  const Vec3 expected = reaches[0].offset_at(t) + second.offset_at(t);
   const Vec3 p = s.position_at(t);
   EXPECT_NEAR(p[0], expected[0], 1e-12);
   EXPECT_NEAR(p[1], expected[1], 1e-12);
@@ -64,39 +81,45 @@ TEST(ChasingSubject, MissedTargetGetsCorrectiveReach) {
   m.eps_target_c_m = 0.04;  // large goal jitter beyond d: the first reach misses by up to 4 cm
   m.eps_target_h = 0.5;
   ChasingSubject s(m, 3, {0, 0, 0});
+  const auto history = record_reaches(s);
+  const auto& reaches = *history;
   s.show_target(0, 0.0, {0.3, 0.1, 0.0});
   s.advance_to(20.0);
-  ASSERT_GE(s.reaches().size(), 2u);
-  const auto& first = s.reaches()[0];
-  const auto& corr = s.reaches()[1];
+  ASSERT_GE(reaches.size(), 2u);
+  const auto& first = reaches[0];
+  const auto& corr = reaches[1];
   EXPECT_GT(norm(first.end() - Vec3{0.3, 0.1, 0.0}), m.correction_threshold_m);
   EXPECT_TRUE(corr.corrective);
   EXPECT_EQ(corr.target_index, 0);
   EXPECT_DOUBLE_EQ(corr.onset_s, first.end_s());
   // Corrections converge: the last reach ends within the threshold.
-  EXPECT_LE(norm(s.reaches().back().end() - Vec3{0.3, 0.1, 0.0}), m.correction_threshold_m);
-  for (std::size_t i = 1; i < s.reaches().size(); ++i) EXPECT_TRUE(s.reaches()[i].corrective);
+  EXPECT_LE(norm(reaches.back().end() - Vec3{0.3, 0.1, 0.0}), m.correction_threshold_m);
+  for (std::size_t i = 1; i < reaches.size(); ++i) EXPECT_TRUE(reaches[i].corrective);
 }
 
 TEST(ChasingSubject, NoCorrectionWhenTargetAlreadyMoved) {
   ModelParams m = no_jitter();
   m.eps_target_c_m = 0.04;
   ChasingSubject s(m, 3, {0, 0, 0});
+  const auto history = record_reaches(s);
+  const auto& reaches = *history;
   s.show_target(0, 0.0, {0.3, 0.1, 0.0});
   s.show_target(1, 0.5, {0.1, 0.1, 0.0});  // shown before the first reach ends
   s.advance_to(0.5);
-  const double first_end = s.reaches()[0].end_s();
+  const double first_end = reaches[0].end_s();
   s.advance_to(first_end + 1e-6);
-  for (const auto& r : s.reaches()) EXPECT_FALSE(r.corrective && r.target_index == 0);
+  for (const auto& r : reaches) EXPECT_FALSE(r.corrective && r.target_index == 0);
 }
 
 TEST(ChasingSubject, JitterStaysWithinModelBounds) {
   ModelParams m;  // the paper's values
   ChasingSubject s(m, 11, {0.4, 0.25, 0.02});
+  const auto history = record_reaches(s);
+  const auto& reaches = *history;
   for (int i = 0; i < 200; ++i) s.show_target(i, i * 1.0, {0.1 + 0.003 * i, 0.1 + 0.001 * i, 0.02});
   s.advance_to(300.0);
   int primaries = 0;
-  for (const auto& r : s.reaches()) {
+  for (const auto& r : reaches) {
     EXPECT_GE(r.duration_s, ChasingSubject::kMinReachDuration_s);
     if (r.corrective) continue;
     ++primaries;
@@ -113,9 +136,11 @@ TEST(ChasingSubject, JitterStaysWithinModelBounds) {
 TEST(ChasingSubject, DeterministicBySeed) {
   auto run = [](std::uint64_t seed) {
     ChasingSubject s(ModelParams{}, seed, {0, 0, 0});
+    const auto history = record_reaches(s);
+    const auto& reaches = *history;
     for (int i = 0; i < 20; ++i) s.show_target(i, 0.7 * i, {0.05 * (i % 7), 0.03 * (i % 5), 0.0});
     s.advance_to(20.0);
-    return s.reaches();
+    return reaches;
   };
   const auto a = run(7), b = run(7), c = run(8);
   ASSERT_EQ(a.size(), b.size());
@@ -124,6 +149,36 @@ TEST(ChasingSubject, DeterministicBySeed) {
     EXPECT_EQ(a[i].displacement, b[i].displacement);
   }
   EXPECT_NE(a[0].duration_s, c[0].duration_s);
+}
+
+TEST(ChasingSubject, ForgettingEndedReachesAndTargetsLeavesPositionsUnchanged) {
+  // 20 minutes of the experiment's schedule: the subject keeps only what can still move the
+  // hand, yet every position equals the superposition of all the reaches it ever planned.
+  ModelParams m;
+  m.eps_target_c_m = 0.03;  // misses beyond the threshold: corrections keep old targets alive
+  ChasingSubject s(m, 5, {0.44, 0.25, 0.02});
+  const auto history = record_reaches(s);
+  const auto& reaches = *history;
+  std::mt19937_64 rng(9);
+  std::uniform_real_distribution<double> interval(0.1, 1.6), x(0.05, 0.83), y(0.05, 0.45);
+  double next_onset_s = 0.2;
+  int shown = 0;
+  std::size_t most_running = 0;
+  for (int k = 0; k < 1200 * 250; ++k) {
+    const double t = k / 250.0;
+    for (; next_onset_s <= t; next_onset_s += interval(rng)) {
+      s.show_target(shown++, next_onset_s, {x(rng), y(rng), 0.02});
+    }
+    const Vec3 p = s.position_at(t);
+    most_running = std::max(most_running, s.running_reaches().size());
+    if (k % 97 != 0) continue;
+    const Vec3 all = hand_position(reaches, {0.44, 0.25, 0.02}, t);
+    for (int c = 0; c < 3; ++c) ASSERT_NEAR(p[c], all[c], 1e-12) << "t=" << t;
+  }
+  ASSERT_GT(reaches.size(), 1000u);
+  EXPECT_GT(std::count_if(reaches.begin(), reaches.end(), [](auto& r) { return r.corrective; }),
+            50);
+  EXPECT_LE(most_running, 8u);
 }
 
 TEST(ChasingSubject, RejectsTimeGoingBackwards) {

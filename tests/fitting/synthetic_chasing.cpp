@@ -32,6 +32,7 @@ SyntheticSession simulate_session(const ModelParams& params, std::uint64_t seed,
   const Vec3 centre{spec.screen_width_m / 2, spec.screen_height_m / 2, spec.hover_z_m};
   ChasingSubject subject(params, seed ^ 0x9e3779b97f4a7c15ULL, centre);
   SyntheticSession session;
+  subject.on_reach_planned([&](const PlannedReach& r) { session.reaches.push_back(r); });
   double t = 0.5;
   for (int i = 0; t < spec.duration_s; ++i, t += interval(rng)) {
     const double px = x(rng), py = y(rng);
@@ -39,7 +40,6 @@ SyntheticSession simulate_session(const ModelParams& params, std::uint64_t seed,
     session.stimuli.push_back({i, t, {px, py, 0.0}});
   }
   subject.advance_to(spec.duration_s + 5.0);
-  session.reaches = subject.reaches();
   for (const auto& r : session.reaches) {
     session.submovements.push_back(make_submovement(r.onset_s, r.duration_s, r.start, r.end()));
   }

@@ -38,6 +38,7 @@ inline SyntheticSession make_session(const SessionSpec& spec) {
   SyntheticSession s;
   s.initial_hand = {0.5 * kWidth_m, 0.5 * kHeight_m, kHover_m};
   ChasingSubject subject(spec.params, spec.seed * 7919 + 1, s.initial_hand);
+  subject.on_reach_planned([&](const PlannedReach& r) { s.reaches.push_back(r); });
   int index = 0;
   for (double t = 0.5; t < spec.duration_s; t += interval(rng)) {
     const double px = x(rng), py = y(rng);
@@ -53,7 +54,6 @@ inline SyntheticSession make_session(const SessionSpec& spec) {
     s.raw.t_s.push_back(t);
     s.raw.position_m.push_back(p);
   }
-  s.reaches = subject.reaches();
   return s;
 }
 
