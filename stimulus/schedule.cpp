@@ -54,6 +54,7 @@ std::vector<ScheduledTarget> generate_schedule(const ScheduleOptions& o,
     t += s.duration_s;
     out.push_back(s);
   }
+  out.shrink_to_fit();  // held for the whole session: up to half of it would be growth slack
   return out;
 }
 
