@@ -33,8 +33,8 @@ class TargetWatch {
                                 : fitting::Vec3{kNaN, kNaN, kNaN};
     if (!moved_) {
       if (!s.valid) return std::nullopt;
-      if (!start_) start_ = p;
-      if (1e3 * fitting::norm(fitting::operator-(p, *start_)) < options_.min_move_mm) {
+      if (!has_start_) start_ = p, has_start_ = true;
+      if (1e3 * fitting::norm(fitting::operator-(p, start_)) < options_.min_move_mm) {
         return std::nullopt;
       }
       moved_ = true;
@@ -51,7 +51,8 @@ class TargetWatch {
 
  private:
   const PointCaptureOptions& options_;
-  std::optional<fitting::Vec3> start_;
+  fitting::Vec3 start_{};  // where the fingertip was when the target appeared
+  bool has_start_ = false;
   bool moved_ = false;
   std::deque<cal::TimedPoint> window_;
   std::vector<cal::TimedPoint> buffer_;
@@ -74,7 +75,7 @@ PointCapture capture_points(acq::Source& source, acq::Clock& clock, PointScreen&
     const acq::TimeNs onset = screen.show(index, x, y);
     const acq::TimeNs deadline = onset + timeout_ns;
     TargetWatch watch(options);
-    std::optional<cal::StillPoint> still;
+    cal::StillPoint held;  // valid once outcome is Captured
     Outcome outcome = Outcome::Skipped;
     bool operator_skipped = false;
     for (bool done = false; !done;) {
@@ -114,8 +115,8 @@ PointCapture capture_points(acq::Source& source, acq::Clock& clock, PointScreen&
           done = true;
           break;
         }
-        still = watch.add(s);
-        if (still) {
+        if (const auto still = watch.add(s)) {
+          held = *still;
           outcome = Outcome::Captured;
           done = true;
           break;
@@ -124,10 +125,10 @@ PointCapture capture_points(acq::Source& source, acq::Clock& clock, PointScreen&
       }
     }
     if (outcome == Outcome::Captured) {
-      result.pairs.push_back({still->mean_m, {x, y, 0.0}});
+      result.pairs.push_back({held.mean_m, {x, y, 0.0}});
       result.captured.push_back(index);
-      progress << "  captured: " << still->samples << " samples, spread " << std::setprecision(2)
-               << still->spread_mm << std::setprecision(1) << " mm\n";
+      progress << "  captured: " << held.samples << " samples, spread " << std::setprecision(2)
+               << held.spread_mm << std::setprecision(1) << " mm\n";
     } else if (outcome == Outcome::Skipped) {
       result.skipped.push_back(index);
       progress << "  skipped: ";
