@@ -2,9 +2,10 @@
 #include "calibration/display_geometry.hpp"
 
 #include <cmath>
-#include <fstream>
 #include <nlohmann/json.hpp>
 #include <stdexcept>
+
+#include "calibration/json_fields.hpp"
 
 namespace chaserig::calibration {
 
@@ -53,15 +54,7 @@ nlohmann::json display_to_json(const DisplayGeometry& d) {
 }
 
 DisplayGeometry load_display(const std::filesystem::path& path) {
-  std::ifstream in(path);
-  if (!in) throw std::runtime_error(path.string() + ": cannot open display file");
-  nlohmann::json j;
-  try {
-    in >> j;
-  } catch (const nlohmann::json::parse_error& e) {
-    throw std::runtime_error(path.string() + ": not valid JSON (" + e.what() + ")");
-  }
-  return display_from_json(j, path.string());
+  return display_from_json(json_fields::read_file(path.string()), path.string());
 }
 
 }  // namespace chaserig::calibration
