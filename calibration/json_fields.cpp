@@ -17,7 +17,7 @@ nlohmann::json read_file(const std::string& path) {
   if (!in) fail(path, "cannot open file");
   try {
     return nlohmann::json::parse(in);
-  } catch (const nlohmann::json::parse_error& e) {
+  } catch (const nlohmann::json::exception& e) {
     fail(path, std::string("not valid JSON (") + e.what() + ")");
   }
 }

@@ -70,7 +70,7 @@ ModelParams load_model(const std::filesystem::path& path) {
   nlohmann::json j;
   try {
     in >> j;
-  } catch (const nlohmann::json::parse_error& e) {
+  } catch (const nlohmann::json::exception& e) {
     throw std::runtime_error(path.string() + ": not valid JSON (" + e.what() + ")");
   }
   return model_from_json(j, path.string());

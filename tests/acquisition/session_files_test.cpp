@@ -158,6 +158,20 @@ TEST(SessionFormat, RowsOfHugeValuesAreWrittenWhole) {
   EXPECT_NE(event_row(e).find("target"), std::string::npos);
 }
 
+TEST(JsonFiles, AnOverflowingNumberIsABadFileNamedByPath) {
+  // nlohmann reports a number too large for a double as out_of_range, not as a parse error.
+  const fs::path p = fs::temp_directory_path() / "chaserig_overflow.json";
+  std::ofstream(p) << R"({"RecordingDuration": 1E400})";
+  try {
+    read_json_file(p);
+    ADD_FAILURE() << "accepted";
+  } catch (const std::runtime_error& e) {
+    EXPECT_NE(std::string(e.what()).find(p.string() + ": not valid JSON"), std::string::npos)
+        << e.what();
+  }
+  fs::remove(p);
+}
+
 TEST(BidsPaths, RecoversSessionFromMotionPath) {
   const auto p = paths_from_motion_tsv(
       "/d/sub-7/ses-b/motion/sub-7_ses-b_task-chase_tracksys-cam0_motion.tsv");
