@@ -2,7 +2,6 @@
 #include "experiments/point_capture.hpp"
 
 #include <cmath>
-#include <deque>
 #include <iomanip>
 #include <limits>
 #include <optional>
@@ -28,9 +27,7 @@ class TargetWatch {
 
   // Feeds one admitted sample; the still point once the target has been held.
   std::optional<cal::StillPoint> add(const acq::Sample& s) {
-    const fitting::Vec3 p = s.valid
-                                ? fitting::Vec3{s.position_m[0], s.position_m[1], s.position_m[2]}
-                                : fitting::Vec3{kNaN, kNaN, kNaN};
+    const fitting::Vec3 p = s.valid ? s.position_m : fitting::Vec3{kNaN, kNaN, kNaN};
     if (!moved_) {
       if (!s.valid) return std::nullopt;
       if (!has_start_) start_ = p, has_start_ = true;
@@ -42,11 +39,10 @@ class TargetWatch {
     window_.push_back({s.host_time_ns, p});
     // Only the trailing window matters; keep a little more so its start is always covered.
     const auto keep_ns = static_cast<acq::TimeNs>(2e9 * options_.still.window_s);
-    while (window_.size() > 1 && s.host_time_ns - window_[1].time_ns > keep_ns) {
-      window_.pop_front();
-    }
-    buffer_.assign(window_.begin(), window_.end());
-    return cal::still_average(buffer_, options_.still);
+    auto first = window_.begin();
+    while (window_.end() - first > 1 && s.host_time_ns - (first + 1)->time_ns > keep_ns) ++first;
+    window_.erase(window_.begin(), first);
+    return cal::still_average(window_, options_.still);
   }
 
  private:
@@ -54,8 +50,7 @@ class TargetWatch {
   fitting::Vec3 start_{};  // where the fingertip was when the target appeared
   bool has_start_ = false;
   bool moved_ = false;
-  std::deque<cal::TimedPoint> window_;
-  std::vector<cal::TimedPoint> buffer_;
+  std::vector<cal::TimedPoint> window_;
 };
 
 }  // namespace
