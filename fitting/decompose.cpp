@@ -280,38 +280,39 @@ class SegmentDecomposer {
 
   // Greedy additions can settle where a small pulse nested in larger ones props up a mis-sized
   // neighbour: two reaches fitted as one plus small patches, or a reach cut short and completed by
-  // patches. Each nested pulse, smallest first, is removed (alone, or with its largest neighbour
-  // split in two) when that does not raise the penalised cost: the objective plus min_gain per
-  // pulse, which is the greedy's own acceptance test.
+  // patches. Each nested pulse, smallest first, is removed and its neighbourhood refitted when
+  // that does not raise the penalised cost: the objective plus min_gain per pulse, which is the
+  // greedy's own acceptance test.
   double simplify(PulseFit& fit, std::vector<Pulse>& pulses, double sse) const {
     const auto amplitude = [](const Pulse& p) {
       return std::hypot(p.coef[0], p.coef[1], p.coef[2]);
     };
-    const auto overlap = [](const Pulse& a, const Pulse& b) {
-      return std::min(a.onset_s + a.duration_s, b.onset_s + b.duration_s) -
-             std::max(a.onset_s, b.onset_s);
+    const std::size_t none = pulses.size() + 1;  // pulses only shrink, so this stays out of range
+    // The largest pulse that is kNestedRatio times q's amplitude and covers half of q, or none.
+    const auto host_of = [&](std::size_t j) {
+      const Pulse& q = pulses[j];
+      std::size_t host = none;
+      for (std::size_t i = 0; i < pulses.size(); ++i) {
+        const Pulse& p = pulses[i];
+        const double overlap = std::min(p.onset_s + p.duration_s, q.onset_s + q.duration_s) -
+                               std::max(p.onset_s, q.onset_s);
+        if (i == j || amplitude(p) < kNestedRatio * amplitude(q) || overlap < 0.5 * q.duration_s) {
+          continue;
+        }
+        if (host == none || amplitude(p) > amplitude(pulses[host])) host = i;
+      }
+      return host;
     };
     double cost = objective(fit, sse) + min_gain_ * static_cast<double>(pulses.size());
-    std::vector<double> tried;  // onsets of pulses already tried
+    std::vector<double> tried;  // onsets of pulses already tried since the last removal
     for (int moves = 0; moves < 2 * static_cast<int>(pulses.size()) + 4; ++moves) {
-      std::size_t pick = pulses.size(), host = pulses.size();
+      std::size_t pick = none, host = none;
       for (std::size_t j = 0; j < pulses.size(); ++j) {
-        const Pulse& q = pulses[j];
-        if (std::find(tried.begin(), tried.end(), q.onset_s) != tried.end()) continue;
-        if (pick < pulses.size() && amplitude(q) >= amplitude(pulses[pick])) continue;
-        std::size_t big = pulses.size();
-        for (std::size_t i = 0; i < pulses.size(); ++i) {
-          if (i == j || amplitude(pulses[i]) < kNestedRatio * amplitude(q) ||
-              overlap(pulses[i], q) < 0.5 * q.duration_s) {
-            continue;
-          }
-          if (big == pulses.size() || amplitude(pulses[i]) > amplitude(pulses[big])) big = i;
-        }
-        if (big == pulses.size()) continue;
-        pick = j;
-        host = big;
+        if (std::find(tried.begin(), tried.end(), pulses[j].onset_s) != tried.end()) continue;
+        if (pick != none && amplitude(pulses[j]) >= amplitude(pulses[pick])) continue;
+        if (const std::size_t h = host_of(j); h != none) pick = j, host = h;
       }
-      if (pick == pulses.size()) break;
+      if (pick == none) break;
       const Pulse small = pulses[pick];
       tried.push_back(small.onset_s);
       std::vector<Pulse> removed = pulses;
@@ -320,16 +321,14 @@ class SegmentDecomposer {
       const double to = std::max(small.onset_s + small.duration_s,
                                  pulses[host].onset_s + pulses[host].duration_s) +
                         o_.local_refine_s;
-      const double cand_sse = fit.refine(removed, from, to);
-      const double cand_cost =
-          objective(fit, cand_sse) + min_gain_ * static_cast<double>(removed.size());
-      if (cand_cost >= cost) continue;
-      cost = cand_cost;
-      sse = cand_sse;
+      const double removed_cost = objective(fit, fit.refine(removed, from, to)) +
+                                  min_gain_ * static_cast<double>(removed.size());
+      if (removed_cost >= cost) continue;
+      cost = removed_cost;
       pulses = std::move(removed);
       tried.clear();
     }
-    return fit.solve(pulses);
+    return fit.solve(pulses);  // the fit last solved a candidate, perhaps a refused one
   }
 
   // Speed bells have positive areas; one that turned negative is removed and the rest refitted.
