@@ -90,10 +90,8 @@ std::string with_event_duration(std::string_view row, double duration_s) {
   const auto onset_end = row.find('\t');
   const auto duration_end = row.find('\t', onset_end == std::string_view::npos ? 0 : onset_end + 1);
   if (duration_end == std::string_view::npos) return std::string(row);
-  char buf[64];
-  const int n = std::snprintf(buf, sizeof buf, "%.6f", duration_s);
   std::string out(row.substr(0, onset_end + 1));
-  out.append(buf, static_cast<std::size_t>(n));
+  out += format("%.6f", duration_s);  // as event_row prints it
   out.append(row.substr(duration_end));
   return out;
 }
