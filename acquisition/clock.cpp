@@ -1,4 +1,4 @@
-// Steady and manual rig clocks.
+// Steady and manual rig clocks, and which one a run uses.
 #include "acquisition/clock.hpp"
 
 #include <chrono>
@@ -17,6 +17,11 @@ TimeNs SteadyClock::now() const {
 
 void SteadyClock::sleep_until(TimeNs t) {
   std::this_thread::sleep_until(std::chrono::steady_clock::time_point(std::chrono::nanoseconds(t)));
+}
+
+std::unique_ptr<Clock> make_run_clock(bool follows_world) {
+  if (follows_world) return std::make_unique<SteadyClock>();
+  return std::make_unique<ManualClock>();
 }
 
 }  // namespace chaserig::acquisition

@@ -3,6 +3,7 @@
 #pragma once
 
 #include <cstdint>
+#include <memory>
 
 namespace chaserig::acquisition {
 
@@ -43,5 +44,9 @@ class ManualClock final : public Clock {
  private:
   TimeNs now_;
 };
+
+// The clock of a run: the steady clock when the world sets the pace (live hardware, a window's
+// frames, a real-time replay), else a manual clock so a simulation runs as fast as it can.
+std::unique_ptr<Clock> make_run_clock(bool follows_world);
 
 }  // namespace chaserig::acquisition

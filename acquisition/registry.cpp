@@ -34,11 +34,15 @@ const DeviceScheme& find_scheme(const DeviceUri& uri) {
                               ":' (built in: " + known + "; see chaserig devices)");
 }
 
-std::unique_ptr<Source> open_source(const std::string& text, const SourceContext& context) {
-  const DeviceUri uri = DeviceUri::parse(text);
+const DeviceScheme& checked_scheme(const DeviceUri& uri) {
   const DeviceScheme& scheme = find_scheme(uri);
   uri.check_known(option_names(scheme));
-  return scheme.open(uri, context);
+  return scheme;
+}
+
+std::unique_ptr<Source> open_source(const std::string& text, const SourceContext& context) {
+  const DeviceUri uri = DeviceUri::parse(text);
+  return checked_scheme(uri).open(uri, context);
 }
 
 }  // namespace chaserig::acquisition

@@ -38,6 +38,8 @@ std::unique_ptr<Source> open_source(const std::string& uri, const SourceContext&
 
 // The scheme of `uri`, or std::invalid_argument naming the built-in ones.
 const DeviceScheme& find_scheme(const DeviceUri& uri);
+// find_scheme, and std::invalid_argument naming any option the scheme does not know.
+const DeviceScheme& checked_scheme(const DeviceUri& uri);
 std::vector<std::string> option_names(const DeviceScheme& scheme);
 
 }  // namespace chaserig::acquisition

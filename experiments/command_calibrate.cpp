@@ -265,8 +265,7 @@ struct PointsOptions {
 // The live half of `calibrate points`: show the targets, capture a still point on each.
 std::vector<cal::PointPair> capture_live(const PointsOptions& o) {
   const acq::DeviceUri uri = acq::DeviceUri::parse(o.device);
-  const acq::DeviceScheme& scheme = acq::find_scheme(uri);
-  uri.check_known(acq::option_names(scheme));
+  const acq::DeviceScheme& scheme = acq::checked_scheme(uri);
   std::optional<cal::DisplayGeometry> file_display;
   if (!o.display.empty()) file_display = cal::load_display(o.display);
   auto window = open_window(o.presenter.choice(), o.presenter.monitor_index(), file_display);
@@ -275,13 +274,8 @@ std::vector<cal::PointPair> capture_live(const PointsOptions& o) {
              : file_display.value_or(cal::DisplayGeometry{});
   const auto targets = cal::point_targets(display, o.targets, o.margin_mm * 1e-3);
 
-  // As in `run`: a manual clock lets a simulated subject go as fast as it can.
-  std::unique_ptr<acq::Clock> clock;
-  if (window || scheme.paced_by_world(uri)) {
-    clock = std::make_unique<acq::SteadyClock>();
-  } else {
-    clock = std::make_unique<acq::ManualClock>();
-  }
+  const std::unique_ptr<acq::Clock> clock =
+      acq::make_run_clock(window != nullptr || scheme.paced_by_world(uri));
   std::unique_ptr<PointScreen> screen;
   if (window) {
     screen = std::make_unique<WindowPointScreen>(std::move(window), display, *clock);

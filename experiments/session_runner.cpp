@@ -115,8 +115,7 @@ fs::path frame_log_path(const acq::SessionPaths& p) {
 
 RunResult run_session(const RunRequest& req) {
   const acq::DeviceUri uri = acq::DeviceUri::parse(req.device_uri);
-  const acq::DeviceScheme& scheme = acq::find_scheme(uri);
-  uri.check_known(acq::option_names(scheme));
+  const acq::DeviceScheme& scheme = acq::checked_scheme(uri);
   const bool is_replay = uri.scheme() == "replay";
 
   ReplayStimulus replay;
@@ -163,12 +162,7 @@ RunResult run_session(const RunRequest& req) {
 
   // A window follows real time: its frames are the world's.
   const bool realtime = req.realtime || scheme.paced_by_world(uri) || window != nullptr;
-  std::unique_ptr<acq::Clock> clock;
-  if (realtime) {
-    clock = std::make_unique<acq::SteadyClock>();
-  } else {
-    clock = std::make_unique<acq::ManualClock>();
-  }
+  const std::unique_ptr<acq::Clock> clock = acq::make_run_clock(realtime);
 
   std::unique_ptr<stimulus::Presenter> presenter;
   stimulus::WindowPresenter* window_presenter = nullptr;  // the same object, for its frame log
