@@ -1,5 +1,6 @@
 # fitting: minimum-jerk primitives, the generative chasing model, and (issue 3) the submovement
-# decomposition. Depends on nothing of ours.
+# decomposition. Depends on nothing of ours (core/ is its shared base target).
+add_subdirectory(core)
 add_library(chaserig_fitting
   min_jerk.cpp
   model_params.cpp
@@ -17,5 +18,5 @@ add_library(chaserig_fitting
   fit_file.cpp
 )
 target_include_directories(chaserig_fitting PUBLIC ${CHASERIG_SOURCE_ROOT})
-target_link_libraries(chaserig_fitting PUBLIC nlohmann_json::nlohmann_json Eigen3::Eigen
+target_link_libraries(chaserig_fitting PUBLIC chaserig_core nlohmann_json::nlohmann_json Eigen3::Eigen
   PRIVATE chaserig_warnings Threads::Threads)
