@@ -1,25 +1,34 @@
-# acquisition: the rig clock, the device interface and registry, the built-in drivers (one
-# folder each), and the Motion-BIDS session files they record into.
+# acquisition: the rig clock, the device interface, declared options, the pipeline and the
+# Motion-BIDS session files (chaserig_acquisition, which links nothing of ours but core); one
+# folder and target per driver; the registry of drivers (chaserig_devices). A real driver links
+# chaserig_acquisition only, never the decomposition or the model fit.
 add_library(chaserig_acquisition
   clock.cpp
   sample.cpp
   device_uri.cpp
-  registry.cpp
+  device_options.cpp
+  frame_mapping.cpp
+  interrupt.cpp
+  target_feed.cpp
   sample_guard.cpp
+  pipeline/pipeline.cpp
   dataset/append_file.cpp
   dataset/bids_paths.cpp
   dataset/csv_import.cpp
   dataset/file_io.cpp
+  dataset/position_frame.cpp
   dataset/session_format.cpp
   dataset/session_reader.cpp
   dataset/session_recovery.cpp
   dataset/session_writer.cpp
-  sim/capture_frame.cpp
-  sim/sim_source.cpp
-  sim/sim_truth.cpp
-  replay/replay_source.cpp
-  fault/fault_source.cpp
 )
 target_include_directories(chaserig_acquisition PUBLIC ${CHASERIG_SOURCE_ROOT})
-target_link_libraries(chaserig_acquisition PUBLIC chaserig_fitting nlohmann_json::nlohmann_json
+target_link_libraries(chaserig_acquisition PUBLIC chaserig_core nlohmann_json::nlohmann_json
   Threads::Threads PRIVATE chaserig_warnings)
+
+add_subdirectory(replay)
+add_subdirectory(sim)
+
+add_library(chaserig_devices registry.cpp)
+target_link_libraries(chaserig_devices PUBLIC chaserig_acquisition
+  PRIVATE chaserig_device_replay chaserig_sim chaserig_warnings)

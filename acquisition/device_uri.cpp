@@ -1,17 +1,37 @@
-// Parsing and validating device URIs; every error names the URI and the option at fault.
+// Parsing device URIs; every error names the URI and the part at fault.
 #include "acquisition/device_uri.hpp"
 
 #include <cctype>
-#include <charconv>
-#include <cmath>
 #include <stdexcept>
 
 namespace chaserig::acquisition {
 namespace {
 
-std::string join(const std::vector<std::string>& items) {
+int hex_digit(char c) {
+  if (c >= '0' && c <= '9') return c - '0';
+  if (c >= 'a' && c <= 'f') return c - 'a' + 10;
+  if (c >= 'A' && c <= 'F') return c - 'A' + 10;
+  return -1;
+}
+
+// %XX escapes decoded; `+` stays a plus (URIs, unlike HTML forms, do not mean a space by it).
+std::string percent_decoded(const std::string& s, const std::string& uri) {
   std::string out;
-  for (const auto& s : items) out += (out.empty() ? "" : ", ") + s;
+  out.reserve(s.size());
+  for (std::size_t i = 0; i < s.size(); ++i) {
+    if (s[i] != '%') {
+      out += s[i];
+      continue;
+    }
+    const int hi = i + 1 < s.size() ? hex_digit(s[i + 1]) : -1;
+    const int lo = i + 2 < s.size() ? hex_digit(s[i + 2]) : -1;
+    if (hi < 0 || lo < 0) {
+      throw std::invalid_argument("device '" + uri + "': bad percent escape '" + s.substr(i, 3) +
+                                  "' (write %25 for a literal %)");
+    }
+    out += static_cast<char>(hi * 16 + lo);
+    i += 2;
+  }
   return out;
 }
 
@@ -31,10 +51,11 @@ DeviceUri DeviceUri::parse(const std::string& text) {
     }
   }
   const auto query = text.find('?', colon + 1);
-  uri.path_ =
-      text.substr(colon + 1, query == std::string::npos ? std::string::npos : query - colon - 1);
+  uri.path_ = percent_decoded(
+      text.substr(colon + 1, query == std::string::npos ? std::string::npos : query - colon - 1),
+      text);
   if (query == std::string::npos) return uri;
-  std::string rest = text.substr(query + 1);
+  const std::string rest = text.substr(query + 1);
   std::size_t pos = 0;
   while (pos <= rest.size()) {
     const auto amp = rest.find('&', pos);
@@ -46,11 +67,11 @@ DeviceUri DeviceUri::parse(const std::string& text) {
         throw std::invalid_argument("device '" + text + "': option '" + item +
                                     "' must be key=value");
       }
-      const std::string key = item.substr(0, eq);
+      const std::string key = percent_decoded(item.substr(0, eq), text);
       if (uri.options_.count(key)) {
         throw std::invalid_argument("device '" + text + "': option '" + key + "' given twice");
       }
-      uri.options_[key] = item.substr(eq + 1);
+      uri.options_[key] = percent_decoded(item.substr(eq + 1), text);
     }
     if (amp == std::string::npos) break;
     pos = amp + 1;
@@ -58,60 +79,10 @@ DeviceUri DeviceUri::parse(const std::string& text) {
   return uri;
 }
 
-std::string DeviceUri::get_string(const std::string& key, const std::string& fallback) const {
+std::optional<std::string> DeviceUri::value(const std::string& key) const {
   const auto it = options_.find(key);
-  return it == options_.end() ? fallback : it->second;
-}
-
-// One numeric option: absent gives the fallback; unparsable, non-finite or out-of-range throws.
-template <typename T>
-T DeviceUri::get_number(const std::string& key, T fallback, T min, T max, const char* kind) const {
-  const auto it = options_.find(key);
-  if (it == options_.end()) return fallback;
-  const std::string& s = it->second;
-  T v{};
-  const auto [end, ec] = std::from_chars(s.data(), s.data() + s.size(), v);
-  if (ec != std::errc() || end != s.data() + s.size() || !std::isfinite(static_cast<double>(v))) {
-    throw std::invalid_argument("device '" + text_ + "': option '" + key + "' must be " + kind +
-                                ", got '" + s + "'");
-  }
-  if (v < min || v > max) {
-    throw std::invalid_argument("device '" + text_ + "': option '" + key + "' = " + s +
-                                " is outside [" + std::to_string(min) + ", " + std::to_string(max) +
-                                "]");
-  }
-  return v;
-}
-
-double DeviceUri::get_double(const std::string& key, double fallback, double min,
-                             double max) const {
-  return get_number(key, fallback, min, max, "a number");
-}
-
-std::int64_t DeviceUri::get_int(const std::string& key, std::int64_t fallback, std::int64_t min,
-                                std::int64_t max) const {
-  return get_number(key, fallback, min, max, "an integer");
-}
-
-std::string DeviceUri::get_choice(const std::string& key,
-                                  const std::vector<std::string>& choices) const {
-  const std::string v = get_string(key, choices.front());
-  for (const auto& c : choices) {
-    if (c == v) return v;
-  }
-  throw std::invalid_argument("device '" + text_ + "': option '" + key + "' must be one of " +
-                              join(choices) + ", got '" + v + "'");
-}
-
-void DeviceUri::check_known(const std::vector<std::string>& known) const {
-  for (const auto& [key, value] : options_) {
-    bool ok = false;
-    for (const auto& k : known) ok = ok || k == key;
-    if (!ok) {
-      throw std::invalid_argument("device '" + text_ + "': unknown option '" + key + "' for " +
-                                  scheme_ + ": (known: " + join(known) + ")");
-    }
-  }
+  if (it == options_.end()) return std::nullopt;
+  return it->second;
 }
 
 }  // namespace chaserig::acquisition

@@ -18,12 +18,6 @@ const std::vector<DeviceScheme>& builtin_schemes() {
   return schemes;
 }
 
-std::vector<std::string> option_names(const DeviceScheme& scheme) {
-  std::vector<std::string> names;
-  for (const auto& o : scheme.options) names.push_back(o.name);
-  return names;
-}
-
 const DeviceScheme& find_scheme(const DeviceUri& uri) {
   std::string known;
   for (const auto& s : builtin_schemes()) {
@@ -34,15 +28,15 @@ const DeviceScheme& find_scheme(const DeviceUri& uri) {
                               ":' (built in: " + known + "; see chaserig devices)");
 }
 
-const DeviceScheme& checked_scheme(const DeviceUri& uri) {
+ResolvedDevice resolve_device(const std::string& text) {
+  DeviceUri uri = DeviceUri::parse(text);
   const DeviceScheme& scheme = find_scheme(uri);
-  uri.check_known(option_names(scheme));
-  return scheme;
+  DeviceOptions options(uri, scheme.options);
+  return ResolvedDevice{std::move(uri), &scheme, std::move(options)};
 }
 
 std::unique_ptr<Source> open_source(const std::string& text, const SourceContext& context) {
-  const DeviceUri uri = DeviceUri::parse(text);
-  return checked_scheme(uri).open(uri, context);
+  return resolve_device(text).open(context);
 }
 
 }  // namespace chaserig::acquisition

@@ -7,14 +7,20 @@
 namespace chaserig::acquisition {
 
 bool DeviceFaults::any() const {
-  return non_finite || out_of_range || time_backwards || dropped || stalls || disconnects;
+  return non_finite || out_of_range || time_backwards || dropped || stalls || disconnects ||
+         queue_overflow;
 }
 
 nlohmann::json DeviceFaults::to_json() const {
-  return {
-      {"NonFinite", non_finite},    {"OutOfRange", out_of_range}, {"TimeBackwards", time_backwards},
-      {"Dropped", dropped},         {"Stalls", stalls},           {"LongestGap_s", longest_gap_s},
-      {"Disconnects", disconnects}, {"Reconnects", reconnects}};
+  return {{"NonFinite", non_finite},
+          {"OutOfRange", out_of_range},
+          {"TimeBackwards", time_backwards},
+          {"Dropped", dropped},
+          {"Stalls", stalls},
+          {"LongestGap_s", longest_gap_s},
+          {"Disconnects", disconnects},
+          {"Reconnects", reconnects},
+          {"QueueOverflow", queue_overflow}};
 }
 
 bool SampleGuard::admit(Sample& s) {

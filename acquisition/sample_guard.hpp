@@ -24,6 +24,7 @@ struct DeviceFaults {
   double longest_gap_s = 0.0;
   std::uint64_t disconnects = 0;
   std::uint64_t reconnects = 0;
+  std::uint64_t queue_overflow = 0;  // samples lost because the writer fell a whole queue behind
   bool any() const;
   nlohmann::json to_json() const;
 };

@@ -1,17 +1,22 @@
-// The pull-based device interface every driver implements, and what a driver is told about the
-// run it joins (clock, shown targets, where derivatives go). See DESIGN.md section 4.
+// The pull-based device interface every driver implements, what a driver declares about itself
+// (SourceInfo), and what it is told about the run it joins. See DESIGN.md section 4.
 #pragma once
 
 #include <array>
 #include <filesystem>
+#include <nlohmann/json.hpp>
 #include <optional>
 #include <string>
+#include <vector>
 
+#include "acquisition/dataset/position_frame.hpp"
+#include "acquisition/dataset/target_event.hpp"
 #include "acquisition/sample.hpp"
 #include "acquisition/target_feed.hpp"
 
 namespace chaserig::acquisition {
 
+// What a driver declares; the runner acts on these, never on the driver's name.
 struct SourceInfo {
   std::string uri;
   std::string scheme;
@@ -21,6 +26,18 @@ struct SourceInfo {
   std::string serial;
   double nominal_rate_hz = 0.0;  // 0: irregular or unknown
   bool live = false;             // paced by the world, not by the rig clock
+  SampleChannels channels;       // what each sample carries beyond the fingertip position
+  // The frame the positions come in: a tracker's own (Capture) unless the driver knows better.
+  PositionFrame position_frame = PositionFrame::Capture;
+  // Ground truth the driver writes under derivatives/ (the simulator's), for the summary.
+  std::optional<std::filesystem::path> ground_truth;
+};
+
+// A recording's own stimulus (a replay's): the schedule it was shown and its display, which the
+// run presents again instead of a new schedule.
+struct RecordedStimulus {
+  std::vector<TargetEvent> events;
+  nlohmann::json display;  // {"width_px", "height_px", "width_m", "height_m"}, or null
 };
 
 // Where a recording goes, for devices that write derivatives (the simulator's ground truth).
@@ -42,10 +59,14 @@ class Source {
  public:
   virtual ~Source() = default;
   virtual const SourceInfo& info() const = 0;
-  virtual void start() = 0;  // throws with a clear message if the device cannot start
+  // Throws with a clear message if the device cannot start; a wait for the device ends promptly
+  // once interrupt_requested() (acquisition/interrupt.hpp).
+  virtual void start() = 0;
   virtual ReadStatus read(Sample& out, TimeNs timeout_ns) = 0;
   virtual void stop() = 0;  // idempotent; also called by the destructor of every driver
   virtual std::string error() const { return {}; }  // why the last read returned Error
+  // The stimulus of the recording this source replays, if it has one.
+  virtual const RecordedStimulus* recorded_stimulus() const { return nullptr; }
 };
 
 }  // namespace chaserig::acquisition

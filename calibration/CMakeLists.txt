@@ -22,5 +22,5 @@ add_library(chaserig_calibration
 )
 target_include_directories(chaserig_calibration PUBLIC ${CHASERIG_SOURCE_ROOT})
 target_link_libraries(chaserig_calibration
-  PUBLIC chaserig_fitting ${OpenCV_LIBS} Eigen3::Eigen nlohmann_json::nlohmann_json
+  PUBLIC chaserig_core ${OpenCV_LIBS} Eigen3::Eigen nlohmann_json::nlohmann_json
   PRIVATE apriltag::apriltag apriltag::apriltag-utils chaserig_warnings)

@@ -12,6 +12,8 @@
 #include <set>
 
 #include "acquisition/clock.hpp"
+#include "acquisition/interrupt.hpp"
+#include "acquisition/pipeline/pipeline.hpp"
 #include "acquisition/registry.hpp"
 #include "calibration/calibration_file.hpp"
 #include "calibration/camera_intrinsics.hpp"
@@ -264,8 +266,7 @@ struct PointsOptions {
 
 // The live half of `calibrate points`: show the targets, capture a still point on each.
 std::vector<cal::PointPair> capture_live(const PointsOptions& o) {
-  const acq::DeviceUri uri = acq::DeviceUri::parse(o.device);
-  const acq::DeviceScheme& scheme = acq::checked_scheme(uri);
+  const acq::ResolvedDevice device = acq::resolve_device(o.device);
   std::optional<cal::DisplayGeometry> file_display;
   if (!o.display.empty()) file_display = cal::load_display(o.display);
   auto window = open_window(o.presenter.choice(), o.presenter.monitor_index(), file_display);
@@ -275,7 +276,7 @@ std::vector<cal::PointPair> capture_live(const PointsOptions& o) {
   const auto targets = cal::point_targets(display, o.targets, o.margin_mm * 1e-3);
 
   const std::unique_ptr<acq::Clock> clock =
-      acq::make_run_clock(window != nullptr || scheme.paced_by_world(uri));
+      acq::make_run_clock(window != nullptr || device.paced_by_world());
   std::unique_ptr<PointScreen> screen;
   if (window) {
     screen = std::make_unique<WindowPointScreen>(std::move(window), display, *clock);
@@ -288,10 +289,13 @@ std::vector<cal::PointPair> capture_live(const PointsOptions& o) {
   const auto centre = display.centre_m();
   ctx.rest_position_m = {centre[0], centre[1], 0.0};
   ctx.seed = o.seed;
-  std::unique_ptr<acq::Source> source;
+  acq::InterruptScope interrupt_scope;  // Ctrl-C cancels, at any target or device start-up
+  std::unique_ptr<acq::Source> source = device.open(ctx);
+  acq::PipelineOptions pipeline_options;
+  pipeline_options.threaded = !clock->is_manual();
+  acq::Pipeline pipeline(*source, *clock, pipeline_options);
   try {
-    source = scheme.open(uri, ctx);  // a bad option throws std::invalid_argument: input, exit 3
-    source->start();
+    pipeline.start();
   } catch (const std::runtime_error& e) {
     throw CommandFailed(e.what(), kExitDevice);
   }
@@ -299,10 +303,13 @@ std::vector<cal::PointPair> capture_live(const PointsOptions& o) {
             << " targets; hold the fingertip still on each until it is captured"
             << (screen->paces_loop() ? " (Space skips a target, Esc cancels)" : "") << "\n";
   const PointCapture capture =
-      capture_points(*source, *clock, *screen, targets, o.capture, std::cerr);
-  source->stop();
+      capture_points(pipeline, *clock, *screen, targets, o.capture, std::cerr);
+  pipeline.stop();
   if (capture.cancelled) {
-    throw CommandFailed("point calibration cancelled; nothing written", kExitFailure);
+    throw CommandFailed(std::string("point calibration ") +
+                            (acq::interrupt_requested() ? "interrupted by signal" : "cancelled") +
+                            "; nothing written",
+                        kExitFailure);
   }
   if (capture.faults.any()) std::cerr << "device faults: " << capture.faults.to_json() << "\n";
   if (capture.pairs.size() < 3) {

@@ -14,7 +14,7 @@ void add_devices_command(CLI::App& app) {
     for (const auto& s : acquisition::builtin_schemes()) {
       std::cout << s.scheme << ":  " << s.summary << "\n  example: " << s.example << "\n";
       for (const auto& o : s.options) {
-        std::cout << "  " << o.name << " (default " << o.default_value << "): " << o.help << "\n";
+        std::cout << "  " << acquisition::describe(o) << "\n";
       }
       const auto found = s.discover ? s.discover() : std::vector<std::string>{};
       std::cout << "  found: ";

@@ -7,6 +7,7 @@
 #include <optional>
 #include <ostream>
 
+#include "acquisition/interrupt.hpp"
 #include "experiments/commands.hpp"
 
 namespace chaserig::experiments {
@@ -31,7 +32,8 @@ class TargetWatch {
     if (!moved_) {
       if (!s.valid) return std::nullopt;
       if (!has_start_) start_ = p, has_start_ = true;
-      if (1e3 * fitting::norm(fitting::operator-(p, start_)) < options_.min_move_mm) {
+      if (1e3 * fitting::norm(fitting::Vec3{p[0] - start_[0], p[1] - start_[1], p[2] - start_[2]}) <
+          options_.min_move_mm) {
         return std::nullopt;
       }
       moved_ = true;
@@ -55,13 +57,13 @@ class TargetWatch {
 
 }  // namespace
 
-PointCapture capture_points(acq::Source& source, acq::Clock& clock, PointScreen& screen,
+PointCapture capture_points(acq::Pipeline& pipeline, acq::Clock& clock, PointScreen& screen,
                             const std::vector<std::array<double, 2>>& targets,
                             const PointCaptureOptions& options, std::ostream& progress) {
   PointCapture result;
-  acq::SampleGuard guard;
   progress << std::fixed << std::setprecision(1);
   const auto timeout_ns = acq::ns_from_seconds(options.timeout_s);
+  std::vector<acq::Delivered> batch;
   for (size_t i = 0; i < targets.size() && !result.cancelled; ++i) {
     const auto [x, y] = targets[i];
     const int index = static_cast<int>(i);
@@ -73,7 +75,14 @@ PointCapture capture_points(acq::Source& source, acq::Clock& clock, PointScreen&
     cal::StillPoint held;  // valid once outcome is Captured
     Outcome outcome = Outcome::Skipped;
     bool operator_skipped = false;
+    auto where = [&] {
+      return " at target " + std::to_string(i + 1) + " of " + std::to_string(targets.size());
+    };
     for (bool done = false; !done;) {
+      if (acq::interrupt_requested()) {
+        outcome = Outcome::Cancelled;
+        break;
+      }
       switch (screen.refresh()) {
         case PointScreen::Operator::Cancel:
           outcome = Outcome::Cancelled;
@@ -86,26 +95,12 @@ PointCapture capture_points(acq::Source& source, acq::Clock& clock, PointScreen&
         case PointScreen::Operator::None:
           break;
       }
-      // A window turn drains what has arrived; otherwise one sample (or time-out) per turn.
-      for (;;) {
-        acq::Sample s;
-        const acq::ReadStatus st = source.read(s, screen.paces_loop() ? 0 : kReadTimeout);
-        if (st == acq::ReadStatus::Timeout) {
-          guard.note_silence(clock.now());
-          if (clock.now() >= deadline) done = true;
-          break;
-        }
-        if (st == acq::ReadStatus::EndOfStream) {
-          throw CommandFailed(source.info().uri + ": the device's stream ended at target " +
-                                  std::to_string(i + 1) + " of " + std::to_string(targets.size()),
-                              kExitDevice);
-        }
-        if (st != acq::ReadStatus::Ok) {
-          throw CommandFailed(source.info().uri + ": device error at target " +
-                                  std::to_string(i + 1) + ": " + source.error(),
-                              kExitDevice);
-        }
-        if (!guard.admit(s) || s.host_time_ns < onset) continue;
+      // A window turn takes what has arrived; otherwise one sample (or time-out) per turn.
+      batch.clear();
+      const acq::PipelineState state = pipeline.poll(batch, screen.paces_loop() ? 0 : kReadTimeout);
+      for (const acq::Delivered& d : batch) {
+        const acq::Sample& s = d.sample;
+        if (s.host_time_ns < onset) continue;
         if (s.host_time_ns >= deadline) {
           done = true;
           break;
@@ -116,8 +111,15 @@ PointCapture capture_points(acq::Source& source, acq::Clock& clock, PointScreen&
           done = true;
           break;
         }
-        if (!screen.paces_loop()) break;
       }
+      if (done) break;
+      if (state == acq::PipelineState::Ended) {
+        throw CommandFailed("the device's stream ended" + where(), kExitDevice);
+      }
+      if (state == acq::PipelineState::Failed) {
+        throw CommandFailed(pipeline.end_reason() + where(), kExitDevice);
+      }
+      if (clock.now() >= deadline) done = true;
     }
     if (outcome == Outcome::Captured) {
       result.pairs.push_back({held.mean_m, {x, y, 0.0}});
@@ -134,10 +136,11 @@ PointCapture capture_points(acq::Source& source, acq::Clock& clock, PointScreen&
       }
     } else {
       result.cancelled = true;
-      progress << "  cancelled by the operator\n";
+      progress << (acq::interrupt_requested() ? "  interrupted by signal\n"
+                                              : "  cancelled by the operator\n");
     }
   }
-  result.faults = guard.faults();
+  result.faults = pipeline.faults();
   return result;
 }
 

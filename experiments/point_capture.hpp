@@ -6,8 +6,7 @@
 #include <iosfwd>
 #include <vector>
 
-#include "acquisition/sample_guard.hpp"
-#include "acquisition/source.hpp"
+#include "acquisition/pipeline/pipeline.hpp"
 #include "calibration/point_registration.hpp"
 #include "calibration/still_window.hpp"
 #include "experiments/point_screens.hpp"
@@ -31,9 +30,9 @@ struct PointCapture {
 };
 
 // Shows targets[i] (screen frame, metres, on the screen plane z = 0) one after another and
-// captures each. The source must be started; progress lines go to `progress`. Throws
-// CommandFailed (device exit code) when the device fails or its stream ends.
-PointCapture capture_points(acquisition::Source& source, acquisition::Clock& clock,
+// captures each from the pipeline, which must be started; progress lines go to `progress`. Ctrl-C
+// cancels. Throws CommandFailed (device exit code) when the device fails or its stream ends.
+PointCapture capture_points(acquisition::Pipeline& pipeline, acquisition::Clock& clock,
                             PointScreen& screen, const std::vector<std::array<double, 2>>& targets,
                             const PointCaptureOptions& options, std::ostream& progress);
 

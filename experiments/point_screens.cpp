@@ -5,13 +5,11 @@ namespace chaserig::experiments {
 
 void PointScreen::targets_shown_until(acquisition::TimeNs t,
                                       std::vector<acquisition::ShownTarget>& out) {
-  while (reported_ < shown_.size() && shown_[reported_].onset_ns <= t) {
-    out.push_back(shown_[reported_++]);
-  }
+  shown_.targets_shown_until(t, out);
 }
 
 void PointScreen::shown(int index, acquisition::TimeNs onset_ns, double x_m, double y_m) {
-  shown_.push_back({index, onset_ns, {x_m, y_m}});
+  shown_.publish({index, onset_ns, {x_m, y_m}});
 }
 
 acquisition::TimeNs HeadlessPointScreen::show(int index, double x_m, double y_m) {

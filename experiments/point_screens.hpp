@@ -28,8 +28,7 @@ class PointScreen : public acquisition::TargetFeed {
   void shown(int index, acquisition::TimeNs onset_ns, double x_m, double y_m);
 
  private:
-  std::vector<acquisition::ShownTarget> shown_;
-  size_t reported_ = 0;
+  acquisition::PublishedTargets shown_;  // locked: a live source reads it on its own thread
 };
 
 class HeadlessPointScreen final : public PointScreen {

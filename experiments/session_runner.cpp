@@ -1,20 +1,18 @@
-// The experiment loop: clock choice (manual when nothing real sets the pace), schedule (generated,
-// or a replayed session's events), event durations from successive onsets, clean stop on signals.
+// The experiment loop: setup (clock, schedule from the seed or the device's recording, presenter,
+// writer), the one acquisition pipeline, and close (event durations, facts, the frame log).
 #include "experiments/session_runner.hpp"
 
-#include <atomic>
+#include <algorithm>
 #include <chrono>
-#include <csignal>
 #include <iostream>
 #include <memory>
 #include <ostream>
 #include <stdexcept>
 
 #include "acquisition/clock.hpp"
-#include "acquisition/dataset/file_io.hpp"
-#include "acquisition/dataset/session_reader.hpp"
+#include "acquisition/interrupt.hpp"
+#include "acquisition/pipeline/pipeline.hpp"
 #include "acquisition/registry.hpp"
-#include "acquisition/sample_guard.hpp"
 #include "calibration/calibration_file.hpp"
 #include "experiments/commands.hpp"
 #include "stimulus/frame_log.hpp"
@@ -29,51 +27,6 @@ namespace fs = std::filesystem;
 
 namespace {
 
-std::atomic<bool> g_stop_requested{false};
-extern "C" void request_stop(int) { g_stop_requested = true; }
-
-// Installs SIGINT/SIGTERM handlers for the loop's lifetime, so Ctrl-C ends a session cleanly.
-class StopSignals {
- public:
-  StopSignals() {
-    g_stop_requested = false;
-    old_int_ = std::signal(SIGINT, request_stop);
-    old_term_ = std::signal(SIGTERM, request_stop);
-  }
-  ~StopSignals() {
-    std::signal(SIGINT, old_int_);
-    std::signal(SIGTERM, old_term_);
-  }
-
- private:
-  void (*old_int_)(int);
-  void (*old_term_)(int);
-};
-
-struct ReplayStimulus {
-  std::vector<stimulus::ScheduledTarget> schedule;
-  std::optional<calibration::DisplayGeometry> display;
-};
-
-// A replayed session brings its own schedule (its events) and display geometry.
-ReplayStimulus replay_stimulus(const acq::DeviceUri& uri) {
-  ReplayStimulus r;
-  const acq::SessionPaths original = acq::paths_from_motion_tsv(uri.path());
-  if (fs::exists(original.events_tsv())) {
-    for (const auto& e : acq::read_events(original.events_tsv())) {
-      r.schedule.push_back({e.index, e.onset_s, e.duration_s, e.x_m, e.y_m});
-    }
-  }
-  if (fs::exists(original.events_json())) {
-    const auto sidecar = acq::read_json_file(original.events_json());
-    if (sidecar.contains("ChaseRig") && sidecar["ChaseRig"].contains("Display")) {
-      r.display = calibration::display_from_json(
-          sidecar["ChaseRig"]["Display"], original.events_json().string() + " ChaseRig.Display");
-    }
-  }
-  return r;
-}
-
 acq::TargetEvent to_event(const stimulus::Onset& o, acq::TimeNs t0, double planned_duration_s) {
   acq::TargetEvent e;
   e.index = o.index;
@@ -87,23 +40,6 @@ acq::TargetEvent to_event(const stimulus::Onset& o, acq::TimeNs t0, double plann
   return e;
 }
 
-constexpr int kMaxReconnects = 3;
-
-// Reopens a device after an error, where it allows; false when it cannot be reopened.
-bool reconnect(acq::Source& source, int& attempts_left) {
-  while (attempts_left-- > 0) {
-    try {
-      source.stop();
-      source.start();
-      std::cerr << "chaserig: warning: device reopened\n";
-      return true;
-    } catch (const std::exception& e) {
-      std::cerr << "chaserig: warning: reopening failed: " << e.what() << "\n";
-    }
-  }
-  return false;
-}
-
 // Where the window's frame-interval log goes: beside the simulator's truth, under derivatives/,
 // which BIDS leaves to tools.
 fs::path frame_log_path(const acq::SessionPaths& p) {
@@ -111,24 +47,52 @@ fs::path frame_log_path(const acq::SessionPaths& p) {
          ("ses-" + p.session) / (p.prefix() + "_frames.tsv");
 }
 
+acq::FrameMapping mapping_of(const Eigen::Matrix4d& T) {
+  acq::FrameMapping m;
+  for (int r = 0; r < 3; ++r) {
+    for (int c = 0; c < 4; ++c) m.m[r][c] = T(r, c);
+  }
+  return m;
+}
+
+nlohmann::json calibration_facts(const calibration::CalibrationFile& c, const fs::path& file) {
+  nlohmann::json T = nlohmann::json::array();
+  for (int r = 0; r < 4; ++r) {
+    T.push_back({c.T_screen_from_capture(r, 0), c.T_screen_from_capture(r, 1),
+                 c.T_screen_from_capture(r, 2), c.T_screen_from_capture(r, 3)});
+  }
+  return {{"File", file.string()},
+          {"Kind", c.kind},
+          {"Rms_mm", c.rms_mm},
+          {"Created", c.created},
+          {"Device", c.device},
+          {"T_screen_from_capture", T},
+          {"UncalibratedChannels", "capture_x, capture_y, capture_z (the device's own frame)"}};
+}
+
+constexpr acq::TimeNs kInlineReadTimeout = 100'000'000;  // 0.1 s: the loop stays responsive
+// A threaded loop without a window wakes this often to show what is due and log it.
+constexpr acq::TimeNs kThreadedPollWait = 5'000'000;
+
 }  // namespace
 
 RunResult run_session(const RunRequest& req) {
-  const acq::DeviceUri uri = acq::DeviceUri::parse(req.device_uri);
-  const acq::DeviceScheme& scheme = acq::checked_scheme(uri);
-  const bool is_replay = uri.scheme() == "replay";
-
-  ReplayStimulus replay;
-  if (is_replay) replay = replay_stimulus(uri);
+  // From the start, so Ctrl-C during device start-up or the intro ends the run too.
+  acq::InterruptScope interrupt_scope;
+  // Everything that can be refused is checked before a window opens or a file is written.
+  const acq::ResolvedDevice device = acq::resolve_device(req.device_uri);
+  acq::check_bids_label(req.subject, "subject");
+  acq::check_bids_label(req.session, "session");
   std::optional<calibration::DisplayGeometry> file_display;
   if (req.display_file) file_display = calibration::load_display(*req.display_file);
+  std::optional<calibration::CalibrationFile> calib;
+  if (req.calibration_file) calib = calibration::read_calibration(req.calibration_file->string());
   if (req.window.manual && req.presenter == PresenterChoice::Headless) {
     throw std::invalid_argument(
         "--schedule manual needs the window presenter (--presenter window)");
   }
-  if (req.window.manual && (req.jumps || is_replay)) {
-    throw std::invalid_argument(
-        "--schedule manual has no schedule: give --duration, not --jumps or a replay");
+  if (req.window.manual && req.jumps) {
+    throw std::invalid_argument("--schedule manual has no schedule: give --duration, not --jumps");
   }
   std::unique_ptr<stimulus::GlWindow> window =
       open_window(req.presenter, req.monitor, file_display);
@@ -141,14 +105,40 @@ RunResult run_session(const RunRequest& req) {
                                        req.display_file ? req.display_file->string() : "");
   } else if (file_display) {
     display = *file_display;
-  } else if (replay.display) {
-    display = *replay.display;
+  }
+
+  // A window follows real time: its frames are the world's.
+  const bool realtime = req.realtime || device.paced_by_world() || window != nullptr;
+  const std::unique_ptr<acq::Clock> clock = acq::make_run_clock(realtime);
+  // Live runs read the device on a thread of their own; a manual clock steps it inline.
+  const bool threaded = !clock->is_manual();
+
+  acq::TargetFeedRelay feed;  // attached to the presenter once it exists
+  acq::SourceContext ctx;
+  ctx.clock = clock.get();
+  ctx.targets = &feed;
+  ctx.output = acq::SessionOutput{req.dataset, req.subject, req.session};
+  const auto centre = display.centre_m();
+  ctx.rest_position_m = {centre[0], centre[1], 0.0};
+  ctx.seed = req.seed;
+  std::unique_ptr<acq::Source> source = device.open(ctx);
+  const acq::SourceInfo& info = source->info();
+  const acq::RecordedStimulus* recorded = source->recorded_stimulus();
+  if (recorded && req.window.manual) {
+    throw std::invalid_argument("--schedule manual has no schedule, but " + info.uri +
+                                " brings its recorded one");
+  }
+  if (recorded && !window && !file_display && recorded->display.is_object()) {
+    display = calibration::display_from_json(recorded->display,
+                                             info.uri + ": the recording's ChaseRig.Display");
   }
 
   std::optional<double> end_s = req.duration_s;
   std::vector<stimulus::ScheduledTarget> schedule;
-  if (is_replay) {
-    schedule = replay.schedule;
+  if (recorded) {
+    for (const auto& e : recorded->events) {
+      schedule.push_back({e.index, e.onset_s, e.duration_s, e.x_m, e.y_m});
+    }
   } else if (req.window.manual) {
     if (!end_s) end_s = kDefaultDuration_s;
   } else {
@@ -159,10 +149,6 @@ RunResult run_session(const RunRequest& req) {
         stimulus::generate_schedule(so, display, req.jumps, req.jumps ? std::nullopt : end_s);
     if (req.jumps) end_s = stimulus::schedule_end_s(schedule);
   }
-
-  // A window follows real time: its frames are the world's.
-  const bool realtime = req.realtime || scheme.paced_by_world(uri) || window != nullptr;
-  const std::unique_ptr<acq::Clock> clock = acq::make_run_clock(realtime);
 
   std::unique_ptr<stimulus::Presenter> presenter;
   stimulus::WindowPresenter* window_presenter = nullptr;  // the same object, for its frame log
@@ -175,20 +161,9 @@ RunResult run_session(const RunRequest& req) {
   } else {
     presenter = std::make_unique<stimulus::HeadlessPresenter>(schedule, display);
   }
-  acq::SourceContext ctx;
-  ctx.clock = clock.get();
-  ctx.targets = presenter.get();
-  ctx.output = acq::SessionOutput{req.dataset, req.subject, req.session};
-  const auto centre = display.centre_m();
-  ctx.rest_position_m = {centre[0], centre[1], 0.0};
-  ctx.seed = req.seed;
-  acq::check_bids_label(req.subject, "subject");
-  acq::check_bids_label(req.session, "session");
-  std::unique_ptr<acq::Source> source = scheme.open(uri, ctx);
-  const acq::SourceInfo& info = source->info();
-
-  std::optional<calibration::CalibrationFile> calib;
-  if (req.calibration_file) calib = calibration::read_calibration(req.calibration_file->string());
+  // Inline, the source watches the presenter itself; threaded, it reads what the loop published.
+  acq::PublishedTargets published;
+  feed.attach(threaded ? static_cast<acq::TargetFeed*>(&published) : presenter.get());
 
   acq::SessionPaths paths{req.dataset, req.subject, req.session,
                           acq::to_bids_label(info.tracking_system)};
@@ -198,45 +173,44 @@ RunResult run_session(const RunRequest& req) {
   meta.model = info.model;
   meta.nominal_rate_hz = info.nominal_rate_hz;
   meta.display = calibration::display_to_json(display);
+  meta.channels = info.channels;
+  meta.position_frame = info.position_frame;
+  acq::PipelineOptions pipeline_options;
+  pipeline_options.threaded = threaded;
+  if (calib) {
+    pipeline_options.to_screen = mapping_of(calib->T_screen_from_capture);
+    meta.channels.capture_position = true;
+    meta.position_frame = acq::PositionFrame::Screen;
+  }
   meta.chaserig = {
       {"Device", req.device_uri},
       {"Seed", req.seed},
       {"Presenter", presenter_name},
       {"Pacing", realtime ? "realtime" : "asap"},
+      {"Acquisition", threaded ? "acquisition thread, bounded queue"
+                               : "inline on a manual clock (the samples' times set the pace)"},
       {"Schedule",
        {{"MinInterval_s", req.schedule.min_interval_s},
         {"MaxInterval_s", req.schedule.max_interval_s},
         {"Margin_m", req.schedule.margin_m},
+        {"Source", recorded ? "the replayed recording's events" : "generated from the seed"},
         {"Targets", schedule.size()}}},
       {"StopReason", "recording (interrupted if this remains)"},
       {"Calibration",
-       calib ? nlohmann::json{{"File", req.calibration_file->string()},
-                              {"Kind", calib->kind},
-                              {"Rms_mm", calib->rms_mm},
-                              {"Created", calib->created}}
-             : nlohmann::json("none: positions are in the device's own frame unless it is the "
-                              "simulator or a replay")},
+       calib ? calibration_facts(*calib, *req.calibration_file) : nlohmann::json("none")},
       {"StartedAtUnix_s",
        std::chrono::duration<double>(std::chrono::system_clock::now().time_since_epoch()).count()}};
-  std::optional<acq::SessionWriter> writer_slot;
-  try {
-    writer_slot.emplace(paths, meta);
-  } catch (const std::runtime_error& e) {
-    // Refuse to start: nothing has been recorded yet, so nothing is lost.
-    const bool exists = std::string(e.what()).find("already recorded") != std::string::npos;
-    throw CommandFailed(e.what(), exists ? kExitInput : kExitOutput);
-  }
-  acq::SessionWriter& writer = *writer_slot;
+  // Refuses an existing session (OutputError) before anything is recorded, so nothing is lost.
+  acq::SessionWriter writer(paths, meta);
 
   RunResult result;
   result.paths = paths;
   result.presenter = presenter_name;
-  StopSignals signals;
   const bool started = presenter->run_intro();
   const acq::TimeNs t0 = clock->now();
-  presenter->start(t0);
-  source->start();
-
+  acq::TimeNs stop_ns = t0;
+  acq::TimeNs last_sample_ns = t0;
+  bool output_failed = false;
   acq::TimeNs onset_cutoff = INT64_MAX;  // at the end: onsets flipped after the stop are dropped
   auto log_onsets = [&] {
     for (const auto& o : presenter->take_onsets()) {
@@ -244,153 +218,109 @@ RunResult run_session(const RunRequest& req) {
       writer.finish_last_event(acq::seconds_from_ns(o.time_ns - t0));
       const auto i = static_cast<std::size_t>(o.index);
       writer.write_event(to_event(o, t0, i < schedule.size() ? schedule[i].duration_s : 0.0));
+      if (threaded) published.publish({o.index, o.time_ns, {o.x_m, o.y_m}});
     }
+  };
+  auto fail_output = [&](const std::exception& e) {
+    result.stop_reason = std::string("output failed: ") + e.what();
+    result.exit_code = kExitOutput;
+    output_failed = true;
+    stop_ns = last_sample_ns;
   };
 
-  constexpr acq::TimeNs kReadTimeout = 100'000'000;  // 0.1 s: the loop stays responsive
+  acq::Pipeline pipeline(*source, *clock, pipeline_options);
   const acq::TimeNs end_ns = end_s ? t0 + acq::ns_from_seconds(*end_s) : INT64_MAX;
-  acq::SampleGuard guard;
-  bool output_failed = false;
-  int reconnects_left = kMaxReconnects;
-  acq::TimeNs stop_ns = t0;
-  acq::Sample s;
-  // Writes a sample (after showing what is due at its time, when the source sets the pace);
-  // false when the output failed (a full disk or a lost drive): the session stops cleanly and
-  // what reached the disk stays readable.
-  auto record = [&](const acq::Sample& r, bool update_presenter) {
-    try {
-      if (update_presenter) {
-        presenter->update(r.host_time_ns);
-        log_onsets();
-      }
-      writer.count_dropped(guard.dropped_before_last());
-      writer.write_sample(acq::seconds_from_ns(r.host_time_ns - t0), r.position_m, r.valid);
-      writer.checkpoint();
-    } catch (const std::runtime_error& e) {
-      result.stop_reason = std::string("output failed: ") + e.what();
-      result.exit_code = kExitOutput;
-      output_failed = true;
-      return false;
-    }
-    stop_ns = r.host_time_ns;
-    if (req.window.feedback_cursor) {
-      presenter->show_feedback(
-          r.valid ? std::optional<std::array<double, 2>>({r.position_m[0], r.position_m[1]})
-                  : std::nullopt);
-    }
-    return true;
-  };
-  enum class Next { Retry, Stop };
-  // What a read that returned no sample means: end of stream, or a device error (reconnected
-  // when it can be). Timeouts are the caller's.
-  auto after_failed_read = [&](acq::ReadStatus st) {
-    if (st == acq::ReadStatus::EndOfStream) {
-      result.stop_reason = "end of stream";
-      // A replay ends at its last sample, but its last target was shown until the original end.
-      stop_ns = std::max(stop_ns, t0 + acq::ns_from_seconds(schedule_end_s(schedule)));
-      stop_ns = std::min(stop_ns, end_ns);
-      return Next::Stop;
-    }
-    guard.note_disconnect();
-    const std::string why = source->error();
-    std::cerr << "chaserig: warning: device error: " << why << "\n";
-    if (reconnect(*source, reconnects_left)) {
-      guard.note_reconnect();
-      return Next::Retry;
-    }
-    result.stop_reason = "device error: " + why;
-    result.exit_code = kExitDevice;
-    stop_ns = clock->now();
-    return Next::Stop;
-  };
+  const std::string end_reached =
+      req.jumps ? "all " + std::to_string(schedule.size()) + " targets shown" : "duration reached";
   if (!started) {
-    result.stop_reason = "ended by the operator (Esc) before the first target";
-  } else if (presenter->paces_loop()) {
-    // One frame per turn; the source is drained without waiting, its samples keep their times.
-    for (bool done = false; !done;) {
-      if (g_stop_requested) {
-        result.stop_reason = "interrupted by signal";
-        stop_ns = clock->now();
-        break;
-      }
-      try {
-        presenter->update(clock->now());
-        log_onsets();
-      } catch (const std::runtime_error& e) {
-        result.stop_reason = std::string("output failed: ") + e.what();
-        result.exit_code = kExitOutput;
-        output_failed = true;
-        break;
-      }
-      if (presenter->quit_requested()) {
-        result.stop_reason = "ended by the operator (Esc)";
-        stop_ns = clock->now();
-        break;
-      }
-      for (;;) {
-        const acq::ReadStatus st = source->read(s, 0);
-        if (st == acq::ReadStatus::Timeout) {
-          guard.note_silence(clock->now());
-          break;
-        }
-        if (st != acq::ReadStatus::Ok) {
-          if (after_failed_read(st) == Next::Retry) continue;
-          done = true;
-          break;
-        }
-        if (s.host_time_ns >= end_ns) {
-          result.stop_reason = "duration reached";
-          stop_ns = end_ns;
-          done = true;
-          break;
-        }
-        if (guard.admit(s) && !record(s, false)) {
-          done = true;
-          break;
-        }
-      }
-      if (!done && clock->now() >= end_ns) {
-        result.stop_reason = "duration reached";
-        stop_ns = end_ns;
-        done = true;
-      }
-    }
+    result.stop_reason = acq::interrupt_requested()
+                             ? "interrupted by signal before the first target"
+                             : "ended by the operator (Esc) before the first target";
   } else {
-    // The source sets the pace: each sample shows what is due at its time.
-    for (;;) {
-      if (g_stop_requested) {
+    presenter->start(t0);
+    pipeline.start();
+    std::vector<acq::Delivered> batch;
+    for (bool done = false; !done;) {
+      if (acq::interrupt_requested()) {
         result.stop_reason = "interrupted by signal";
         stop_ns = clock->now();
         break;
       }
-      const acq::ReadStatus st = source->read(s, kReadTimeout);
-      if (st == acq::ReadStatus::Ok) {
+      if (threaded) {
+        try {
+          presenter->update(clock->now());
+          log_onsets();
+        } catch (const std::runtime_error& e) {
+          fail_output(e);
+          break;
+        }
+        if (presenter->quit_requested()) {
+          result.stop_reason = "ended by the operator (Esc)";
+          stop_ns = clock->now();
+          break;
+        }
+      }
+      batch.clear();
+      const acq::TimeNs wait = !threaded                 ? kInlineReadTimeout
+                               : presenter->paces_loop() ? 0
+                                                         : kThreadedPollWait;
+      const acq::PipelineState state = pipeline.poll(batch, wait);
+      for (const acq::Delivered& d : batch) {
+        const acq::Sample& s = d.sample;
         if (s.host_time_ns >= end_ns) {
-          result.stop_reason = "duration reached";
+          result.stop_reason = end_reached;
           stop_ns = end_ns;
+          done = true;
           break;
         }
-        if (!guard.admit(s)) continue;
-        if (calib && s.valid) {
-          const auto p = calibration::apply(calib->T_screen_from_capture,
-                                            {s.position_m[0], s.position_m[1], s.position_m[2]});
-          s.position_m = {p[0], p[1], p[2]};
-        }
-        if (!record(s, true)) break;
-      } else if (st == acq::ReadStatus::Timeout) {
-        guard.note_silence(clock->now());
-        if (clock->now() >= end_ns) {
-          result.stop_reason = "duration reached";
-          stop_ns = end_ns;
+        try {
+          // Inline, each sample shows what is due at its time before it is written.
+          if (!threaded) {
+            presenter->update(s.host_time_ns);
+            log_onsets();
+          }
+          writer.count_dropped(d.dropped_before);
+          writer.write_sample(acq::seconds_from_ns(s.host_time_ns - t0), s, t0);
+          writer.checkpoint();
+        } catch (const std::runtime_error& e) {
+          fail_output(e);
+          done = true;
           break;
         }
-      } else if (after_failed_read(st) == Next::Stop) {
+        last_sample_ns = s.host_time_ns;
+        if (req.window.feedback_cursor) {
+          presenter->show_feedback(
+              s.valid ? std::optional<std::array<double, 2>>({s.position_m[0], s.position_m[1]})
+                      : std::nullopt);
+        }
+      }
+      if (done) break;
+      if (state == acq::PipelineState::Ended) {
+        result.stop_reason = pipeline.end_reason();
+        // What was recorded sets the end; a replay's last target was shown until the original
+        // end, which its schedule remembers.
+        stop_ns = last_sample_ns;
+        if (recorded) {
+          stop_ns = std::max(stop_ns, t0 + acq::ns_from_seconds(schedule_end_s(schedule)));
+        }
+        stop_ns = std::min(stop_ns, end_ns);
+        break;
+      }
+      if (state == acq::PipelineState::Failed) {
+        result.stop_reason = pipeline.end_reason();
+        result.exit_code = kExitDevice;
+        stop_ns = last_sample_ns;
+        break;
+      }
+      if (clock->now() >= end_ns) {
+        result.stop_reason = end_reached;
+        stop_ns = end_ns;
         break;
       }
     }
   }
-  source->stop();
-  result.faults = guard.faults();
+  pipeline.stop();
+  result.faults = pipeline.faults();
   try {
     if (!output_failed) {
       // A window draws a frame per update, so only the headless presenter is asked to catch up.
@@ -416,7 +346,7 @@ RunResult run_session(const RunRequest& req) {
 
   result.totals = writer.totals();
   result.duration_s = acq::seconds_from_ns(stop_ns - t0);
-  if (uri.scheme() == "sim") result.truth = paths.sim_truth_json();
+  result.truth = info.ground_truth;
   return result;
 }
 

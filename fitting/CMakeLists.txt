@@ -1,10 +1,18 @@
-# fitting: minimum-jerk primitives, the generative chasing model, and (issue 3) the submovement
-# decomposition. Depends on nothing of ours (core/ is its shared base target).
+# fitting: depends on nothing of ours. core/ is the base every library shares (chaserig_core);
+# chaserig_model is the generative chasing model the simulator needs; chaserig_fitting is the
+# submovement decomposition, stimulus matching and the model fit.
 add_subdirectory(core)
-add_library(chaserig_fitting
+
+add_library(chaserig_model
   min_jerk.cpp
   model_params.cpp
   chasing_subject.cpp
+)
+target_include_directories(chaserig_model PUBLIC ${CHASERIG_SOURCE_ROOT})
+target_link_libraries(chaserig_model PUBLIC chaserig_core nlohmann_json::nlohmann_json
+  PRIVATE chaserig_warnings)
+
+add_library(chaserig_fitting
   butterworth.cpp
   preprocess.cpp
   pulse_fit.cpp
@@ -18,5 +26,5 @@ add_library(chaserig_fitting
   fit_file.cpp
 )
 target_include_directories(chaserig_fitting PUBLIC ${CHASERIG_SOURCE_ROOT})
-target_link_libraries(chaserig_fitting PUBLIC chaserig_core nlohmann_json::nlohmann_json Eigen3::Eigen
-  PRIVATE chaserig_warnings Threads::Threads)
+target_link_libraries(chaserig_fitting PUBLIC chaserig_model chaserig_core
+  nlohmann_json::nlohmann_json Eigen3::Eigen PRIVATE chaserig_warnings Threads::Threads)

@@ -19,6 +19,7 @@ add_library(chaserig_stimulus
   character_scene.cpp
 )
 target_include_directories(chaserig_stimulus PUBLIC ${CHASERIG_SOURCE_ROOT})
-target_link_libraries(chaserig_stimulus PUBLIC chaserig_calibration chaserig_acquisition nlohmann_json::nlohmann_json
+target_link_libraries(chaserig_stimulus PUBLIC chaserig_calibration chaserig_acquisition chaserig_model
+  nlohmann_json::nlohmann_json
   PRIVATE glfw OpenGL::GL OpenGL::GLX PNG::PNG apriltag::apriltag apriltag::apriltag-utils
   chaserig_warnings)

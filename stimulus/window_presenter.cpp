@@ -5,6 +5,7 @@
 #include <cmath>
 #include <string>
 
+#include "acquisition/interrupt.hpp"
 #include "stimulus/gl_draw.hpp"
 
 namespace chaserig::stimulus {
@@ -70,7 +71,7 @@ bool WindowPresenter::run_intro() {
       if (e.key == Key::Escape) quit_ = true;
       if (e.key == Key::Space) begin = true;
     }
-    if (quit_ || window_->close_requested()) return false;
+    if (quit_ || window_->close_requested() || acquisition::interrupt_requested()) return false;
     begin_frame(display_.width_px, display_.height_px, options_.background);
     const double mid = display_.height_px / 2.0;
     centred(
@@ -85,7 +86,7 @@ bool WindowPresenter::run_intro() {
     for (const InputEvent& e : window_->poll_events()) {
       if (e.kind == InputEvent::Kind::Key && e.pressed && e.key == Key::Escape) quit_ = true;
     }
-    if (quit_ || window_->close_requested()) return false;
+    if (quit_ || window_->close_requested() || acquisition::interrupt_requested()) return false;
     begin_frame(display_.width_px, display_.height_px, options_.background);
     const int left = static_cast<int>(std::ceil(acquisition::seconds_from_ns(countdown_end - now)));
     const std::string digits = std::to_string(left);

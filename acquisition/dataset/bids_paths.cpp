@@ -23,6 +23,9 @@ fs::path SessionPaths::motion_tsv() const {
 fs::path SessionPaths::channels_tsv() const {
   return motion_dir() / (prefix() + "_tracksys-" + tracksys + "_channels.tsv");
 }
+fs::path SessionPaths::channels_json() const {
+  return motion_dir() / (prefix() + "_tracksys-" + tracksys + "_channels.json");
+}
 fs::path SessionPaths::motion_json() const {
   return motion_dir() / (prefix() + "_tracksys-" + tracksys + "_motion.json");
 }

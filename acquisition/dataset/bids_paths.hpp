@@ -20,6 +20,7 @@ struct SessionPaths {
   std::string prefix() const;                 // sub-ID_ses-ID_task-chase
   std::filesystem::path motion_tsv() const;
   std::filesystem::path channels_tsv() const;
+  std::filesystem::path channels_json() const;
   std::filesystem::path motion_json() const;
   std::filesystem::path events_tsv() const;
   std::filesystem::path events_json() const;

@@ -1,28 +1,72 @@
 // Printing the session tables; a fixed number of decimals keeps replays byte-identical.
 #include "acquisition/dataset/session_format.hpp"
 
+#include <cmath>
 #include <cstdio>
 #include <stdexcept>
 
 namespace chaserig::acquisition {
 
-const std::vector<Channel>& session_channels() {
-  static const std::vector<Channel> channels = {
+std::vector<Channel> session_channels(const SampleChannels& x, PositionFrame frame) {
+  const std::string f = to_string(frame);
+  std::vector<Channel> c = {
       {"latency", "n/a", "LATENCY", "n/a", "s"},
-      {"finger_x", "x", "POS", "finger", "m"},
-      {"finger_y", "y", "POS", "finger", "m"},
-      {"finger_z", "z", "POS", "finger", "m"},
+      {"finger_x", "x", "POS", "finger", "m", f},
+      {"finger_y", "y", "POS", "finger", "m", f},
+      {"finger_z", "z", "POS", "finger", "m", f},
   };
-  return channels;
+  if (x.device_time) c.push_back({"device_time", "n/a", "MISC", "n/a", "s"});
+  if (x.arrival_time) c.push_back({"arrival_time", "n/a", "MISC", "n/a", "s"});
+  if (x.orientation) {
+    for (const char* q : {"w", "x", "y", "z"}) {
+      c.push_back(
+          {std::string("finger_quat_") + q, std::string("quat_") + q, "ORNT", "finger", "n/a", f});
+    }
+  }
+  if (x.pressure) c.push_back({"finger_pressure", "n/a", "MISC", "finger", "n/a"});
+  if (x.tip) c.push_back({"finger_tip", "n/a", "MISC", "finger", "n/a"});
+  if (x.in_range) c.push_back({"finger_in_range", "n/a", "MISC", "finger", "n/a"});
+  if (x.touch) c.push_back({"finger_touch", "n/a", "MISC", "finger", "n/a"});
+  if (x.quality) c.push_back({"finger_quality", "n/a", "MISC", "finger", x.quality_units});
+  if (x.capture_position) {
+    for (const char* a : {"x", "y", "z"}) {
+      c.push_back({std::string("capture_") + a, a, "POS", "finger", "m", "capture"});
+    }
+  }
+  return c;
 }
 
-std::string channels_tsv_text() {
-  std::string out = "name\tcomponent\ttype\ttracked_point\tunits\n";
-  for (const auto& c : session_channels()) {
+std::string channels_tsv_text(const std::vector<Channel>& channels) {
+  std::string out = "name\tcomponent\ttype\ttracked_point\tunits\treference_frame\n";
+  for (const auto& c : channels) {
     out += c.name + "\t" + c.component + "\t" + c.type + "\t" + c.tracked_point + "\t" + c.units +
-           "\n";
+           "\t" + c.reference_frame + "\n";
   }
   return out;
+}
+
+nlohmann::json channels_sidecar() {
+  return {
+      {"reference_frame",
+       {{"Description", "The frame a position or orientation channel is expressed in"},
+        {"Levels",
+         {{"screen",
+           {{"Description",
+             "The screen frame: metres from the bottom-left corner of the display's active "
+             "area, x right, y up, z out of the screen toward the subject"}}},
+          {"capture",
+           {{"Description",
+             "The tracking device's own frame, not mapped to the "
+             "screen"}}},
+          {"unknown", {{"Description", "Not stated by the data's source (an imported file)"}}}}}}},
+      {"finger_pressure", {{"Description", "Pen or touch pressure, 0-1 of the device range"}}},
+      {"finger_tip", {{"Description", "1 while the pen tip touches the surface"}}},
+      {"finger_in_range", {{"Description", "1 while the pen is within the device's range"}}},
+      {"finger_touch", {{"Description", "1 while the tracked contact touches"}}},
+      {"device_time", {{"Description", "The device's own timestamp of the sample"}}},
+      {"arrival_time",
+       {{"Description",
+         "When the sample's data reached the host, rig clock, seconds since session start"}}}};
 }
 
 std::string events_header() {
@@ -77,6 +121,44 @@ std::string format(const char* fmt, Args... args) {
 std::string motion_row(double latency_s, const std::array<double, 3>& p, bool valid) {
   return valid ? format("%.6f\t%.7f\t%.7f\t%.7f\n", latency_s, p[0], p[1], p[2])
                : format("%.6f\tn/a\tn/a\tn/a\n", latency_s);
+}
+
+std::string motion_row(double latency_s, const Sample& s, const SampleChannels& x, TimeNs t0) {
+  std::string row = motion_row(latency_s, s.position_m, s.valid);
+  row.pop_back();  // the newline, printed after the extra columns
+  auto number = [&](const std::optional<double>& v, const char* fmt) {
+    row += v && std::isfinite(*v) ? format(fmt, *v) : std::string("\tn/a");
+  };
+  auto flag = [&](const std::optional<bool>& v) { row += v ? (*v ? "\t1" : "\t0") : "\tn/a"; };
+  auto time = [&](const std::optional<TimeNs>& t) {
+    number(t ? std::optional<double>(seconds_from_ns(*t - t0)) : std::nullopt, "\t%.6f");
+  };
+  if (x.device_time) {
+    // The device's own clock: its value, not relative to the session start.
+    number(
+        s.device_time_ns ? std::optional<double>(seconds_from_ns(*s.device_time_ns)) : std::nullopt,
+        "\t%.6f");
+  }
+  if (x.arrival_time) time(s.arrival_time_ns);
+  if (x.orientation) {
+    for (int k = 0; k < 4; ++k) {
+      number(s.orientation && s.valid ? std::optional<double>((*s.orientation)[k]) : std::nullopt,
+             "\t%.7f");
+    }
+  }
+  if (x.pressure) number(s.pressure, "\t%.5f");
+  if (x.tip) flag(s.tip);
+  if (x.in_range) flag(s.in_range);
+  if (x.touch) flag(s.touch);
+  if (x.quality) number(s.quality, "\t%.6g");
+  if (x.capture_position) {
+    for (int k = 0; k < 3; ++k) {
+      number(s.capture_position_m && s.valid ? std::optional<double>((*s.capture_position_m)[k])
+                                             : std::nullopt,
+             "\t%.7f");
+    }
+  }
+  return row + "\n";
 }
 
 std::string event_row(const TargetEvent& e) {

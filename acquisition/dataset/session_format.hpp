@@ -8,17 +8,26 @@
 #include <string_view>
 #include <vector>
 
+#include "acquisition/dataset/position_frame.hpp"
 #include "acquisition/dataset/target_event.hpp"
+#include "acquisition/sample.hpp"
 
 namespace chaserig::acquisition {
 
 struct Channel {
   std::string name, component, type, tracked_point, units;
+  std::string reference_frame = "n/a";  // "screen", "capture" or "unknown" for POS and ORNT
 };
 
-// latency, finger_x, finger_y, finger_z, in this order (the interface).
-const std::vector<Channel>& session_channels();
-std::string channels_tsv_text();
+// latency, finger_x, finger_y, finger_z first, in this order (the interface), then what
+// the device declared, in the order motion_row() prints them: device_time, arrival_time,
+// finger_quat_w/x/y/z, finger_pressure, finger_tip, finger_in_range, finger_touch,
+// finger_quality, capture_x/y/z (the uncalibrated position, when a calibration mapped it).
+std::vector<Channel> session_channels(const SampleChannels& extra = {},
+                                      PositionFrame frame = PositionFrame::Screen);
+std::string channels_tsv_text(const std::vector<Channel>& channels = session_channels());
+// channels.json: what each reference_frame level means.
+nlohmann::json channels_sidecar();
 
 // Event columns: onset duration trial_type target_x target_y target_px_x target_px_y frame.
 std::string events_header();
@@ -26,6 +35,8 @@ nlohmann::json events_sidecar();
 
 // Latency to the microsecond, positions to 0.1 micrometre; invalid positions are n/a.
 std::string motion_row(double latency_s, const std::array<double, 3>& position_m, bool valid);
+// The same row with the declared extra channels; times relative to `t0` (the session start).
+std::string motion_row(double latency_s, const Sample& s, const SampleChannels& extra, TimeNs t0);
 std::string event_row(const TargetEvent& e);
 // A printed event row (without its newline) with the duration column printed anew, byte for byte
 // as event_row() prints it: the writer finishes durations without keeping every event.

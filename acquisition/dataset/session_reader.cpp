@@ -97,6 +97,7 @@ std::vector<Channel> read_channels(const fs::path& path) {
     for (std::size_t k = 0; k < header.size(); ++k) {
       if (header[k] == "component") c.component = f[k];
       if (header[k] == "tracked_point") c.tracked_point = f[k];
+      if (header[k] == "reference_frame") c.reference_frame = f[k];
     }
     channels.push_back(c);
   }
@@ -122,6 +123,39 @@ MotionRecording read_motion(const fs::path& motion_tsv) {
       throw std::runtime_error(ch.string() + ": channel '" + names[pos[k]] + "' has units '" + u +
                                "', expected m");
     }
+  }
+
+  if (const auto frame = position_frame_from_string(rec.channels[pos[0]].reference_frame)) {
+    rec.position_frame = *frame;
+  }
+  // Extra channels this reader knows, by name; the declaration is rebuilt from what is present.
+  std::vector<std::pair<std::size_t, std::vector<double>*>> extra_columns;
+  {
+    SampleChannels all;
+    all.device_time = all.arrival_time = all.orientation = all.pressure = all.tip = true;
+    all.in_range = all.touch = all.quality = all.capture_position = true;
+    for (const Channel& known : session_channels(all)) {
+      for (std::size_t k = 0; k < rec.channels.size(); ++k) {
+        if (rec.channels[k].name != known.name || k < 4) continue;
+        const std::string& n = known.name;
+        SampleChannels& x = rec.extra_channels;
+        x.device_time |= n == "device_time";
+        x.arrival_time |= n == "arrival_time";
+        x.orientation |= n.rfind("finger_quat_", 0) == 0;
+        x.pressure |= n == "finger_pressure";
+        x.tip |= n == "finger_tip";
+        x.in_range |= n == "finger_in_range";
+        x.touch |= n == "finger_touch";
+        if (n == "finger_quality") {
+          x.quality = true;
+          x.quality_units = rec.channels[k].units;
+        }
+        x.capture_position |= n.rfind("capture_", 0) == 0;
+        rec.extra[n];
+      }
+    }
+    for (auto& [n, column] : rec.extra)
+      extra_columns.emplace_back(column_of(names, n, ch), &column);
   }
 
   const Lines file = read_lines(motion_tsv);
@@ -152,6 +186,17 @@ MotionRecording read_motion(const fs::path& motion_tsv) {
         } else if (!parse_double(s, p[k])) {
           fail(motion_tsv, line_no, "bad value '" + s + "' in column " + names[pos[k]]);
         }
+      }
+      std::vector<double> extras(extra_columns.size(), std::nan(""));
+      for (std::size_t k = 0; k < extra_columns.size(); ++k) {
+        const std::string& s = f[extra_columns[k].first];
+        if (s != "n/a" && !parse_double(s, extras[k])) {
+          fail(motion_tsv, line_no,
+               "bad value '" + s + "' in column " + names[extra_columns[k].first]);
+        }
+      }
+      for (std::size_t k = 0; k < extra_columns.size(); ++k) {
+        extra_columns[k].second->push_back(extras[k]);
       }
       rec.latency_s.push_back(t);
       rec.finger_m.push_back(valid ? p : std::array<double, 3>{});

@@ -4,11 +4,14 @@
 
 #include <array>
 #include <filesystem>
+#include <map>
 #include <nlohmann/json.hpp>
+#include <optional>
 #include <string>
 #include <vector>
 
 #include "acquisition/dataset/bids_paths.hpp"
+#include "acquisition/dataset/position_frame.hpp"
 #include "acquisition/dataset/session_format.hpp"
 #include "acquisition/dataset/target_event.hpp"
 
@@ -21,6 +24,13 @@ struct MotionRecording {
   std::vector<double> latency_s;
   std::vector<std::array<double, 3>> finger_m;
   std::vector<bool> valid;
+  // The frame channels.tsv states for finger_x/y/z; nullopt when it does not say (a session
+  // written by another tool with only the required columns).
+  std::optional<PositionFrame> position_frame;
+  // The declared extra channels present (session_channels' names), NaN where n/a: what a replay
+  // hands on, so that recording it reprints them.
+  SampleChannels extra_channels;
+  std::map<std::string, std::vector<double>> extra;
   std::vector<std::string> warnings;  // e.g. a truncated last row from an interrupted run
 };
 

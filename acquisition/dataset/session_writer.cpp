@@ -2,6 +2,7 @@
 // Numbers are printed with fixed decimals so that a replayed session reprints the same text.
 #include "acquisition/dataset/session_writer.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <fstream>
@@ -9,6 +10,7 @@
 
 #include "acquisition/dataset/file_io.hpp"
 #include "acquisition/dataset/session_format.hpp"
+#include "fitting/core/errors.hpp"
 
 namespace chaserig::acquisition {
 
@@ -63,13 +65,19 @@ SessionWriter::SessionWriter(SessionPaths paths, SessionMetadata metadata)
   check_bids_label(paths_.session, "session");
   check_bids_label(paths_.tracksys, "tracking system");
   if (fs::exists(paths_.motion_tsv()) || fs::exists(paths_.events_tsv())) {
-    throw std::runtime_error(paths_.session_dir().string() +
-                             ": session already recorded; choose another --session or remove it");
+    throw OutputError(paths_.session_dir().string() +
+                      ": session already recorded; choose another --session or remove it");
   }
-  ensure_dataset_files(paths_.dataset, paths_.subject);
-  fs::create_directories(paths_.motion_dir());
+  try {
+    ensure_dataset_files(paths_.dataset, paths_.subject);
+    fs::create_directories(paths_.motion_dir());
+  } catch (const fs::filesystem_error& e) {
+    throw OutputError(paths_.session_dir().string() + ": cannot create the session: " + e.what());
+  }
 
-  write_file_atomically(paths_.channels_tsv(), channels_tsv_text());
+  write_file_atomically(paths_.channels_tsv(), channels_tsv_text(session_channels(
+                                                   metadata_.channels, metadata_.position_frame)));
+  write_json_atomically(paths_.channels_json(), channels_sidecar());
   write_json_atomically(paths_.events_json(), events_sidecar_with_run());
   write_json_atomically(paths_.motion_json(), motion_sidecar());
   motion_ = std::make_unique<AppendFile>(paths_.motion_tsv());
@@ -88,8 +96,19 @@ SessionWriter::~SessionWriter() {
 }
 
 void SessionWriter::write_sample(double latency_s, const std::array<double, 3>& p, bool valid) {
-  valid = valid && std::isfinite(p[0]) && std::isfinite(p[1]) && std::isfinite(p[2]);
-  motion_->append(motion_row(latency_s, p, valid));
+  Sample s;
+  s.position_m = p;
+  s.valid = valid;
+  write_sample(latency_s, s, 0);
+}
+
+void SessionWriter::write_sample(double latency_s, const Sample& sample, TimeNs t0) {
+  const auto& p = sample.position_m;
+  const bool valid =
+      sample.valid && std::isfinite(p[0]) && std::isfinite(p[1]) && std::isfinite(p[2]);
+  Sample s = sample;
+  s.valid = valid;
+  motion_->append(motion_row(latency_s, s, metadata_.channels, t0));
   if (totals_.samples == 0) totals_.first_latency_s = latency_s;
   totals_.last_latency_s = latency_s;
   ++totals_.samples;
@@ -129,10 +148,31 @@ void SessionWriter::checkpoint() {
 }
 
 nlohmann::json SessionWriter::motion_sidecar() const {
+  const std::vector<Channel> channels =
+      session_channels(metadata_.channels, metadata_.position_frame);
+  auto count = [&](const char* type) {
+    return std::count_if(channels.begin(), channels.end(),
+                         [&](const Channel& c) { return c.type == type; });
+  };
   std::string description =
       "A circle jumps to a random place after a random interval; the subject chases its centre "
-      "with the index fingertip. Positions in the screen frame: metres from the bottom-left "
-      "corner of the display's active area, x right, y up, z toward the subject.";
+      "with the index fingertip. ";
+  switch (metadata_.position_frame) {
+    case PositionFrame::Screen:
+      description +=
+          "Positions in the screen frame: metres from the bottom-left corner of the display's "
+          "active area, x right, y up, z toward the subject.";
+      break;
+    case PositionFrame::Capture:
+      description +=
+          "Positions in the tracking device's own frame (metres), not mapped to the screen: "
+          "calibrate (chaserig calibrate) and record with --calibration to compare them with "
+          "the targets.";
+      break;
+    case PositionFrame::Unknown:
+      description += "Positions in metres, in a frame the data's source did not state.";
+      break;
+  }
   if (metadata_.display.is_object()) {
     description += " Display " + metadata_.display.value("width_px", nlohmann::json()).dump() +
                    "x" + metadata_.display.value("height_px", nlohmann::json()).dump() + " px, " +
@@ -149,14 +189,16 @@ nlohmann::json SessionWriter::motion_sidecar() const {
       {"Manufacturer", metadata_.manufacturer.empty() ? "n/a" : metadata_.manufacturer},
       {"SoftwareVersions", "ChaseRig 0.1.0"},
       {"RecordingType", "continuous"},
-      {"MotionChannelCount", 4},
-      {"POSChannelCount", 3},
-      {"LATENCYChannelCount", 1},
+      {"MotionChannelCount", channels.size()},
+      {"POSChannelCount", count("POS")},
+      {"LATENCYChannelCount", count("LATENCY")},
       {"TrackedPointsCount", 1},
       {"RecordingDuration", totals_.last_latency_s},
       {"MissingValues", "n/a"},
   };
   if (!metadata_.model.empty()) j["ManufacturersModelName"] = metadata_.model;
+  if (count("ORNT")) j["ORNTChannelCount"] = count("ORNT");
+  if (count("MISC")) j["MISCChannelCount"] = count("MISC");
   return j;
 }
 
@@ -172,6 +214,7 @@ nlohmann::json SessionWriter::events_sidecar_with_run() const {
     if (screen_refresh_hz_) j["StimulusPresentation"]["ScreenRefreshRate"] = *screen_refresh_hz_;
     rig["Display"] = metadata_.display;
   }
+  rig["PositionFrame"] = to_string(metadata_.position_frame);
   rig["Samples"] = totals_.samples;
   rig["InvalidSamples"] = totals_.invalid;
   rig["DroppedSamples"] = totals_.dropped;

@@ -14,7 +14,9 @@
 
 #include "acquisition/dataset/append_file.hpp"
 #include "acquisition/dataset/bids_paths.hpp"
+#include "acquisition/dataset/position_frame.hpp"
 #include "acquisition/dataset/target_event.hpp"
+#include "acquisition/sample.hpp"
 
 namespace chaserig::acquisition {
 
@@ -27,6 +29,8 @@ struct SessionMetadata {
   double nominal_rate_hz = 0.0;
   nlohmann::json display;   // {"width_px", "height_px", "width_m", "height_m"}
   nlohmann::json chaserig;  // run facts (device URI, seed, schedule)
+  SampleChannels channels;  // what the device delivers beyond latency and position
+  PositionFrame position_frame = PositionFrame::Screen;
 };
 
 struct SessionTotals {
@@ -45,6 +49,8 @@ class SessionWriter {
   ~SessionWriter();
 
   void write_sample(double latency_s, const std::array<double, 3>& position_m, bool valid);
+  // A device's sample with the channels it declared; extra times relative to `t0`.
+  void write_sample(double latency_s, const Sample& s, TimeNs t0);
   void count_dropped(std::uint64_t n) { totals_.dropped += n; }
   // Events are appended at onset with their planned duration, so a killed run keeps every
   // target shown; finish_last_event() records the measured one, and close() rewrites the file.

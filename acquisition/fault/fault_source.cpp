@@ -98,43 +98,46 @@ class FaultSource final : public Source {
 
 DeviceScheme fault_scheme() {
   DeviceScheme s;
-  const DeviceScheme sim = sim_scheme();
   s.scheme = "fault";
   s.summary = "a simulated subject behind a device that fails on schedule (for testing)";
   s.example = "fault:?stall_at=2&stall_s=1&nan_at=3&disconnect_at=5";
-  s.options = {
-      {"stall_at", "never", "start of a silence, s"},
-      {"stall_s", "1", "length of the silence, s"},
-      {"disconnect_at", "never", "the device disconnects, s"},
-      {"reconnect", "1", "1: the device can be reopened after a disconnect"},
-      {"backwards_at", "never", "one sample's time jumps 50 ms back, s"},
-      {"nan_at", "never", "one sample's x is NaN, s"},
-      {"inf_at", "never", "one sample's y is infinite, s"},
-      {"range_at", "never", "one sample's z is 1000 km, s"},
-      {"end_at", "never", "the stream ends, s"},
+  constexpr double kMax = 1e7;
+  auto at = [&](const char* name, const char* help) {
+    DeviceOption o = number_option(name, -1, 0, kMax, "s", help);
+    o.default_note = "never";
+    return o;
   };
-  for (const auto& o : sim.options) s.options.push_back(o);
-  s.open = [sim](const DeviceUri& uri, const SourceContext& ctx) -> std::unique_ptr<Source> {
+  s.options = {
+      at("stall_at", "start of a silence"),
+      number_option("stall_s", 1, 0, kMax, "s", "length of the silence"),
+      at("disconnect_at", "the device disconnects"),
+      integer_option("reconnect", 1, 0, 1, "1: the device can be reopened after a disconnect"),
+      at("backwards_at", "one sample's time jumps 50 ms back"),
+      at("nan_at", "one sample's x is NaN"),
+      at("inf_at", "one sample's y is infinite"),
+      at("range_at", "one sample's z is 1000 km"),
+      at("end_at", "the stream ends"),
+  };
+  const std::vector<DeviceOption> sim = sim_options();
+  s.options.insert(s.options.end(), sim.begin(), sim.end());
+  s.open = [sim](const DeviceUri& uri, const DeviceOptions& opt,
+                 const SourceContext& ctx) -> std::unique_ptr<Source> {
     FaultPlan p;
-    constexpr double kMax = 1e7;
-    p.stall_at = uri.get_double("stall_at", -1, 0, kMax);
-    p.stall_s = uri.get_double("stall_s", 1.0, 0, kMax);
-    p.disconnect_at = uri.get_double("disconnect_at", -1, 0, kMax);
-    p.reconnect = uri.get_int("reconnect", 1, 0, 1) == 1;
-    p.backwards_at = uri.get_double("backwards_at", -1, 0, kMax);
-    p.nan_at = uri.get_double("nan_at", -1, 0, kMax);
-    p.inf_at = uri.get_double("inf_at", -1, 0, kMax);
-    p.range_at = uri.get_double("range_at", -1, 0, kMax);
-    p.end_at = uri.get_double("end_at", -1, 0, kMax);
-    std::string inner_uri = "sim:?";
-    for (const auto& o : sim.options) {
-      if (uri.has(o.name)) inner_uri += o.name + "=" + uri.get_string(o.name, "") + "&";
-    }
-    auto inner = sim.open(DeviceUri::parse(inner_uri), ctx);
+    p.stall_at = opt.number("stall_at");
+    p.stall_s = opt.number("stall_s");
+    p.disconnect_at = opt.number("disconnect_at");
+    p.reconnect = opt.integer("reconnect") == 1;
+    p.backwards_at = opt.number("backwards_at");
+    p.nan_at = opt.number("nan_at");
+    p.inf_at = opt.number("inf_at");
+    p.range_at = opt.number("range_at");
+    p.end_at = opt.number("end_at");
+    // The simulated subject inside gets the sim: options that were given.
+    auto inner = sim_scheme().open(uri, opt.restricted_to(sim), ctx);
     return std::make_unique<FaultSource>(std::move(inner), ctx, p, uri.text());
   };
   s.discover = [] { return std::vector<std::string>{}; };
-  s.paced_by_world = [](const DeviceUri&) { return false; };
+  s.paced_by_world = [](const DeviceOptions&) { return false; };
   return s;
 }
 

@@ -2,7 +2,7 @@
 // disconnects, time going backwards, NaN, infinite and out-of-range values), for testing the rig.
 #pragma once
 
-#include "acquisition/registry.hpp"
+#include "acquisition/device_scheme.hpp"
 
 namespace chaserig::acquisition {
 

@@ -2,12 +2,30 @@
 // relative to the replay's start, so recording a replay reproduces the original samples.
 #include "acquisition/replay/replay_source.hpp"
 
+#include <cmath>
 #include <stdexcept>
 
+#include "acquisition/dataset/file_io.hpp"
 #include "acquisition/dataset/session_reader.hpp"
 
 namespace chaserig::acquisition {
 namespace {
+
+namespace fs = std::filesystem;
+
+// The recording's own schedule (its events) and display geometry, which the run shows again.
+RecordedStimulus recorded_stimulus_of(const MotionRecording& rec) {
+  RecordedStimulus r;
+  if (fs::exists(rec.paths.events_tsv())) r.events = read_events(rec.paths.events_tsv());
+  if (fs::exists(rec.paths.events_json())) {
+    const auto sidecar = read_json_file(rec.paths.events_json());
+    if (sidecar.is_object() && sidecar.contains("ChaseRig") && sidecar["ChaseRig"].is_object() &&
+        sidecar["ChaseRig"].contains("Display")) {
+      r.display = sidecar["ChaseRig"]["Display"];
+    }
+  }
+  return r;
+}
 
 class ReplaySource final : public Source {
  public:
@@ -23,9 +41,14 @@ class ReplaySource final : public Source {
       info_.nominal_rate_hz = recording_.sidecar["SamplingFrequency"].get<double>();
     }
     info_.live = false;
+    info_.channels = recording_.extra_channels;
+    // A session that does not say is screen-frame, as the dataset contract has it.
+    info_.position_frame = recording_.position_frame.value_or(PositionFrame::Screen);
+    stimulus_ = recorded_stimulus_of(recording_);
   }
 
   const SourceInfo& info() const override { return info_; }
+  const RecordedStimulus* recorded_stimulus() const override { return &stimulus_; }
   void start() override {
     t0_ = clock_->now();
     next_ = 0;
@@ -42,21 +65,55 @@ class ReplaySource final : public Source {
       return ReadStatus::Timeout;
     }
     clock_->sleep_until(t);
+    out = Sample{};
     out.host_time_ns = t;
     out.device_time_ns = recorded;
     out.sequence = next_;
     out.valid = recording_.valid[next_];
     out.position_m = recording_.finger_m[next_];
+    fill_extras(out);
     ++next_;
     return ReadStatus::Ok;
   }
 
-  const MotionRecording& recording() const { return recording_; }
-
  private:
+  // The recording's extra columns back into the sample, so they are written again as they were.
+  void fill_extras(Sample& out) const {
+    const auto& x = recording_.extra;
+    auto value = [&](const char* name) -> std::optional<double> {
+      const auto it = x.find(name);
+      if (it == x.end() || std::isnan(it->second[next_])) return std::nullopt;
+      return it->second[next_];
+    };
+    auto flag = [&](const char* name) -> std::optional<bool> {
+      const auto v = value(name);
+      return v ? std::optional<bool>(*v != 0.0) : std::nullopt;
+    };
+    auto time = [&](const char* name) -> std::optional<TimeNs> {
+      const auto v = value(name);
+      return v ? std::optional<TimeNs>(t0_ + ns_from_seconds(*v)) : std::nullopt;
+    };
+    if (const auto d = value("device_time")) out.device_time_ns = ns_from_seconds(*d);
+    out.arrival_time_ns = time("arrival_time");
+    if (const auto w = value("finger_quat_w")) {
+      out.orientation = {*w, value("finger_quat_x").value_or(0), value("finger_quat_y").value_or(0),
+                         value("finger_quat_z").value_or(0)};
+    }
+    out.pressure = value("finger_pressure");
+    out.tip = flag("finger_tip");
+    out.in_range = flag("finger_in_range");
+    out.touch = flag("finger_touch");
+    out.quality = value("finger_quality");
+    if (const auto cx = value("capture_x")) {
+      out.capture_position_m = {*cx, value("capture_y").value_or(0),
+                                value("capture_z").value_or(0)};
+    }
+  }
+
   Clock* clock_;
   SourceInfo info_;
   MotionRecording recording_;
+  RecordedStimulus stimulus_;
   TimeNs t0_ = 0;
   std::size_t next_ = 0;
 };
@@ -69,9 +126,10 @@ DeviceScheme replay_scheme() {
   s.summary = "replays a recorded session's motion.tsv; its events drive the presenter";
   s.example =
       "replay:DATASET/sub-01/ses-01/motion/sub-01_ses-01_task-chase_tracksys-sim_motion.tsv";
-  s.options = {{"pace", "asap", "asap: as fast as possible; realtime: at the recorded pace"}};
-  s.open = [](const DeviceUri& uri, const SourceContext& ctx) -> std::unique_ptr<Source> {
-    uri.get_choice("pace", {"asap", "realtime"});
+  s.options = {choice_option("pace", {"asap", "realtime"},
+                             "asap: as fast as possible; realtime: at the recorded pace")};
+  s.open = [](const DeviceUri& uri, const DeviceOptions&,
+              const SourceContext& ctx) -> std::unique_ptr<Source> {
     if (uri.path().empty()) {
       throw std::invalid_argument("device '" + uri.text() + "': replay needs a motion.tsv path");
     }
@@ -79,9 +137,7 @@ DeviceScheme replay_scheme() {
     return std::make_unique<ReplaySource>(uri, ctx);
   };
   s.discover = [] { return std::vector<std::string>{}; };
-  s.paced_by_world = [](const DeviceUri& uri) {
-    return uri.get_choice("pace", {"asap", "realtime"}) == "realtime";
-  };
+  s.paced_by_world = [](const DeviceOptions& o) { return o.text("pace") == "realtime"; };
   return s;
 }
 

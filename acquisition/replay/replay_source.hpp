@@ -2,7 +2,7 @@
 // possible (pace=asap) or in real time; the session's events drive the presenter.
 #pragma once
 
-#include "acquisition/registry.hpp"
+#include "acquisition/device_scheme.hpp"
 
 namespace chaserig::acquisition {
 

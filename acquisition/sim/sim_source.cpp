@@ -25,6 +25,7 @@ struct SimOptions {
   double dropout_ms = 20.0;
   double drop = 0.0;   // chance per sample of a transport drop (a sequence gap)
   CaptureFrame frame;  // positions are reported in this frame; the truth stays in the screen's
+  bool frame_is_screen = true;
 };
 
 class SimSource final : public Source {
@@ -44,6 +45,12 @@ class SimSource final : public Source {
     info_.model = "simulated subject (Shimizu-Mitake-Hasegawa chasing model)";
     info_.nominal_rate_hz = opt_.rate_hz;
     info_.live = false;
+    info_.position_frame = opt_.frame_is_screen ? PositionFrame::Screen : PositionFrame::Capture;
+    if (ctx.output) {
+      info_.ground_truth =
+          SessionPaths{ctx.output->dataset, ctx.output->subject, ctx.output->session, "sim"}
+              .sim_truth_json();
+    }
   }
   ~SimSource() override {
     try {
@@ -155,50 +162,62 @@ class SimSource final : public Source {
 
 }  // namespace
 
+std::vector<DeviceOption> sim_options() {
+  constexpr double kBig = 1e4;
+  std::vector<DeviceOption> o = {
+      number_option("rate", 240, 1, 10000, "Hz", "sampling rate"),
+      number_option("noise_mm", 0.5, 0, 100, "mm", "Gaussian sensor noise per axis (sd)"),
+      integer_option("seed", std::nullopt, 0, INT64_MAX, "random seed of the subject and noise"),
+      text_option("model", "", "model JSON file (chaserig model fit writes one)"),
+      number_option("hover_mm", 20, 0, 1000, "mm", "fingertip distance in front of the screen"),
+      number_option("dropout", 0, 0, 1, "", "chance per sample that the marker is lost (n/a)"),
+      number_option("dropout_ms", 20, 0, 10000, "ms", "how long a marker loss lasts"),
+      number_option("drop", 0, 0, 0.99, "", "chance per sample of a transport drop (a gap)"),
+      number_option("frame_x_mm", 0, -kBig, kBig, "mm",
+                    "capture frame origin in the screen frame, x (an uncalibrated tracker)"),
+      number_option("frame_y_mm", 0, -kBig, kBig, "mm", "capture frame origin, y"),
+      number_option("frame_z_mm", 0, -kBig, kBig, "mm", "capture frame origin, z"),
+      number_option("frame_rx_deg", 0, -360, 360, "deg",
+                    "capture frame rotation about the screen's x axis"),
+      number_option("frame_ry_deg", 0, -360, 360, "deg", "then about y"),
+      number_option("frame_rz_deg", 0, -360, 360, "deg", "then about z"),
+  };
+  o[2].default_note = "the run's --seed";
+  o[3].default_note = "the paper's parameters";
+  return o;
+}
+
 DeviceScheme sim_scheme() {
   DeviceScheme s;
   s.scheme = "sim";
   s.summary = "simulated subject chasing the presenter's targets (generative model)";
   s.example = "sim:?rate=240&noise_mm=0.5&seed=7";
-  s.options = {
-      {"rate", "240", "sampling rate, Hz"},
-      {"noise_mm", "0.5", "Gaussian sensor noise per axis, mm (standard deviation)"},
-      {"seed", "the run's --seed", "random seed of the subject and the noise"},
-      {"model", "the paper's", "model JSON file (chaserig model fit writes one)"},
-      {"hover_mm", "20", "fingertip distance in front of the screen, mm"},
-      {"dropout", "0", "chance per sample that the marker is lost (n/a samples)"},
-      {"dropout_ms", "20", "how long a marker loss lasts, ms"},
-      {"drop", "0", "chance per sample of a transport drop (a sequence gap)"},
-      {"frame_x_mm", "0", "capture frame origin in the screen frame, x, mm (uncalibrated tracker)"},
-      {"frame_y_mm", "0", "capture frame origin, y, mm"},
-      {"frame_z_mm", "0", "capture frame origin, z, mm"},
-      {"frame_rx_deg", "0", "capture frame rotation about the screen's x axis, degrees"},
-      {"frame_ry_deg", "0", "then about y, degrees"},
-      {"frame_rz_deg", "0", "then about z, degrees"},
-  };
-  s.open = [](const DeviceUri& uri, const SourceContext& ctx) -> std::unique_ptr<Source> {
+  s.options = sim_options();
+  s.open = [](const DeviceUri& uri, const DeviceOptions& opt,
+              const SourceContext& ctx) -> std::unique_ptr<Source> {
     SimOptions o;
-    o.rate_hz = uri.get_double("rate", 240.0, 1.0, 10000.0);
-    o.noise_mm = uri.get_double("noise_mm", 0.5, 0.0, 100.0);
+    o.rate_hz = opt.number("rate");
+    o.noise_mm = opt.number("noise_mm");
     o.seed = static_cast<std::uint64_t>(
-        uri.get_int("seed", static_cast<std::int64_t>(ctx.seed), 0, INT64_MAX));
-    o.model_path = uri.get_string("model", "");
-    o.hover_mm = uri.get_double("hover_mm", 20.0, 0.0, 1000.0);
-    o.dropout = uri.get_double("dropout", 0.0, 0.0, 1.0);
-    o.dropout_ms = uri.get_double("dropout_ms", 20.0, 0.0, 10000.0);
-    o.drop = uri.get_double("drop", 0.0, 0.0, 0.99);
+        opt.given_integer("seed").value_or(static_cast<std::int64_t>(ctx.seed)));
+    o.model_path = opt.text("model");
+    o.hover_mm = opt.number("hover_mm");
+    o.dropout = opt.number("dropout");
+    o.dropout_ms = opt.number("dropout_ms");
+    o.drop = opt.number("drop");
     constexpr double kDeg = M_PI / 180.0;
-    o.frame = CaptureFrame({1e-3 * uri.get_double("frame_x_mm", 0.0, -1e4, 1e4),
-                            1e-3 * uri.get_double("frame_y_mm", 0.0, -1e4, 1e4),
-                            1e-3 * uri.get_double("frame_z_mm", 0.0, -1e4, 1e4)},
-                           kDeg * uri.get_double("frame_rx_deg", 0.0, -360.0, 360.0),
-                           kDeg * uri.get_double("frame_ry_deg", 0.0, -360.0, 360.0),
-                           kDeg * uri.get_double("frame_rz_deg", 0.0, -360.0, 360.0));
+    const fitting::Vec3 origin{1e-3 * opt.number("frame_x_mm"), 1e-3 * opt.number("frame_y_mm"),
+                               1e-3 * opt.number("frame_z_mm")};
+    const std::array<double, 3> angles{kDeg * opt.number("frame_rx_deg"),
+                                       kDeg * opt.number("frame_ry_deg"),
+                                       kDeg * opt.number("frame_rz_deg")};
+    o.frame = CaptureFrame(origin, angles[0], angles[1], angles[2]);
+    o.frame_is_screen = origin == fitting::Vec3{0, 0, 0} && angles == std::array<double, 3>{};
     if (!ctx.clock) throw std::invalid_argument("sim: needs a rig clock");
     return std::make_unique<SimSource>(uri, ctx, o);
   };
   s.discover = [] { return std::vector<std::string>{"sim:"}; };
-  s.paced_by_world = [](const DeviceUri&) { return false; };
+  s.paced_by_world = [](const DeviceOptions&) { return false; };
   return s;
 }
 

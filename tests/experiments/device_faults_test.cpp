@@ -78,5 +78,24 @@ TEST(DeviceFaults, PermanentDisconnectEndsCleanlyWithDataKept) {
   EXPECT_LE(events.back().onset_s + events.back().duration_s, 2.01);
 }
 
+TEST(DeviceFaults, TheSessionEndsWithItsDevicesStream) {
+  // The stream ends at 4 s of a 10 s run: events, totals and rates describe what was recorded.
+  testing_support::TempDir dir("fault_end");
+  RunRequest r;
+  r.device_uri = "fault:?rate=240&end_at=4";
+  r.dataset = dir.path();
+  r.duration_s = 10.0;
+  const auto result = run_session(r);
+  EXPECT_EQ(result.stop_reason, "end of stream");
+  const auto rec = acquisition::read_motion(result.paths.motion_tsv());
+  EXPECT_LE(rec.latency_s.back(), 4.0);
+  EXPECT_NEAR(result.duration_s, rec.latency_s.back(), 1e-6);
+  const auto events = acquisition::read_events(result.paths.events_tsv());
+  ASSERT_FALSE(events.empty());
+  EXPECT_LE(events.back().onset_s, rec.latency_s.back());
+  EXPECT_NEAR(events.back().onset_s + events.back().duration_s, rec.latency_s.back(), 1e-6);
+  EXPECT_NEAR(result.totals.effective_rate_hz(), 240.0, 0.5);
+}
+
 }  // namespace
 }  // namespace chaserig::experiments

@@ -105,15 +105,43 @@ TEST(RunSession, CalibrationMapsSamplesIntoTheScreenFrame) {
     EXPECT_NEAR(b.finger_m[i][1], a.finger_m[i][1], 1e-6);
     EXPECT_NEAR(b.finger_m[i][2], a.finger_m[i][2] - 0.02, 1e-6);
   }
+  // The uncalibrated positions are kept as channels, and the transform in _events.json.
+  ASSERT_TRUE(b.extra_channels.capture_position);
+  for (std::size_t i = 0; i < a.latency_s.size(); i += 97) {
+    if (!a.valid[i]) continue;
+    EXPECT_NEAR(b.extra.at("capture_x")[i], a.finger_m[i][0], 1e-6);
+    EXPECT_NEAR(b.extra.at("capture_z")[i], a.finger_m[i][2], 1e-6);
+  }
+  EXPECT_EQ(b.position_frame, acquisition::PositionFrame::Screen);
+  const auto sidecar = acquisition::read_json_file(b.paths.events_json());
+  EXPECT_DOUBLE_EQ(sidecar["ChaseRig"]["Calibration"]["T_screen_from_capture"][0][3], 0.1);
+  EXPECT_EQ(sidecar["ChaseRig"]["PositionFrame"], "screen");
 }
 
-TEST(RunSession, JumpsSetTheNumberOfTargets) {
+TEST(RunSession, EachSessionStatesItsFrameTruthfully) {
+  testing_support::TempDir dir("run_frames");
+  auto screen = sim_request(dir.path(), "screen");
+  auto tracker = sim_request(dir.path(), "tracker");
+  tracker.device_uri = "sim:?frame_x_mm=300&frame_rz_deg=35";
+  const auto a = acquisition::read_motion(run_session(screen).paths.motion_tsv());
+  const auto b = acquisition::read_motion(run_session(tracker).paths.motion_tsv());
+  EXPECT_EQ(a.position_frame, acquisition::PositionFrame::Screen);
+  EXPECT_EQ(b.position_frame, acquisition::PositionFrame::Capture);
+  const std::string description = b.sidecar["TaskDescription"];
+  EXPECT_EQ(description.find("in the screen frame"), std::string::npos) << description;
+  EXPECT_NE(description.find("device's own frame"), std::string::npos) << description;
+  EXPECT_NE(a.sidecar["TaskDescription"].get<std::string>().find("in the screen frame"),
+            std::string::npos);
+}
+
+TEST(RunSession, JumpsSetTheNumberOfTargetsAndSaySo) {
   testing_support::TempDir dir("run_jumps");
   auto req = sim_request(dir.path(), "j");
   req.duration_s.reset();
   req.jumps = 12;
   const RunResult r = run_session(req);
   EXPECT_EQ(r.totals.events, 12u);
+  EXPECT_EQ(r.stop_reason, "all 12 targets shown");
 }
 
 TEST(RunSession, BidsValidatorReportsNoErrorsOnDemoDataset) {

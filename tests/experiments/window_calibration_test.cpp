@@ -25,6 +25,7 @@ struct WindowRig {
   acquisition::SteadyClock clock;
   std::unique_ptr<WindowPointScreen> screen;
   std::unique_ptr<acquisition::Source> source;
+  std::unique_ptr<acquisition::Pipeline> pipeline;  // threaded, as a live window run reads
 
   WindowRig() {
     auto window =
@@ -37,7 +38,9 @@ struct WindowRig {
     ctx.targets = screen.get();
     ctx.rest_position_m = {0.2, 0.1125, 0.0};
     source = acquisition::open_source("sim:?hover_mm=0&noise_mm=0.2&model=" + model.string(), ctx);
-    source->start();
+    pipeline =
+        std::make_unique<acquisition::Pipeline>(*source, clock, acquisition::PipelineOptions{});
+    pipeline->start();
   }
 };
 
@@ -54,7 +57,8 @@ TEST(WindowPointCalibration, CapturesTheFingertipOnEachShownTarget) {
   PointCaptureOptions options;
   options.still.window_s = 0.2;
   std::ostringstream log;
-  const PointCapture c = capture_points(*rig.source, rig.clock, *rig.screen, targets, options, log);
+  const PointCapture c =
+      capture_points(*rig.pipeline, rig.clock, *rig.screen, targets, options, log);
   ASSERT_EQ(c.pairs.size(), 3u) << log.str();
   EXPECT_TRUE(c.skipped.empty());
   for (size_t i = 0; i < 3; ++i) {
@@ -69,12 +73,12 @@ TEST(WindowPointCalibration, SpaceSkipsATargetAndEscCancels) {
   WindowRig rig;
   std::ostringstream log;
   press(*rig.screen, stimulus::Key::Space);
-  PointCapture c = capture_points(*rig.source, rig.clock, *rig.screen, {{0.1, 0.1}}, {}, log);
+  PointCapture c = capture_points(*rig.pipeline, rig.clock, *rig.screen, {{0.1, 0.1}}, {}, log);
   EXPECT_EQ(c.skipped, std::vector<int>{0});
   EXPECT_FALSE(c.cancelled);
   EXPECT_NE(log.str().find("skipped: by the operator"), std::string::npos) << log.str();
   press(*rig.screen, stimulus::Key::Escape);
-  c = capture_points(*rig.source, rig.clock, *rig.screen, {{0.1, 0.1}, {0.3, 0.1}}, {}, log);
+  c = capture_points(*rig.pipeline, rig.clock, *rig.screen, {{0.1, 0.1}, {0.3, 0.1}}, {}, log);
   EXPECT_TRUE(c.cancelled);
   EXPECT_TRUE(c.pairs.empty());
   EXPECT_TRUE(c.skipped.empty());

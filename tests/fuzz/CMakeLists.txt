@@ -11,7 +11,7 @@ function(chaserig_fuzzer name)
   add_dependencies(fuzz_all fuzz_${name})
 endfunction()
 
-chaserig_fuzzer(device_uri LIBS chaserig_acquisition)
+chaserig_fuzzer(device_uri LIBS chaserig_devices)
 chaserig_fuzzer(model_json LIBS chaserig_fitting)
 chaserig_fuzzer(display_json LIBS chaserig_calibration)
 chaserig_fuzzer(fit_json LIBS chaserig_fitting)

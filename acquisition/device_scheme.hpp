@@ -1,0 +1,31 @@
+// What a driver gives the registry: its URI scheme, declared options, a factory and a way to find
+// plugged-in devices. Each driver folder has one public function returning its DeviceScheme.
+#pragma once
+
+#include <functional>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "acquisition/device_options.hpp"
+#include "acquisition/device_uri.hpp"
+#include "acquisition/source.hpp"
+
+namespace chaserig::acquisition {
+
+struct DeviceScheme {
+  std::string scheme;
+  std::string summary;
+  std::string example;
+  std::vector<DeviceOption> options;
+  // Called with options already checked against the declaration.
+  std::function<std::unique_ptr<Source>(const DeviceUri&, const DeviceOptions&,
+                                        const SourceContext&)>
+      open;
+  std::function<std::vector<std::string>()> discover;  // URIs of devices found now
+  // True when the device follows the world's time (live hardware, a real-time replay): the run
+  // then uses the steady clock; otherwise a manual clock lets it run as fast as it can.
+  std::function<bool(const DeviceOptions&)> paced_by_world;
+};
+
+}  // namespace chaserig::acquisition

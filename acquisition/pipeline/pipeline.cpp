@@ -1,0 +1,145 @@
+// The pipeline's stages and its two ways of running them (an acquisition thread, or inline on a
+// manual clock). Reconnects happen here, once, for every device and presenter.
+#include "acquisition/pipeline/pipeline.hpp"
+
+#include <chrono>
+#include <iostream>
+
+namespace chaserig::acquisition {
+
+Pipeline::Pipeline(Source& source, Clock& clock, PipelineOptions options)
+    : source_(source),
+      clock_(clock),
+      options_(std::move(options)),
+      guard_(options_.guard),
+      reconnects_left_(options_.max_reconnects) {}
+
+Pipeline::~Pipeline() { stop(); }
+
+void Pipeline::start() {
+  source_.start();
+  started_ = true;
+  if (options_.threaded) thread_ = std::thread([this] { run_thread(); });
+}
+
+PipelineState Pipeline::after_failed_read(ReadStatus status) {
+  if (status == ReadStatus::EndOfStream) {
+    std::lock_guard lock(mutex_);
+    end_reason_ = "end of stream";
+    return PipelineState::Ended;
+  }
+  {
+    std::lock_guard lock(mutex_);
+    guard_.note_disconnect();
+  }
+  const std::string why = source_.error();
+  std::cerr << "chaserig: warning: device error: " << why << "\n";
+  while (reconnects_left_-- > 0) {
+    try {
+      source_.stop();
+      source_.start();
+      std::lock_guard lock(mutex_);
+      guard_.note_reconnect();
+      std::cerr << "chaserig: warning: device reopened\n";
+      return PipelineState::Running;
+    } catch (const std::exception& e) {
+      std::cerr << "chaserig: warning: reopening failed: " << e.what() << "\n";
+    }
+  }
+  std::lock_guard lock(mutex_);
+  end_reason_ = "device error: " + why;
+  return PipelineState::Failed;
+}
+
+PipelineState Pipeline::step(TimeNs timeout_ns, std::vector<Delivered>* direct) {
+  Sample s;
+  // The read runs unlocked: it is the device's own wait. Everything after it is under the lock,
+  // which costs nothing inline and lets faults() read a consistent snapshot while threaded.
+  const ReadStatus st = source_.read(s, timeout_ns);
+  if (st == ReadStatus::Timeout) {
+    std::lock_guard lock(mutex_);
+    guard_.note_silence(clock_.now());
+    return PipelineState::Running;
+  }
+  if (st != ReadStatus::Ok) return after_failed_read(st);
+  std::lock_guard lock(mutex_);
+  if (!guard_.admit(s)) return PipelineState::Running;
+  if (options_.to_screen) {
+    s.capture_position_m = s.position_m;
+    if (s.valid) s.position_m = options_.to_screen->point(s.position_m);
+    if (s.orientation) s.orientation = options_.to_screen->orientation(*s.orientation);
+  }
+  Delivered d{s, guard_.dropped_before_last()};
+  if (direct) {
+    direct->push_back(std::move(d));
+  } else if (queue_.size() >= options_.queue_capacity) {
+    ++queue_overflow_;
+    ++overflow_pending_;
+  } else {
+    d.dropped_before += overflow_pending_;
+    overflow_pending_ = 0;
+    queue_.push_back(std::move(d));
+    arrived_.notify_one();
+  }
+  return PipelineState::Running;
+}
+
+void Pipeline::run_thread() {
+  for (;;) {
+    {
+      std::lock_guard lock(mutex_);
+      if (stop_requested_) return;
+    }
+    const PipelineState st = step(options_.read_timeout_ns, nullptr);
+    if (st != PipelineState::Running) {
+      std::lock_guard lock(mutex_);
+      state_ = st;
+      arrived_.notify_one();
+      return;
+    }
+  }
+}
+
+PipelineState Pipeline::poll(std::vector<Delivered>& out, TimeNs wait_ns) {
+  if (!options_.threaded) {
+    if (state_ != PipelineState::Running) return state_;
+    state_ = step(wait_ns, &out);
+    return state_;
+  }
+  std::unique_lock lock(mutex_);
+  if (queue_.empty() && state_ == PipelineState::Running && wait_ns > 0) {
+    arrived_.wait_for(lock, std::chrono::nanoseconds(wait_ns),
+                      [&] { return !queue_.empty() || state_ != PipelineState::Running; });
+  }
+  const bool had = !queue_.empty();
+  while (!queue_.empty()) {
+    out.push_back(std::move(queue_.front()));
+    queue_.pop_front();
+  }
+  return had ? PipelineState::Running : state_;
+}
+
+void Pipeline::stop() {
+  if (stopped_) return;
+  stopped_ = true;
+  {
+    std::lock_guard lock(mutex_);
+    stop_requested_ = true;
+  }
+  if (thread_.joinable()) thread_.join();
+  if (started_) source_.stop();
+}
+
+std::string Pipeline::end_reason() const {
+  std::lock_guard lock(mutex_);
+  return end_reason_;
+}
+
+DeviceFaults Pipeline::faults() const {
+  std::lock_guard lock(mutex_);
+  DeviceFaults f = guard_.faults();
+  f.queue_overflow = queue_overflow_;
+  return f;
+}
+
+}  // namespace chaserig::acquisition
