@@ -11,7 +11,9 @@ if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
   set(CMAKE_BUILD_TYPE RelWithDebInfo CACHE STRING "Build type" FORCE)
 endif()
 
-option(CHASERIG_WERROR "Treat warnings as errors" ON)
+# Off for users and packagers: a new compiler's false positive (GCC 12's -Wrestrict at -O3) must
+# not break their build. CI (.ci/run) and scripts/ turn it on, as developers should.
+option(CHASERIG_WERROR "Treat warnings as errors" OFF)
 option(CHASERIG_BENCHMARKS "Build the benchmark programs" ON)
 option(CHASERIG_FUZZ "Build the libFuzzer targets (clang only; see scripts/fuzz)" OFF)
 set(CHASERIG_SANITIZE "" CACHE STRING
