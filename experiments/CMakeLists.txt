@@ -2,6 +2,7 @@
 # library so the tests can drive them in-process as well as through the executable.
 add_library(chaserig_experiments
   commands.cpp
+  exit_codes.cpp
   presenter_choice.cpp
   point_screens.cpp
   point_capture.cpp

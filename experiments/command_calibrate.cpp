@@ -367,7 +367,8 @@ void run_check(const std::string& path, double max_rms_mm) {
             << file.residuals_mm.size() << "\n";
   if (file.rms_mm > max_rms_mm) {
     std::cout << "quality: poor (rms over " << max_rms_mm << " mm)\n";
-    set_exit_code(kExitFailure);
+    throw CommandFailed(path + ": rms " + std::to_string(file.rms_mm) + " mm is over the limit",
+                        kExitFailure);
   } else {
     std::cout << "quality: good (rms within " << max_rms_mm << " mm)\n";
   }

@@ -45,7 +45,12 @@ void add_fit_command(CLI::App& app) {
       const auto r = fit_dataset(a->input, o);
       for (const auto& w : r.written) std::cout << "fit       " << w.string() << "\n";
       for (const auto& f : r.failures) std::cerr << "chaserig: error: " << f << "\n";
-      if (!r.failures.empty()) set_exit_code(kExitInput);
+      if (!r.failures.empty()) {
+        throw CommandFailed(std::to_string(r.failures.size()) + " of " +
+                                std::to_string(r.failures.size() + r.written.size()) +
+                                " sessions not fitted (the others were written)",
+                            kExitInput);
+      }
       return;
     }
     if (a->out.empty())

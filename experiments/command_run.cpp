@@ -95,10 +95,8 @@ void add_run_command(CLI::App& app) {
     r.window.background = stimulus::parse_colour(*background, "--background");
     const RunResult result = run_session(r);
     print_run_summary(result, std::cout);
-    if (result.exit_code != 0) {
-      std::cerr << "chaserig: error: " << result.stop_reason << "\n";
-      set_exit_code(result.exit_code);
-    }
+    // The session is kept either way; a device that failed still makes the run fail.
+    if (result.exit_code != kExitOk) throw CommandFailed(result.stop_reason, result.exit_code);
   });
 }
 

@@ -16,13 +16,6 @@ void add_calibrate_command(CLI::App& app);
 void add_pattern_command(CLI::App& app);
 void add_character_command(CLI::App& app);
 
-namespace {
-int g_exit_code = kExitOk;
-}
-
-void set_exit_code(int code) { g_exit_code = code; }
-int exit_code() { return g_exit_code; }
-
 const std::vector<AddCommand>& all_commands() {
   static const std::vector<AddCommand> commands = {
       // clang-format off

@@ -1,7 +1,7 @@
 // The chaserig program: one subcommand per file (command_*.cpp), registered in the list below.
-// Errors from any command reach here as exceptions and leave as one line and a documented code.
+// Errors from any command reach here as exceptions and leave as one line and a documented code
+// (failure_for, exit_codes.hpp).
 #include <CLI/CLI.hpp>
-#include <exception>
 #include <iostream>
 #include <string>
 
@@ -33,15 +33,10 @@ int main(int argc, char** argv) {
     return app.exit(e);
   } catch (const CLI::CallForVersion& e) {
     return app.exit(e);
-  } catch (const CLI::ParseError& e) {
-    std::cerr << "chaserig: error: " << e.what() << " (see chaserig --help)\n";
-    return chaserig::experiments::kExitUsage;
-  } catch (const chaserig::experiments::CommandFailed& e) {
-    std::cerr << "chaserig: error: " << e.what() << "\n";
-    return e.exit_code();
-  } catch (const std::exception& e) {
-    std::cerr << "chaserig: error: " << e.what() << "\n";
-    return chaserig::experiments::kExitInput;
+  } catch (...) {
+    const auto failure = chaserig::experiments::failure_for(std::current_exception());
+    std::cerr << "chaserig: error: " << failure.message << "\n";
+    return failure.exit_code;
   }
-  return chaserig::experiments::exit_code();
+  return chaserig::experiments::kExitOk;
 }

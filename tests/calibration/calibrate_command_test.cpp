@@ -24,25 +24,19 @@ fs::path work_dir() {
   return dir;
 }
 
-// Runs one chaserig command line; returns the exit code main() would give.
+// Runs one chaserig command line; returns the exit code main() would give, mapped as main maps.
 int run(const std::string& line) {
   CLI::App app;
   app.require_subcommand(1);
   for (const auto& add : experiments::all_commands()) add(app);
-  experiments::set_exit_code(experiments::kExitOk);
   try {
     app.parse(line);
-  } catch (const experiments::CommandFailed& e) {
-    std::cerr << "chaserig: error: " << e.what() << "\n";
-    return e.exit_code();
-  } catch (const CLI::ParseError& e) {
-    std::cerr << "chaserig: error: " << e.what() << "\n";
-    return experiments::kExitUsage;
-  } catch (const std::exception& e) {
-    std::cerr << "chaserig: error: " << e.what() << "\n";
-    return experiments::kExitInput;
+  } catch (...) {
+    const auto failure = experiments::failure_for(std::current_exception());
+    std::cerr << "chaserig: error: " << failure.message << "\n";
+    return failure.exit_code;
   }
-  return experiments::exit_code();
+  return experiments::kExitOk;
 }
 
 TEST(BoardCommand, WritesAPrintableBoardAndItsLayout) {
