@@ -6,6 +6,7 @@
 #include <stdexcept>
 
 #include "calibration/json_fields.hpp"
+#include "fitting/core/errors.hpp"
 
 namespace chaserig::calibration {
 
@@ -18,24 +19,31 @@ std::array<double, 2> DisplayGeometry::m_from_px(double u_px, double v_px) const
 }
 
 DisplayGeometry display_from_json(const nlohmann::json& j, const std::string& where) {
-  if (!j.is_object()) throw std::runtime_error(where + ": a display must be a JSON object");
+  if (!j.is_object()) throw InputError(where + ": a display must be a JSON object");
   DisplayGeometry d;
+  // Every key is required: completing a file with the default panel's values would give it the
+  // wrong size or non-square pixels without a word.
+  auto required = [&](const char* key) -> const nlohmann::json& {
+    if (!j.contains(key)) {
+      throw InputError(where + ": missing field '" + key +
+                       "' (a display needs width_px, height_px, width_m and height_m)");
+    }
+    return j.at(key);
+  };
   auto pixels = [&](const char* key, int& out) {
-    if (!j.contains(key)) return;
-    const auto& v = j.at(key);
+    const auto& v = required(key);
     if (!v.is_number_integer() || v.get<long long>() < 1 || v.get<long long>() > 100000) {
-      throw std::runtime_error(where + ": field '" + key + "' must be a whole number of pixels " +
-                               "in [1, 100000], got " + v.dump());
+      throw InputError(where + ": field '" + key + "' must be a whole number of pixels " +
+                       "in [1, 100000], got " + v.dump());
     }
     out = v.get<int>();
   };
   auto metres = [&](const char* key, double& out) {
-    if (!j.contains(key)) return;
-    const auto& v = j.at(key);
+    const auto& v = required(key);
     if (!v.is_number() || !std::isfinite(v.get<double>()) || v.get<double>() <= 0.0 ||
         v.get<double>() > 100.0) {
-      throw std::runtime_error(where + ": field '" + key + "' must be a length in metres in " +
-                               "(0, 100], got " + v.dump());
+      throw InputError(where + ": field '" + key + "' must be a length in metres in " +
+                       "(0, 100], got " + v.dump());
     }
     out = v.get<double>();
   };

@@ -25,8 +25,8 @@ struct DisplayGeometry {
   std::array<double, 2> centre_m() const { return {width_m / 2, height_m / 2}; }
 };
 
-// JSON: {"width_px", "height_px", "width_m", "height_m"}; missing keys keep the defaults, bad
-// values throw std::runtime_error naming `where` and the field.
+// JSON: {"width_px", "height_px", "width_m", "height_m"}, all four required; a missing key or a
+// bad value throws InputError naming `where` and the field.
 DisplayGeometry display_from_json(const nlohmann::json& j, const std::string& where);
 nlohmann::json display_to_json(const DisplayGeometry& d);
 DisplayGeometry load_display(const std::filesystem::path& path);

@@ -5,6 +5,8 @@
 
 #include <nlohmann/json.hpp>
 
+#include "fitting/core/errors.hpp"
+
 namespace chaserig::calibration {
 namespace {
 
@@ -31,10 +33,12 @@ TEST(DisplayGeometry, ScreenFrameToPixels) {
 }
 
 TEST(DisplayGeometry, FileFieldsAreChecked) {
-  const auto d =
-      display_from_json(nlohmann::json::parse(R"({"width_px": 800, "width_m": 0.3})"), "d.json");
+  const auto d = display_from_json(
+      nlohmann::json::parse(
+          R"({"width_px": 800, "height_px": 600, "width_m": 0.3, "height_m": 0.225})"),
+      "d.json");
   EXPECT_EQ(d.width_px, 800);
-  EXPECT_EQ(d.height_px, 1080);
+  EXPECT_EQ(d.height_px, 600);
   EXPECT_THROW(display_from_json(nlohmann::json::parse(R"({"width_px": 0})"), "d"),
                std::runtime_error);
   EXPECT_THROW(display_from_json(nlohmann::json::parse(R"({"height_m": -1})"), "d"),
@@ -42,6 +46,23 @@ TEST(DisplayGeometry, FileFieldsAreChecked) {
   EXPECT_THROW(display_from_json(nlohmann::json::parse(R"({"width_px": 1.5})"), "d"),
                std::runtime_error);
   EXPECT_THROW(load_display("/nonexistent.json"), std::runtime_error);
+}
+
+TEST(DisplayGeometry, AFileMissingAKeyIsRefusedNotCompletedWithTheDefault) {
+  const auto full = nlohmann::json::parse(
+      R"({"width_px": 800, "height_px": 600, "width_m": 0.3, "height_m": 0.225})");
+  for (const char* key : {"width_px", "height_px", "width_m", "height_m"}) {
+    auto partial = full;
+    partial.erase(key);
+    try {
+      display_from_json(partial, "lab.json");
+      ADD_FAILURE() << "a display without " << key << " was accepted";
+    } catch (const InputError& e) {
+      EXPECT_NE(std::string(e.what()).find("lab.json: missing field '" + std::string(key) + "'"),
+                std::string::npos)
+          << e.what();
+    }
+  }
 }
 
 }  // namespace
