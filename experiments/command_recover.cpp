@@ -24,8 +24,14 @@ void add_recover_command(CLI::App& app) {
       std::cout << "truth     " << paths.sim_truth_json().string()
                 << " (reaches planned and targets seen before the interruption)\n";
     }
-    if (r.was_complete) {
-      std::cout << *dir << ": session was closed normally; nothing to recover\n";
+    if (r.state == acquisition::SessionState::ClosedNormally) {
+      std::cout << *dir << ": session was closed normally by the recorder; nothing to recover\n";
+      return;
+    }
+    if (r.state == acquisition::SessionState::AlreadyRecovered) {
+      std::cout << *dir << ": session was already recovered"
+                << (r.recovered_at.empty() ? "" : " (at " + r.recovered_at + ")")
+                << "; nothing to recover\n";
       return;
     }
     std::cout << "recovered " << *dir << ": " << r.samples << " samples up to " << r.last_latency_s

@@ -5,13 +5,13 @@
 #include <algorithm>
 #include <chrono>
 #include <ctime>
-#include <stdexcept>
 
 #include "acquisition/dataset/bids_paths.hpp"
 #include "acquisition/dataset/file_io.hpp"
 #include "acquisition/dataset/session_format.hpp"
 #include "acquisition/dataset/session_reader.hpp"
 #include "acquisition/dataset/session_writer.hpp"
+#include "fitting/core/errors.hpp"
 
 namespace chaserig::acquisition {
 
@@ -40,27 +40,34 @@ bool in_progress(const nlohmann::json& events_sidecar) {
 RecoveryReport recover_session(const fs::path& session_dir) {
   const fs::path motion_dir = session_dir / "motion";
   if (!fs::is_directory(motion_dir)) {
-    throw std::runtime_error(session_dir.string() +
-                             ": not a session folder (expected sub-ID/ses-ID with motion/ inside)");
+    throw InputError(session_dir.string() +
+                     ": not a session folder (expected sub-ID/ses-ID with motion/ inside)");
   }
   RecoveryReport report;
   for (const auto& entry : fs::directory_iterator(motion_dir)) {
     if (is_motion_tsv(entry.path())) report.motion_files.push_back(entry.path());
   }
   if (report.motion_files.empty()) {
-    throw std::runtime_error(motion_dir.string() + ": no _motion.tsv file to recover");
+    throw InputError(motion_dir.string() + ": no _motion.tsv file to recover");
   }
   std::sort(report.motion_files.begin(), report.motion_files.end());
   const SessionPaths paths = paths_from_motion_tsv(report.motion_files.front());
   if (!fs::exists(paths.events_json())) {
-    throw std::runtime_error(paths.events_json().string() + ": missing; cannot tell the state");
+    throw InputError(paths.events_json().string() + ": missing; cannot tell the state");
   }
   nlohmann::json events_sidecar = read_json_file(paths.events_json());
   if (events_sidecar.contains("ChaseRig") && !events_sidecar["ChaseRig"].is_object()) {
-    throw std::runtime_error(paths.events_json().string() + ": field 'ChaseRig' must be an object");
+    throw InputError(paths.events_json().string() + ": field 'ChaseRig' must be an object");
   }
   if (!in_progress(events_sidecar)) {
-    report.was_complete = true;
+    // A recovered session is closed too: its Interruption note says that recover closed it.
+    const auto& rig = events_sidecar["ChaseRig"];
+    const auto note = rig.find("Interruption");
+    const bool recovered = note != rig.end() && note->is_object() && note->contains("RecoveredAt");
+    report.state = recovered ? SessionState::AlreadyRecovered : SessionState::ClosedNormally;
+    if (recovered && (*note)["RecoveredAt"].is_string()) {
+      report.recovered_at = (*note)["RecoveredAt"].get<std::string>();
+    }
     return report;
   }
 

@@ -9,8 +9,12 @@
 
 namespace chaserig::acquisition {
 
+// What recover_session found: only an interrupted session is changed.
+enum class SessionState { Interrupted, ClosedNormally, AlreadyRecovered };
+
 struct RecoveryReport {
-  bool was_complete = false;  // closed normally: nothing was changed
+  SessionState state = SessionState::Interrupted;  // as found; Interrupted: now recovered
+  std::string recovered_at;  // AlreadyRecovered: when the earlier recover ran (UTC, ISO 8601)
   std::vector<std::filesystem::path> motion_files;
   std::size_t samples = 0;
   double last_latency_s = 0.0;
@@ -18,7 +22,8 @@ struct RecoveryReport {
   std::size_t events = 0;
 };
 
-// `session_dir` is the sub-ID/ses-ID folder. Throws std::runtime_error naming what is missing.
+// `session_dir` is the sub-ID/ses-ID folder. Throws InputError naming what is missing. A session
+// it recovers is marked so (ChaseRig.Interruption.RecoveredAt in _events.json).
 RecoveryReport recover_session(const std::filesystem::path& session_dir);
 
 }  // namespace chaserig::acquisition

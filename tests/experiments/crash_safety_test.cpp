@@ -85,10 +85,35 @@ TEST(CrashSafety, SigkillLosesAtMostAQuarterSecondAndRecoverCloses) {
     }
     EXPECT_FALSE(fs::exists(truth.string() + ".head.part"));
     const auto again = run_command(std::string(CHASERIG_EXE) + " recover " + ses.string());
-    EXPECT_NE(again.output.find("nothing to recover"), std::string::npos) << again.output;
+    EXPECT_NE(again.output.find("already recovered"), std::string::npos) << again.output;
   }
   const auto errors = testing_support::bids_validator_errors(dir.path());
   EXPECT_TRUE(errors.empty()) << errors.dump();
+}
+
+TEST(CrashSafety, RecoverTellsAClosedSessionFromARecoveredOne) {
+  testing_support::TempDir dir("recover_states");
+  const std::string exe = CHASERIG_EXE;
+  ASSERT_EQ(run_command(exe + " run --device sim: --duration 1 --subject 1 --session 1 --out " +
+                        dir.path().string())
+                .exit_code,
+            0);
+  const auto session = dir.path() / "sub-1" / "ses-1";
+  auto r = run_command(exe + " recover " + session.string());
+  EXPECT_EQ(r.exit_code, 0);
+  EXPECT_NE(r.output.find("closed normally by the recorder"), std::string::npos) << r.output;
+  // As a killed recorder leaves it: the stop reason still says the recording is in progress.
+  const auto events_json = session / "motion" / "sub-1_ses-1_task-chase_events.json";
+  auto sidecar = acquisition::read_json_file(events_json);
+  sidecar["ChaseRig"]["StopReason"] = "recording (interrupted if this remains)";
+  acquisition::write_json_atomically(events_json, sidecar);
+  r = run_command(exe + " recover " + session.string());
+  EXPECT_EQ(r.exit_code, 0);
+  EXPECT_NE(r.output.find("recovered "), std::string::npos) << r.output;
+  r = run_command(exe + " recover " + session.string());
+  EXPECT_EQ(r.exit_code, 0);
+  EXPECT_NE(r.output.find("already recovered (at 20"), std::string::npos) << r.output;
+  EXPECT_EQ(r.output.find("closed normally"), std::string::npos) << r.output;
 }
 
 TEST(CrashSafety, RecoverRefusesWhatIsNotASession) {
