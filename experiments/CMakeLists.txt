@@ -3,6 +3,7 @@
 add_library(chaserig_experiments
   commands.cpp
   exit_codes.cpp
+  run_seed.cpp
   presenter_choice.cpp
   point_screens.cpp
   point_capture.cpp

@@ -5,11 +5,14 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <cstdint>
 #include <filesystem>
 #include <iomanip>
 #include <iostream>
 #include <memory>
+#include <optional>
 #include <set>
+#include <sstream>
 
 #include "acquisition/clock.hpp"
 #include "acquisition/registry.hpp"
@@ -26,6 +29,7 @@
 #include "experiments/commands.hpp"
 #include "experiments/point_capture.hpp"
 #include "experiments/presenter_choice.hpp"
+#include "experiments/run_seed.hpp"
 #include "stimulus/window_display.hpp"
 
 namespace chaserig::experiments {
@@ -256,7 +260,7 @@ struct PointsOptions {
   bool with_scale = false;
   int targets = 9;
   double margin_mm = 50.0;
-  std::uint64_t seed = 1;
+  std::optional<std::uint64_t> seed;  // unset: a fresh one (reported)
   PresenterOptions presenter;
   PointCaptureOptions capture;
   cal::RegistrationOptions registration;
@@ -287,7 +291,7 @@ std::vector<cal::PointPair> capture_live(const PointsOptions& o) {
   ctx.targets = screen.get();
   const auto centre = display.centre_m();
   ctx.rest_position_m = {centre[0], centre[1], 0.0};
-  ctx.seed = o.seed;
+  ctx.seed = seed_or_fresh(o.seed);
   std::unique_ptr<acq::Source> source;
   try {
     source = scheme.open(uri, ctx);  // a bad option throws std::invalid_argument: input, exit 3
@@ -298,6 +302,7 @@ std::vector<cal::PointPair> capture_live(const PointsOptions& o) {
   std::cerr << "point calibration with " << o.device << ": " << targets.size()
             << " targets; hold the fingertip still on each until it is captured"
             << (screen->paces_loop() ? " (Space skips a target, Esc cancels)" : "") << "\n";
+  print_seed(ctx.seed, o.seed.has_value(), std::cerr);
   const PointCapture capture =
       capture_points(*source, *clock, *screen, targets, o.capture, std::cerr);
   source->stop();
@@ -350,28 +355,38 @@ void run_points(const PointsOptions& o) {
 
 // ---- calibrate check ----
 
-void run_check(const std::string& path, double max_rms_mm) {
+void run_check(const std::string& path, double max_rms_mm, double max_point_mm) {
   const cal::CalibrationFile file = cal::read_calibration(path);
   const Eigen::Matrix4d& T = file.T_screen_from_capture;
   const double scale = cal::transform_scale(T);
   const Eigen::AngleAxisd rotation(Eigen::Matrix3d(T.topLeftCorner<3, 3>() / scale));
-  double worst = 0.0;
-  for (double r : file.residuals_mm) worst = std::max(worst, r);
+  const auto worst_it = std::max_element(file.residuals_mm.begin(), file.residuals_mm.end());
+  const double worst = worst_it == file.residuals_mm.end() ? 0.0 : *worst_it;
+  const auto worst_point = worst_it - file.residuals_mm.begin() + 1;  // counted from 1
   std::cout << std::fixed << std::setprecision(3) << path << ": valid calibration (version "
             << file.version << ", kind " << file.kind << ")\n"
             << "created " << file.created << " from " << file.device << "\n"
             << "rotation " << rotation.angle() * 180.0 / M_PI << " deg, translation [" << T(0, 3)
             << ", " << T(1, 3) << ", " << T(2, 3) << "] m, scale " << std::setprecision(6) << scale
             << std::setprecision(3) << "\n"
-            << "residuals: rms " << file.rms_mm << " mm, max " << worst << " mm over "
-            << file.residuals_mm.size() << "\n";
+            << "residuals: rms " << file.rms_mm << " mm, max " << worst << " mm (point "
+            << worst_point << ") over " << file.residuals_mm.size() << "\n";
+  // A small rms can hide one point far off (an outlier the fit set aside, or a bad capture):
+  // the verdict weighs the worst point as well.
+  std::ostringstream why;
+  why << std::fixed << std::setprecision(3);
   if (file.rms_mm > max_rms_mm) {
-    std::cout << "quality: poor (rms over " << max_rms_mm << " mm)\n";
-    throw CommandFailed(path + ": rms " + std::to_string(file.rms_mm) + " mm is over the limit",
-                        kExitFailure);
-  } else {
-    std::cout << "quality: good (rms within " << max_rms_mm << " mm)\n";
+    why << "rms " << file.rms_mm << " mm is over --max-rms-mm " << max_rms_mm;
+  } else if (worst > max_point_mm) {
+    why << "point " << worst_point << " is " << worst << " mm off, over --max-point-mm "
+        << max_point_mm << " (rms " << file.rms_mm << " mm is within " << max_rms_mm << ")";
   }
+  if (!why.str().empty()) {
+    std::cout << "quality: poor (" << why.str() << ")\n";
+    throw CommandFailed(path + ": quality poor: " + why.str(), kExitFailure);
+  }
+  std::cout << "quality: good (rms within " << max_rms_mm << " mm, every point within "
+            << max_point_mm << " mm)\n";
 }
 
 }  // namespace
@@ -452,7 +467,7 @@ void add_calibrate_command(CLI::App& app) {
       ->check(CLI::Range(1.0, 3600.0));
   points->add_option("--display", p->display, "Live: display geometry JSON")
       ->check(CLI::ExistingFile);
-  points->add_option("--seed", p->seed, "Live: seed for a simulated device")->capture_default_str();
+  points->add_option("--seed", p->seed, "Live: seed for a simulated device (default: a fresh one)");
   add_presenter_options(points, p->presenter);
   points->add_option("--save-points", p->save_points,
                      "Live: also write the captured pairs as a --points table");
@@ -469,8 +484,15 @@ void add_calibrate_command(CLI::App& app) {
   auto* check =
       calibrate->add_subcommand("check", "Validate a calibration file and print its quality");
   check->add_option("CALIB_JSON", *check_path, "Calibration file")->required();
-  check->add_option("--max-rms-mm", *check_rms, "Quality limit")->capture_default_str();
-  check->callback([check_path, check_rms] { run_check(*check_path, *check_rms); });
+  auto check_point = std::make_shared<double>(cal::RegistrationOptions{}.inlier_mm);
+  check->add_option("--max-rms-mm", *check_rms, "Quality limit on the rms residual")
+      ->capture_default_str();
+  check
+      ->add_option("--max-point-mm", *check_point,
+                   "Quality limit on the worst point's residual (as --inlier-mm)")
+      ->capture_default_str();
+  check->callback(
+      [check_path, check_rms, check_point] { run_check(*check_path, *check_rms, *check_point); });
 }
 
 }  // namespace chaserig::experiments

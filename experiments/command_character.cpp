@@ -2,12 +2,14 @@
 // user moves with the mouse, in real time, so a fitted subject can be watched chasing.
 #include <CLI/CLI.hpp>
 #include <iostream>
+#include <optional>
 
 #include "acquisition/clock.hpp"
 #include "calibration/display_geometry.hpp"
 #include "experiments/commands.hpp"
 #include "fitting/model_params.hpp"
 #include "stimulus/character_scene.hpp"
+#include "stimulus/gl_window.hpp"
 #include "stimulus/window_display.hpp"
 
 namespace chaserig::experiments {
@@ -36,7 +38,17 @@ void add_character_command(CLI::App& app) {
     if (!display->empty()) file = calibration::load_display(*display);
     std::optional<int> mon;
     if (*monitor >= 0) mon = *monitor;
-    stimulus::GlWindow window(stimulus::window_options_for(mon, file));
+    const auto window_options = stimulus::window_options_for(mon, file);
+    std::optional<stimulus::GlWindow> window_slot;
+    try {
+      window_slot.emplace(window_options);
+    } catch (const stimulus::DisplayUnavailable& e) {
+      // The hint that comes with it names run's --presenter, which character does not have.
+      throw stimulus::DisplayUnavailable(e.reason(),
+                                         "; character draws in a window: run it where DISPLAY "
+                                         "names an X server (e.g. under xvfb-run -a)");
+    }
+    stimulus::GlWindow& window = *window_slot;
     const calibration::DisplayGeometry d = stimulus::window_display(window, file, *display);
     acquisition::SteadyClock clock;
     stimulus::CharacterScene scene(window, d, params, *seed, clock);

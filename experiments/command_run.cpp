@@ -1,9 +1,12 @@
 // `chaserig run`: record one session from a device into a Motion-BIDS dataset.
 #include <CLI/CLI.hpp>
 #include <cctype>
+#include <cstdint>
 #include <iostream>
+#include <optional>
 
 #include "experiments/commands.hpp"
+#include "experiments/run_seed.hpp"
 #include "experiments/session_runner.hpp"
 #include "stimulus/colour.hpp"
 
@@ -38,7 +41,9 @@ void add_run_command(CLI::App& app) {
   auto* jmp = cmd->add_option("--jumps", *jumps, "Number of targets to show")
                   ->check(CLI::Range(1, 10'000'000));
   dur->excludes(jmp);
-  cmd->add_option("--seed", req->seed, "Seed of the schedule and of a simulated subject");
+  auto seed = std::make_shared<std::optional<std::uint64_t>>();
+  cmd->add_option("--seed", *seed,
+                  "Seed of the schedule and of a simulated subject (default: a fresh one)");
   cmd->add_option("--display", *display, "Display geometry JSON (default: 40-inch 1920x1080)")
       ->check(CLI::ExistingFile);
   cmd->add_option("--min-interval", req->schedule.min_interval_s, "Shortest jump interval, s")
@@ -82,6 +87,7 @@ void add_run_command(CLI::App& app) {
       ->capture_default_str();
   cmd->callback([=] {
     RunRequest r = *req;
+    r.seed = seed_or_fresh(*seed);
     if (*duration > 0) r.duration_s = *duration;
     if (*jumps > 0) r.jumps = *jumps;
     if (!display->empty()) r.display_file = *display;
@@ -95,6 +101,7 @@ void add_run_command(CLI::App& app) {
     r.window.background = stimulus::parse_colour(*background, "--background");
     const RunResult result = run_session(r);
     print_run_summary(result, std::cout);
+    print_seed(r.seed, seed->has_value(), std::cout);
     // The session is kept either way; a device that failed still makes the run fail.
     if (result.exit_code != kExitOk) throw CommandFailed(result.stop_reason, result.exit_code);
   });

@@ -28,8 +28,9 @@ void acquire_glfw() {
       const char* display = std::getenv("DISPLAY");
       throw DisplayUnavailable(
           "no display for the stimulus window (" + g_last_error + "; DISPLAY is " +
-          (display && *display ? std::string("'") + display + "'" : std::string("not set")) +
-          "); run with --presenter headless to record without a window");
+              (display && *display ? std::string("'") + display + "'" : std::string("not set")) +
+              ")",
+          "; run with --presenter headless to record without a window");
     }
   }
   ++g_glfw_users;

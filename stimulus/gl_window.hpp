@@ -19,10 +19,16 @@ namespace chaserig::stimulus {
 
 using acquisition::TimeNs;
 
-// No display to open a window on (DISPLAY unset, X server gone): `--presenter headless` works.
+// No display to open a window on (DISPLAY unset, X server gone). The message is the reason and
+// a hint (`--presenter headless` works); a command without that option words its own hint.
 class DisplayUnavailable : public std::runtime_error {
  public:
-  using std::runtime_error::runtime_error;
+  explicit DisplayUnavailable(const std::string& reason, const std::string& hint = "")
+      : std::runtime_error(reason + hint), reason_(reason) {}
+  const std::string& reason() const { return reason_; }
+
+ private:
+  std::string reason_;
 };
 
 struct WindowOptions {

@@ -152,6 +152,26 @@ TEST(CalibratePoints, WritesAnAcceptedRegistrationAndRefusesAPoorOne) {
   EXPECT_FALSE(fs::exists(dir / "poor.json"));
 }
 
+TEST(CalibrateCheck, AnOutlierPointMakesThePoorVerdictAndIsNamed) {
+  CalibrationFile file;
+  file.kind = "points";
+  file.residuals_mm = {1.1, 0.9, 1.3, 49.96, 1.0, 0.8, 1.2, 0.7, 1.0, 1.1};
+  file.rms_mm = 1.05;  // over the inliers: the fit set point 4 aside
+  file.created = "2026-01-01T00:00:00Z";
+  file.device = "sim:";
+  const std::string path = (work_dir() / "outlier_calib.json").string();
+  write_calibration(path, file);
+  testing::internal::CaptureStdout();
+  EXPECT_EQ(run("calibrate check " + path), experiments::kExitFailure);
+  std::string out = testing::internal::GetCapturedStdout();
+  EXPECT_EQ(out.find("quality: good"), std::string::npos) << out;
+  EXPECT_NE(out.find("quality: poor (point 4 is 49.960 mm off"), std::string::npos) << out;
+  testing::internal::CaptureStdout();
+  EXPECT_EQ(run("calibrate check " + path + " --max-point-mm 60"), 0);
+  out = testing::internal::GetCapturedStdout();
+  EXPECT_NE(out.find("quality: good"), std::string::npos) << out;
+}
+
 TEST(CalibrateCheck, NamesTheFieldOfACorruptFile) {
   const std::string path = (work_dir() / "corrupt.json").string();
   std::ofstream(path) << R"({"version": 1, "kind": "points", "T_screen_from_capture": [[1,0,0]]})";

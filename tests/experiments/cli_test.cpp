@@ -2,6 +2,9 @@
 // no crash; good input records a session.
 #include <gtest/gtest.h>
 
+#include <cstdint>
+
+#include "acquisition/dataset/file_io.hpp"
 #include "test_support.hpp"
 
 namespace chaserig {
@@ -59,6 +62,49 @@ TEST(Cli, DemoRecordsASession) {
   EXPECT_EQ(r.exit_code, 0) << r.output;
   EXPECT_NE(r.output.find("1200 samples"), std::string::npos) << r.output;
   EXPECT_TRUE(std::filesystem::exists(dir.path() / "sub-demo/ses-01/motion"));
+}
+
+// The seed printed in a run's summary, "seed      N ...".
+std::string printed_seed(const std::string& output) {
+  const auto at = output.find("seed      ");
+  if (at == std::string::npos) return "";
+  const auto begin = at + 10;
+  return output.substr(begin, output.find_first_not_of("0123456789", begin) - begin);
+}
+
+TEST(Cli, WithoutASeedEachSessionDrawsItsOwnAndRecordsIt) {
+  testing_support::TempDir dir("cli_seed");
+  const std::string base = kExe + " run --device sim: --jumps 5 --out " + dir.path().string();
+  const auto a = run_command(base + " --subject 1 --session 1");
+  const auto b = run_command(base + " --subject 2 --session 1");
+  ASSERT_EQ(a.exit_code, 0) << a.output;
+  ASSERT_EQ(b.exit_code, 0) << b.output;
+  const std::string seed_a = printed_seed(a.output), seed_b = printed_seed(b.output);
+  ASSERT_FALSE(seed_a.empty()) << a.output;
+  EXPECT_NE(seed_a, seed_b);
+  EXPECT_NE(a.output.find("--seed " + seed_a + " repeats this run"), std::string::npos) << a.output;
+  const auto sidecar = acquisition::read_json_file(
+      dir.path() / "sub-1/ses-1/motion/sub-1_ses-1_task-chase_events.json");
+  EXPECT_EQ(std::to_string(sidecar["ChaseRig"]["Seed"].get<std::uint64_t>()), seed_a);
+  const auto events = [&](const std::string& sub) {
+    return acquisition::read_text_file(dir.path() / ("sub-" + sub) / "ses-1" / "motion" /
+                                       ("sub-" + sub + "_ses-1_task-chase_events.tsv"));
+  };
+  EXPECT_NE(events("1"), events("2"));
+  // A given seed is printed without the advice, and repeats the targets.
+  const auto c = run_command(base + " --subject 3 --session 1 --seed " + seed_a);
+  ASSERT_EQ(c.exit_code, 0) << c.output;
+  EXPECT_EQ(printed_seed(c.output), seed_a);
+  EXPECT_EQ(c.output.find("repeats this run"), std::string::npos) << c.output;
+  EXPECT_EQ(events("3"), events("1"));
+}
+
+TEST(Cli, CharacterWithoutADisplayDoesNotSuggestAnOptionItLacks) {
+  const auto r = run_command("env -u DISPLAY " + kExe + " character --duration 1");
+  EXPECT_NE(r.exit_code, 0) << r.output;
+  EXPECT_NE(r.output.find("no display"), std::string::npos) << r.output;
+  EXPECT_EQ(r.output.find("--presenter"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("xvfb-run"), std::string::npos) << r.output;
 }
 
 }  // namespace

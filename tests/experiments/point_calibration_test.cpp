@@ -66,9 +66,9 @@ double worst_mapping_mm(const Eigen::Matrix4d& a, const Eigen::Matrix4d& b) {
 TEST(CalibratePointsLive, RecoversTheTrackersFrameAndSavesItsPoints) {
   testing_support::TempDir dir("points_live");
   const auto calib = dir.path() / "calib.json", table = dir.path() / "points.csv";
-  const auto r =
-      run_command(kExe + " calibrate points --presenter headless --device " + sim_uri(dir.path()) +
-                  " --save-points " + table.string() + " --out " + calib.string());
+  const auto r = run_command(kExe + " calibrate points --presenter headless --seed 1 --device " +
+                             sim_uri(dir.path()) + " --save-points " + table.string() + " --out " +
+                             calib.string());
   ASSERT_EQ(r.exit_code, 0) << r.output;
   EXPECT_NE(r.output.find("target 9/9"), std::string::npos) << r.output;
   const auto file = calibration::read_calibration(calib.string());
@@ -93,10 +93,11 @@ TEST(CalibratePointsLive, RecoversTheTrackersFrameAndSavesItsPoints) {
 TEST(CalibratePointsLive, ACalibratedRunRecordsInTheScreenFrame) {
   testing_support::TempDir dir("points_run");
   const auto calib = dir.path() / "calib.json";
-  ASSERT_EQ(run_command(kExe + " calibrate points --presenter headless --targets 6 --device " +
-                        sim_uri(dir.path()) + " --out " + calib.string())
-                .exit_code,
-            0);
+  ASSERT_EQ(
+      run_command(kExe + " calibrate points --presenter headless --seed 1 --targets 6 --device " +
+                  sim_uri(dir.path()) + " --out " + calib.string())
+          .exit_code,
+      0);
   // The same subject and noise seen by a tracker at the screen origin, and by the turned one.
   RunRequest plain;
   plain.device_uri = "sim:?hover_mm=0&seed=5";
@@ -126,8 +127,8 @@ TEST(CalibratePointsLive, RefusesACarelessSubjectButKeepsThePoints) {
   const auto calib = dir.path() / "calib.json", table = dir.path() / "points.csv";
   // The paper's subject settles anywhere within 1 cm of a target: too loose to calibrate with.
   const auto r =
-      run_command(kExe + " calibrate points --presenter headless --device 'sim:?" + kFrame +
-                  "' --save-points " + table.string() + " --out " + calib.string());
+      run_command(kExe + " calibrate points --presenter headless --seed 1 --device 'sim:?" +
+                  kFrame + "' --save-points " + table.string() + " --out " + calib.string());
   EXPECT_EQ(r.exit_code, 1) << r.output;
   EXPECT_NE(r.output.find("point registration refused"), std::string::npos) << r.output;
   EXPECT_FALSE(fs::exists(calib));
@@ -136,7 +137,7 @@ TEST(CalibratePointsLive, RefusesACarelessSubjectButKeepsThePoints) {
 
 TEST(CalibratePointsLive, SkipsTargetsNeverHeldAndFailsWithUnderThree) {
   testing_support::TempDir dir("points_lost");
-  const auto r = run_command(kExe + " calibrate points --presenter headless --targets 4 " +
+  const auto r = run_command(kExe + " calibrate points --presenter headless --seed 1 --targets 4 " +
                              "--timeout-s 2 --device 'sim:?dropout=1' --out " +
                              (dir.path() / "c.json").string());
   EXPECT_EQ(r.exit_code, 1) << r.output;
@@ -165,8 +166,8 @@ TEST(CalibratePointsLive, OptionsAndDeviceFailuresGiveOneClearError) {
             0);
   const auto motion =
       dir.path() / "data/sub-1/ses-1/motion/sub-1_ses-1_task-chase_tracksys-sim_motion.tsv";
-  r = run_command(
-      kExe + " calibrate points --presenter headless --device replay:" + motion.string() + out);
+  r = run_command(kExe + " calibrate points --presenter headless --seed 1 --device replay:" +
+                  motion.string() + out);
   EXPECT_EQ(r.exit_code, 4) << r.output;
   EXPECT_NE(r.output.find("stream ended at target"), std::string::npos) << r.output;
   EXPECT_FALSE(fs::exists(dir.path() / "c.json"));
