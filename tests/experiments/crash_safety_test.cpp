@@ -25,6 +25,15 @@ double unix_now_s() {
   return std::chrono::duration<double>(std::chrono::system_clock::now().time_since_epoch()).count();
 }
 
+// A 1 s session closed normally by its recorder: sub-1/ses-1 of `dataset` (empty if it failed).
+fs::path record_closed_session(const fs::path& dataset) {
+  const auto r = run_command(std::string(CHASERIG_EXE) +
+                             " run --device sim: --duration 1 --subject 1 --session 1 --out " +
+                             dataset.string());
+  EXPECT_EQ(r.exit_code, 0) << r.output;
+  return r.exit_code == 0 ? dataset / "sub-1" / "ses-1" : fs::path();
+}
+
 TEST(CrashSafety, SigkillLosesAtMostAQuarterSecondAndRecoverCloses) {
   testing_support::TempDir dir("crash");
   std::mt19937 rng(2026);
@@ -94,11 +103,8 @@ TEST(CrashSafety, SigkillLosesAtMostAQuarterSecondAndRecoverCloses) {
 TEST(CrashSafety, RecoverTellsAClosedSessionFromARecoveredOne) {
   testing_support::TempDir dir("recover_states");
   const std::string exe = CHASERIG_EXE;
-  ASSERT_EQ(run_command(exe + " run --device sim: --duration 1 --subject 1 --session 1 --out " +
-                        dir.path().string())
-                .exit_code,
-            0);
-  const auto session = dir.path() / "sub-1" / "ses-1";
+  const auto session = record_closed_session(dir.path());
+  ASSERT_FALSE(session.empty());
   auto r = run_command(exe + " recover " + session.string());
   EXPECT_EQ(r.exit_code, 0);
   EXPECT_NE(r.output.find("closed normally by the recorder"), std::string::npos) << r.output;
@@ -126,11 +132,8 @@ TEST(CrashSafety, RecoverRefusesWhatIsNotASession) {
 TEST(CrashSafety, RecoverNamesASidecarThatIsNotAnObject) {
   testing_support::TempDir dir("recover_sidecar");
   const std::string exe = CHASERIG_EXE;
-  ASSERT_EQ(run_command(exe + " run --device sim: --duration 1 --subject 1 --session 1 --out " +
-                        dir.path().string())
-                .exit_code,
-            0);
-  const auto session = dir.path() / "sub-1" / "ses-1";
+  const auto session = record_closed_session(dir.path());
+  ASSERT_FALSE(session.empty());
   const auto events_json = session / "motion" / "sub-1_ses-1_task-chase_events.json";
   std::ofstream(events_json) << "[1, 2]";
   auto r = run_command(exe + " recover " + session.string());
