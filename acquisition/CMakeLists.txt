@@ -10,6 +10,7 @@ add_library(chaserig_acquisition
   dataset/bids_paths.cpp
   dataset/csv_import.cpp
   dataset/file_io.cpp
+  dataset/position_frame.cpp
   dataset/session_format.cpp
   dataset/session_reader.cpp
   dataset/session_recovery.cpp

@@ -4,10 +4,11 @@
 
 #include <algorithm>
 #include <cmath>
-#include <stdexcept>
+#include <cstdio>
 
 #include "acquisition/dataset/file_io.hpp"
 #include "acquisition/dataset/session_reader.hpp"
+#include "fitting/core/errors.hpp"
 
 namespace chaserig::acquisition {
 
@@ -47,6 +48,19 @@ char detect_delimiter(const std::string& line) {
   return ' ';
 }
 
+// The run fact that says, in words, which frame the importer was told the positions are in.
+const char* frame_note(PositionFrame f) {
+  switch (f) {
+    case PositionFrame::Screen:
+      return "the screen frame (as stated by --frame screen)";
+    case PositionFrame::Capture:
+      return "the source's own capture frame (not calibrated to the screen)";
+    case PositionFrame::Unknown:
+      return "not known: the source's frame was not stated (--frame)";
+  }
+  return "not known";
+}
+
 bool all_numeric(const std::vector<std::string>& fields) {
   double v;
   for (const auto& f : fields) {
@@ -60,7 +74,7 @@ bool all_numeric(const std::vector<std::string>& fields) {
 CsvImportResult import_csv(const std::filesystem::path& csv, const CsvImportOptions& o,
                            const SessionPaths& out) {
   if (o.pos_cols.size() < 2 || o.pos_cols.size() > 3) {
-    throw std::invalid_argument("--pos-cols: give 2 or 3 columns");
+    throw InputError("--pos-cols: give 2 or 3 columns");
   }
   const std::string text = read_text_file(csv);
   std::vector<std::string> lines;
@@ -82,7 +96,7 @@ CsvImportResult import_csv(const std::filesystem::path& csv, const CsvImportOpti
       ++first;
     }
   }
-  if (first >= lines.size()) throw std::runtime_error(csv.string() + ": no data rows");
+  if (first >= lines.size()) throw InputError(csv.string() + ": no data rows");
   const char delimiter = detect_delimiter(lines[first]);
   const int max_col = std::max(o.time_col, *std::max_element(o.pos_cols.begin(), o.pos_cols.end()));
 
@@ -94,19 +108,18 @@ CsvImportResult import_csv(const std::filesystem::path& csv, const CsvImportOpti
     const std::string where = csv.string() + ":" + std::to_string(i + 1) + ": ";
     const auto f = split_fields(lines[i], delimiter);
     if (static_cast<int>(f.size()) < max_col) {
-      throw std::runtime_error(where + "has " + std::to_string(f.size()) + " columns, column " +
-                               std::to_string(max_col) + " is needed");
+      throw InputError(where + "has " + std::to_string(f.size()) + " columns, column " +
+                       std::to_string(max_col) + " is needed");
     }
     double t = 0.0;
     if (!parse_double(f[static_cast<std::size_t>(o.time_col - 1)], t)) {
-      throw std::runtime_error(where + "time column " + std::to_string(o.time_col) +
-                               " is not a number: '" + f[static_cast<std::size_t>(o.time_col - 1)] +
-                               "'");
+      throw InputError(where + "time column " + std::to_string(o.time_col) + " is not a number: '" +
+                       f[static_cast<std::size_t>(o.time_col - 1)] + "'");
     }
     t *= o.time_scale;
     if (!t_s.empty() && t < t_s.back()) {
-      throw std::runtime_error(where + "time goes backwards (" + std::to_string(t) + " s after " +
-                               std::to_string(t_s.back()) + " s)");
+      throw InputError(where + "time goes backwards (" + std::to_string(t) + " s after " +
+                       std::to_string(t_s.back()) + " s)");
     }
     std::array<double, 3> p{};
     bool ok = true;
@@ -119,7 +132,7 @@ CsvImportResult import_csv(const std::filesystem::path& csv, const CsvImportOpti
     p_m.push_back(p);
     valid.push_back(ok);
   }
-  if (t_s.size() < 2) throw std::runtime_error(csv.string() + ": fewer than 2 data rows");
+  if (t_s.size() < 2) throw InputError(csv.string() + ": fewer than 2 data rows");
 
   CsvImportResult r;
   r.paths = out;
@@ -128,13 +141,18 @@ CsvImportResult import_csv(const std::filesystem::path& csv, const CsvImportOpti
   std::nth_element(dt.begin(), dt.begin() + static_cast<std::ptrdiff_t>(dt.size() / 2), dt.end());
   const double median_dt = dt[dt.size() / 2];
   if (!(median_dt > 0.0)) {
-    throw std::runtime_error(csv.string() + ": time column " + std::to_string(o.time_col) +
-                             " does not advance (median step 0)");
+    throw InputError(csv.string() + ": time column " + std::to_string(o.time_col) +
+                     " does not advance (median step 0)");
   }
   r.median_rate_hz = 1.0 / median_dt;
-  if (r.median_rate_hz > 20000.0 || r.median_rate_hz < 1.0) {
-    r.warnings.push_back("median sample rate " + std::to_string(r.median_rate_hz) +
-                         " Hz is implausible: check --time-unit");
+  // Hand trackers sample at tens of Hz to a few kHz; outside that, the time unit is wrong (a
+  // millisecond column read as seconds gives 1000 times too low a rate).
+  if (r.median_rate_hz > kMaxPlausibleRate_hz || r.median_rate_hz < kMinPlausibleRate_hz) {
+    char rate[32];
+    std::snprintf(rate, sizeof rate, "%.6g", r.median_rate_hz);
+    r.warnings.push_back("median sample rate " + std::string(rate) +
+                         " Hz is implausible for a motion tracker (expected 20 Hz to 10 kHz): "
+                         "check --time-unit (s or ms)");
   }
   double max_abs = 0.0;
   for (std::size_t i = 0; i < p_m.size(); ++i) {
@@ -149,8 +167,8 @@ CsvImportResult import_csv(const std::filesystem::path& csv, const CsvImportOpti
   meta.tracking_system_name = "imported from " + csv.filename().string();
   meta.manufacturer = "n/a";
   meta.nominal_rate_hz = r.median_rate_hz;
-  meta.chaserig = {{"ImportedFrom", csv.string()},
-                   {"Frame", "the source's own capture frame (not calibrated to the screen)"}};
+  meta.position_frame = o.position_frame;
+  meta.chaserig = {{"ImportedFrom", csv.string()}, {"Frame", frame_note(o.position_frame)}};
   SessionWriter writer(out, meta);
   const double t0 = t_s.front();
   for (std::size_t i = 0; i < t_s.size(); ++i) {

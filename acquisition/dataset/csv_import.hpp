@@ -6,6 +6,7 @@
 #include <string>
 #include <vector>
 
+#include "acquisition/dataset/position_frame.hpp"
 #include "acquisition/dataset/session_writer.hpp"
 
 namespace chaserig::acquisition {
@@ -16,7 +17,12 @@ struct CsvImportOptions {
   std::vector<int> pos_cols;  // 2 or 3 columns; a missing z is 0
   double pos_scale = 1.0;     // to metres: 1, 1e-2, 1e-3
   int skip_rows = -1;         // -1: detect header rows (lines whose fields are not numbers)
+  PositionFrame position_frame = PositionFrame::Unknown;  // as the operator states it
 };
+
+// A median rate outside these warns that the time unit is probably wrong.
+inline constexpr double kMinPlausibleRate_hz = 20.0;
+inline constexpr double kMaxPlausibleRate_hz = 10000.0;
 
 struct CsvImportResult {
   SessionPaths paths;
@@ -27,7 +33,7 @@ struct CsvImportResult {
   std::vector<std::string> warnings;  // implausible units, irregular timing
 };
 
-// Throws std::runtime_error naming the file and line: a time column going backwards, too few
+// Throws InputError naming the file and line: a time column going backwards, too few
 // columns, a non-numeric time, an empty file. Positions that are NaN or missing become n/a rows.
 CsvImportResult import_csv(const std::filesystem::path& csv, const CsvImportOptions& options,
                            const SessionPaths& out);

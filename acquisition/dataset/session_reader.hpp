@@ -5,10 +5,12 @@
 #include <array>
 #include <filesystem>
 #include <nlohmann/json.hpp>
+#include <optional>
 #include <string>
 #include <vector>
 
 #include "acquisition/dataset/bids_paths.hpp"
+#include "acquisition/dataset/position_frame.hpp"
 #include "acquisition/dataset/session_format.hpp"
 #include "acquisition/dataset/target_event.hpp"
 
@@ -22,6 +24,8 @@ struct MotionRecording {
   std::vector<std::array<double, 3>> finger_m;
   std::vector<bool> valid;
   std::vector<std::string> warnings;  // e.g. a truncated last row from an interrupted run
+  // As channels.tsv's reference_frame states it; nullopt when it does not say.
+  std::optional<PositionFrame> position_frame;
 };
 
 // Throws std::runtime_error "FILE:LINE: ..." on a malformed file. Latency must not decrease.

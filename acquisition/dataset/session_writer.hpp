@@ -14,6 +14,7 @@
 
 #include "acquisition/dataset/append_file.hpp"
 #include "acquisition/dataset/bids_paths.hpp"
+#include "acquisition/dataset/position_frame.hpp"
 #include "acquisition/dataset/target_event.hpp"
 
 namespace chaserig::acquisition {
@@ -27,6 +28,7 @@ struct SessionMetadata {
   double nominal_rate_hz = 0.0;
   nlohmann::json display;   // {"width_px", "height_px", "width_m", "height_m"}
   nlohmann::json chaserig;  // run facts (device URI, seed, schedule)
+  PositionFrame position_frame = PositionFrame::Screen;
 };
 
 struct SessionTotals {

@@ -3,6 +3,7 @@
 
 #include <fstream>
 
+#include "acquisition/dataset/file_io.hpp"
 #include "acquisition/dataset/session_reader.hpp"
 #include "test_support.hpp"
 
@@ -54,6 +55,56 @@ TEST(ImportCsv, BadFilesGiveFileAndLine) {
   EXPECT_NE(r.output.find("check --time-unit"), std::string::npos) << r.output;
   r = import("0.0,1,2\n0.1,1,2\n", " --pos-unit km");
   EXPECT_EQ(r.exit_code, 2) << r.output;
+}
+
+TEST(ImportCsv, ImplausibleRatesWarnNamingTheRate) {
+  testing_support::TempDir dir("import_rate");
+  const fs::path f = dir.path() / "rate.csv";
+  auto import = [&](double step_s, const std::string& session) {
+    std::ofstream out(f);
+    for (int i = 0; i < 10; ++i) out << i * step_s << ",0.1,0.2\n";
+    out.close();
+    return run_command(kExe + " import csv " + f.string() + " --time-col 1 --pos-cols 2,3 --out " +
+                       dir.path().string() + " --subject a --session " + session);
+  };
+  // A millisecond column at 1 kHz read as seconds: 1 Hz.
+  auto r = import(1.0, "s1");
+  EXPECT_EQ(r.exit_code, 0) << r.output;
+  EXPECT_NE(r.output.find("median sample rate 1 Hz is implausible"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("check --time-unit"), std::string::npos) << r.output;
+  r = import(0.1, "s2");
+  EXPECT_NE(r.output.find("median sample rate 10 Hz is implausible"), std::string::npos)
+      << r.output;
+  r = import(1e-5, "s3");
+  EXPECT_NE(r.output.find("median sample rate 100000 Hz is implausible"), std::string::npos)
+      << r.output;
+  r = import(0.02, "s4");
+  EXPECT_EQ(r.output.find("implausible"), std::string::npos) << r.output;
+}
+
+TEST(ImportCsv, HelpNamesThePositionColumnsFormat) {
+  const auto r = run_command(kExe + " import csv --help");
+  EXPECT_EQ(r.exit_code, 0) << r.output;
+  EXPECT_NE(r.output.find("--pos-cols N,N[,N]"), std::string::npos) << r.output;
+  EXPECT_EQ(r.output.find("INT x 2"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("--frame"), std::string::npos) << r.output;
+}
+
+TEST(ImportCsv, TheStatedFrameIsRecorded) {
+  testing_support::TempDir dir("import_frame");
+  const fs::path f = dir.path() / "f.csv";
+  std::ofstream(f) << "0,0.1,0.2\n0.01,0.1,0.2\n0.02,0.1,0.2\n";
+  ASSERT_EQ(run_command(kExe + " import csv " + f.string() + " --time-col 1 --pos-cols 2,3 --out " +
+                        dir.path().string() + " --subject a --session s --frame screen")
+                .exit_code,
+            0);
+  const auto events_json = dir.path() / "sub-a/ses-s/motion/sub-a_ses-s_task-chase_events.json";
+  const auto rig = acquisition::read_json_file(events_json)["ChaseRig"];
+  EXPECT_NE(rig["Frame"].get<std::string>().find("screen frame"), std::string::npos) << rig;
+  EXPECT_EQ(run_command(kExe + " import csv " + f.string() + " --time-col 1 --pos-cols 2,3 --out " +
+                        dir.path().string() + " --subject a --session t --frame sideways")
+                .exit_code,
+            2);
 }
 
 }  // namespace
