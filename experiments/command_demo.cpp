@@ -1,11 +1,14 @@
 // `chaserig demo`: a 60 s session from the simulated subject with the headless presenter, end to
 // end: recorded, fitted, and the recovered subject model printed beside the simulated one.
 #include <CLI/CLI.hpp>
+#include <cstdint>
 #include <filesystem>
 #include <iostream>
+#include <optional>
 
 #include "acquisition/dataset/file_io.hpp"
 #include "experiments/commands.hpp"
+#include "experiments/run_seed.hpp"
 #include "experiments/session_fit.hpp"
 #include "experiments/session_runner.hpp"
 
@@ -57,11 +60,11 @@ void print_parameter_table(const fitting::ModelParams& truth, const fitting::Mod
 void add_demo_command(CLI::App& app) {
   auto* cmd = app.add_subcommand("demo", "Record a simulated session end to end");
   auto out = std::make_shared<std::string>("chaserig-demo");
-  auto seed = std::make_shared<std::uint64_t>(7);
+  auto seed = std::make_shared<std::optional<std::uint64_t>>();
   auto duration = std::make_shared<double>(kDefaultDuration_s);
   cmd->add_option("--out", *out, "Dataset folder")->capture_default_str();
-  cmd->add_option("--seed", *seed, "Seed of the schedule and the simulated subject")
-      ->capture_default_str();
+  cmd->add_option("--seed", *seed,
+                  "Seed of the schedule and the simulated subject (default: a fresh one)");
   cmd->add_option("--duration", *duration, "Session length, s")
       ->capture_default_str()
       ->check(CLI::Range(1.0, 24 * 3600.0));
@@ -71,20 +74,18 @@ void add_demo_command(CLI::App& app) {
     r.dataset = *out;
     r.subject = "demo";
     r.session = next_free_session(r.dataset, r.subject);
-    r.seed = *seed;
+    r.seed = seed_or_fresh(*seed);
     r.duration_s = *duration;
-    std::cout << "chaserig demo: simulated subject, headless presenter, " << *duration
-              << " s, seed " << *seed << "\n";
+    std::cout << "chaserig demo: simulated subject, headless presenter, " << *duration << " s\n";
     const RunResult result = run_session(r);
     print_run_summary(result, std::cout);
+    print_seed(r.seed, seed->has_value(), std::cout);
 
     FitRequest fit;
     fit.motion_tsv = result.paths.motion_tsv();
     try {
       const auto fit_json = fit_session(fit);
-      const auto fit_file = fit_json_path(fit.motion_tsv);
-      std::filesystem::create_directories(fit_file.parent_path());
-      acquisition::write_json_atomically(fit_file, fit_json);
+      const auto fit_file = write_fit_derivative(fit.motion_tsv, fit_json);
       std::cout << "fit       " << fit_file.string() << ": " << fit_json["submovements"].size()
                 << " submovements, E_normalized " << fit_json["e_normalized"].get<double>() << "\n";
       const auto model = fit_model_files({fit_file});

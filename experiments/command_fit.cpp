@@ -25,6 +25,7 @@ void add_fit_command(CLI::App& app) {
   struct Args {
     std::string input, events, method = "vector", out;
     double threshold = -1;
+    bool allow_capture_frame = false;
   };
   auto a = std::make_shared<Args>();
   cmd->add_option("MOTION_TSV", a->input, "A session's _motion.tsv, or a dataset folder")
@@ -36,14 +37,19 @@ void add_fit_command(CLI::App& app) {
       ->check(CLI::IsMember({"vector", "paper"}));
   cmd->add_option("--threshold", a->threshold, "E_normalized at which a fit stops adding pulses")
       ->check(CLI::Range(0.0, 1.0));
-  cmd->add_option("--out", a->out, "FIT_JSON to write (a dataset goes into its derivatives)");
+  cmd->add_option("--out", a->out,
+                  "FIT_JSON to write (default: the dataset's "
+                  "derivatives/chaserig-fit/sub-ID/ses-ID/..._fit.json)");
+  cmd->add_flag("--allow-capture-frame", a->allow_capture_frame,
+                "Fit positions in a device's capture frame anyway (warned), instead of refusing");
   cmd->callback([a] {
     fitting::DecomposeOptions o;
     o.method = a->method == "paper" ? fitting::Method::Paper : fitting::Method::Vector;
     if (a->threshold >= 0) o.threshold = a->threshold;
     if (fs::is_directory(a->input)) {
-      const auto r = fit_dataset(a->input, o);
+      const auto r = fit_dataset(a->input, o, a->allow_capture_frame);
       for (const auto& w : r.written) std::cout << "fit       " << w.string() << "\n";
+      for (const auto& w : r.warnings) std::cerr << "chaserig: warning: " << w << "\n";
       for (const auto& f : r.failures) std::cerr << "chaserig: error: " << f << "\n";
       if (!r.failures.empty()) {
         throw CommandFailed(std::to_string(r.failures.size()) + " of " +
@@ -53,20 +59,23 @@ void add_fit_command(CLI::App& app) {
       }
       return;
     }
-    if (a->out.empty())
-      throw CommandFailed("fit: --out FIT_JSON is required for one session", kExitUsage);
     FitRequest req;
     req.motion_tsv = a->input;
     if (!a->events.empty()) req.events_tsv = a->events;
     req.options = o;
+    req.allow_capture_frame = a->allow_capture_frame;
     const auto fit = fit_session(req);
-    if (!fs::path(a->out).parent_path().empty())
-      fs::create_directories(fs::path(a->out).parent_path());
-    acquisition::write_json_atomically(a->out, fit);
+    fs::path out = a->out;
+    if (out.empty()) {
+      out = write_fit_derivative(req.motion_tsv, fit);
+    } else {
+      if (!out.parent_path().empty()) fs::create_directories(out.parent_path());
+      acquisition::write_json_atomically(out, fit);
+    }
     for (const auto& w : fit["warnings"])
       std::cerr << "chaserig: warning: " << w.get<std::string>() << "\n";
-    std::cout << "fit       " << a->out << ": " << fit["submovements"].size() << " submovements, "
-              << fit["stimuli"].size() << " stimuli, E_normalized "
+    std::cout << "fit       " << out.string() << ": " << fit["submovements"].size()
+              << " submovements, " << fit["stimuli"].size() << " stimuli, E_normalized "
               << fit["e_normalized"].get<double>() << " (threshold "
               << fit["threshold"].get<double>() << ")\n";
   });
@@ -82,9 +91,12 @@ void add_model_command(CLI::App& app) {
       ->required()
       ->check(CLI::ExistingFile);
   fit->add_option("--out", *out, "MODEL_JSON to write")->required();
-  fit->callback([files, out] {
+  auto allow_capture_frame = std::make_shared<bool>(false);
+  fit->add_flag("--allow-capture-frame", *allow_capture_frame,
+                "Use fits of capture-frame positions anyway (warned), instead of refusing");
+  fit->callback([files, out, allow_capture_frame] {
     const std::vector<fs::path> paths(files->begin(), files->end());
-    const auto model = fit_model_files(paths);
+    const auto model = fit_model_files(paths, *allow_capture_frame);
     acquisition::write_json_atomically(*out, fitting::model_fit_to_json(model));
     std::cout << "model     " << *out << "\n";
     print_model(model, std::cout);

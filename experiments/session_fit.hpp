@@ -8,6 +8,7 @@
 #include <string>
 #include <vector>
 
+#include "acquisition/dataset/session_reader.hpp"
 #include "fitting/decompose.hpp"
 #include "fitting/model_fit.hpp"
 
@@ -17,21 +18,40 @@ struct FitRequest {
   std::filesystem::path motion_tsv;
   std::optional<std::filesystem::path> events_tsv;  // default: the session's _events.tsv
   fitting::DecomposeOptions options;
+  // Fit positions in a device's capture frame anyway (loudly warned), instead of refusing.
+  bool allow_capture_frame = false;
 };
 
-// {"method", "threshold", "e_normalized", "submovements", "targets", "stimuli", "warnings", ...}.
+// {"method", "threshold", "e_normalized", "submovements", "targets", "stimuli", "position_frame",
+// "warnings", ...}. Throws InputError for capture-frame positions unless allowed.
 nlohmann::json fit_session(const FitRequest& request);
+
+// What the session's stated frame means for matching its positions to screen targets: the
+// FIT_JSON warnings it calls for (a capture frame allowed, an unknown frame, a session that does
+// not say and is read as screen frame). Throws InputError naming `motion_tsv` for a capture frame
+// unless `allow_capture_frame`.
+std::vector<std::string> position_frame_warnings(const acquisition::MotionRecording& rec,
+                                                 const std::filesystem::path& motion_tsv,
+                                                 bool allow_capture_frame);
 
 struct DatasetFitResult {
   std::vector<std::filesystem::path> written;
   std::vector<std::string> failures;  // "MOTION_TSV: why"
+  std::vector<std::string> warnings;  // "sub-ID/ses-ID: what", from each written FIT_JSON
 };
 // Every session of `dataset`, on all cores, into DATASET/derivatives/chaserig-fit/.
 DatasetFitResult fit_dataset(const std::filesystem::path& dataset,
-                             const fitting::DecomposeOptions& options);
+                             const fitting::DecomposeOptions& options,
+                             bool allow_capture_frame = false);
+// DATASET/derivatives/chaserig-fit/sub-ID/ses-ID/..._fit.json, derived from the session's path.
 std::filesystem::path fit_json_path(const std::filesystem::path& motion_tsv);
+// Writes a session's FIT_JSON to fit_json_path (the derivative folder described as BIDS wants).
+std::filesystem::path write_fit_derivative(const std::filesystem::path& motion_tsv,
+                                           const nlohmann::json& fit);
 
-// Reads FIT_JSON files and fits the subject model over all of them.
-fitting::ModelFit fit_model_files(const std::vector<std::filesystem::path>& fit_files);
+// Reads FIT_JSON files and fits the subject model over all of them. Throws InputError for a fit
+// of capture-frame positions unless `allow_capture_frame` (then the model warns).
+fitting::ModelFit fit_model_files(const std::vector<std::filesystem::path>& fit_files,
+                                  bool allow_capture_frame = false);
 
 }  // namespace chaserig::experiments

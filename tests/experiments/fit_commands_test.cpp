@@ -51,8 +51,8 @@ TEST(FitCommands, SessionToFitJsonToModel) {
   EXPECT_TRUE(model["reach"].contains("r2"));
   EXPECT_GT(model["n_submovements"].get<int>(), 100);
   // A fitted subject can be simulated.
-  r = run_command(kExe + " run --device 'sim:?model=" + d + "/model.json' --duration 5 --out " + d +
-                  " --subject 1 --session b");
+  r = run_command(kExe + " run --seed 1 --device 'sim:?model=" + d +
+                  "/model.json' --duration 5 --out " + d + " --subject 1 --session b");
   EXPECT_EQ(r.exit_code, 0) << r.output;
 
   r = run_command(kExe + " fit " + motion + " --method paper --out " + d + "/paper.json");
@@ -107,9 +107,14 @@ TEST(FitCommands, BadInputIsAClearError) {
       0);
   const std::string motion =
       d + "/sub-1/ses-a/motion/sub-1_ses-a_task-chase_tracksys-sim_motion.tsv";
+  // Without --out one session goes where `fit DATASET` would put it.
   r = run_command(kExe + " fit " + motion);
-  EXPECT_EQ(r.exit_code, 2) << r.output;
-  EXPECT_NE(r.output.find("--out"), std::string::npos) << r.output;
+  EXPECT_EQ(r.exit_code, 0) << r.output;
+  EXPECT_NE(r.output.find("fit       " + d +
+                          "/derivatives/chaserig-fit/sub-1/ses-a/"
+                          "sub-1_ses-a_task-chase_tracksys-sim_fit.json"),
+            std::string::npos)
+      << r.output;
   r = run_command(kExe + " fit " + motion + " --method magic --out x.json");
   EXPECT_EQ(r.exit_code, 2) << r.output;
   acquisition::write_file_atomically(d + "/broken.json", "{\"submovements\": 3}");
