@@ -24,25 +24,19 @@ fs::path work_dir() {
   return dir;
 }
 
-// Runs one chaserig command line; returns the exit code main() would give.
+// Runs one chaserig command line; returns the exit code main() would give, mapped as main maps.
 int run(const std::string& line) {
   CLI::App app;
   app.require_subcommand(1);
   for (const auto& add : experiments::all_commands()) add(app);
-  experiments::set_exit_code(experiments::kExitOk);
   try {
     app.parse(line);
-  } catch (const experiments::CommandFailed& e) {
-    std::cerr << "chaserig: error: " << e.what() << "\n";
-    return e.exit_code();
-  } catch (const CLI::ParseError& e) {
-    std::cerr << "chaserig: error: " << e.what() << "\n";
-    return experiments::kExitUsage;
-  } catch (const std::exception& e) {
-    std::cerr << "chaserig: error: " << e.what() << "\n";
-    return experiments::kExitInput;
+  } catch (...) {
+    const auto failure = experiments::failure_for(std::current_exception());
+    std::cerr << "chaserig: error: " << failure.message << "\n";
+    return failure.exit_code;
   }
-  return experiments::exit_code();
+  return experiments::kExitOk;
 }
 
 TEST(BoardCommand, WritesAPrintableBoardAndItsLayout) {
@@ -156,6 +150,26 @@ TEST(CalibratePoints, WritesAnAcceptedRegistrationAndRefusesAPoorOne) {
                 (dir / "poor.json").string()),
             experiments::kExitFailure);
   EXPECT_FALSE(fs::exists(dir / "poor.json"));
+}
+
+TEST(CalibrateCheck, AnOutlierPointMakesThePoorVerdictAndIsNamed) {
+  CalibrationFile file;
+  file.kind = "points";
+  file.residuals_mm = {1.1, 0.9, 1.3, 49.96, 1.0, 0.8, 1.2, 0.7, 1.0, 1.1};
+  file.rms_mm = 1.05;  // over the inliers: the fit set point 4 aside
+  file.created = "2026-01-01T00:00:00Z";
+  file.device = "sim:";
+  const std::string path = (work_dir() / "outlier_calib.json").string();
+  write_calibration(path, file);
+  testing::internal::CaptureStdout();
+  EXPECT_EQ(run("calibrate check " + path), experiments::kExitFailure);
+  std::string out = testing::internal::GetCapturedStdout();
+  EXPECT_EQ(out.find("quality: good"), std::string::npos) << out;
+  EXPECT_NE(out.find("quality: poor (point 4 is 49.960 mm off"), std::string::npos) << out;
+  testing::internal::CaptureStdout();
+  EXPECT_EQ(run("calibrate check " + path + " --max-point-mm 60"), 0);
+  out = testing::internal::GetCapturedStdout();
+  EXPECT_NE(out.find("quality: good"), std::string::npos) << out;
 }
 
 TEST(CalibrateCheck, NamesTheFieldOfACorruptFile) {

@@ -25,12 +25,23 @@ double unix_now_s() {
   return std::chrono::duration<double>(std::chrono::system_clock::now().time_since_epoch()).count();
 }
 
+// A 1 s session closed normally by its recorder: sub-1/ses-1 of `dataset` (empty if it failed).
+fs::path record_closed_session(const fs::path& dataset) {
+  const auto r = run_command(std::string(CHASERIG_EXE) +
+                             " run --device sim: --duration 1 --subject 1 --session 1 --out " +
+                             dataset.string());
+  EXPECT_EQ(r.exit_code, 0) << r.output;
+  return r.exit_code == 0 ? dataset / "sub-1" / "ses-1" : fs::path();
+}
+
 TEST(CrashSafety, SigkillLosesAtMostAQuarterSecondAndRecoverCloses) {
   testing_support::TempDir dir("crash");
   std::mt19937 rng(2026);
   std::uniform_int_distribution<int> kill_after_ms(300, 1500);
   for (int trial = 0; trial < 3; ++trial) {
-    const std::string session = "k" + std::to_string(trial);
+    // Appended, not "k" + std::to_string(...): GCC 12 at -O3 warns (-Wrestrict, a false positive)
+    // on operator+(const char*, std::string&&), which breaks a Release build under -Werror.
+    const std::string session = std::string("k").append(std::to_string(trial));
     const pid_t pid = ::fork();
     ASSERT_GE(pid, 0);
     if (pid == 0) {
@@ -83,10 +94,32 @@ TEST(CrashSafety, SigkillLosesAtMostAQuarterSecondAndRecoverCloses) {
     }
     EXPECT_FALSE(fs::exists(truth.string() + ".head.part"));
     const auto again = run_command(std::string(CHASERIG_EXE) + " recover " + ses.string());
-    EXPECT_NE(again.output.find("nothing to recover"), std::string::npos) << again.output;
+    EXPECT_NE(again.output.find("already recovered"), std::string::npos) << again.output;
   }
   const auto errors = testing_support::bids_validator_errors(dir.path());
   EXPECT_TRUE(errors.empty()) << errors.dump();
+}
+
+TEST(CrashSafety, RecoverTellsAClosedSessionFromARecoveredOne) {
+  testing_support::TempDir dir("recover_states");
+  const std::string exe = CHASERIG_EXE;
+  const auto session = record_closed_session(dir.path());
+  ASSERT_FALSE(session.empty());
+  auto r = run_command(exe + " recover " + session.string());
+  EXPECT_EQ(r.exit_code, 0);
+  EXPECT_NE(r.output.find("closed normally by the recorder"), std::string::npos) << r.output;
+  // As a killed recorder leaves it: the stop reason still says the recording is in progress.
+  const auto events_json = session / "motion" / "sub-1_ses-1_task-chase_events.json";
+  auto sidecar = acquisition::read_json_file(events_json);
+  sidecar["ChaseRig"]["StopReason"] = "recording (interrupted if this remains)";
+  acquisition::write_json_atomically(events_json, sidecar);
+  r = run_command(exe + " recover " + session.string());
+  EXPECT_EQ(r.exit_code, 0);
+  EXPECT_NE(r.output.find("recovered "), std::string::npos) << r.output;
+  r = run_command(exe + " recover " + session.string());
+  EXPECT_EQ(r.exit_code, 0);
+  EXPECT_NE(r.output.find("already recovered (at 20"), std::string::npos) << r.output;
+  EXPECT_EQ(r.output.find("closed normally"), std::string::npos) << r.output;
 }
 
 TEST(CrashSafety, RecoverRefusesWhatIsNotASession) {
@@ -99,11 +132,8 @@ TEST(CrashSafety, RecoverRefusesWhatIsNotASession) {
 TEST(CrashSafety, RecoverNamesASidecarThatIsNotAnObject) {
   testing_support::TempDir dir("recover_sidecar");
   const std::string exe = CHASERIG_EXE;
-  ASSERT_EQ(run_command(exe + " run --device sim: --duration 1 --subject 1 --session 1 --out " +
-                        dir.path().string())
-                .exit_code,
-            0);
-  const auto session = dir.path() / "sub-1" / "ses-1";
+  const auto session = record_closed_session(dir.path());
+  ASSERT_FALSE(session.empty());
   const auto events_json = session / "motion" / "sub-1_ses-1_task-chase_events.json";
   std::ofstream(events_json) << "[1, 2]";
   auto r = run_command(exe + " recover " + session.string());

@@ -3,6 +3,7 @@
 // the presenter choice when there is no display.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <chrono>
 #include <csignal>
 #include <cstdlib>
@@ -94,51 +95,66 @@ fs::path tracker_calibration(const fs::path& dir) {
   return file;
 }
 
-std::array<double, 3> mean_position(const acquisition::MotionRecording& rec) {
-  std::array<double, 3> sum{};
-  int n = 0;
-  for (std::size_t i = 0; i < rec.valid.size(); ++i) {
-    if (!rec.valid[i]) continue;
-    for (int k = 0; k < 3; ++k) sum[k] += rec.finger_m[i][k];
-    ++n;
+// Where the hand rests at the end of each target's hold: the median of its last 100 ms.
+std::vector<std::array<double, 3>> settled_positions(
+    const acquisition::MotionRecording& rec, const std::vector<acquisition::TargetEvent>& e) {
+  std::vector<std::array<double, 3>> out;
+  for (std::size_t k = 0; k + 1 < e.size(); ++k) {
+    const double end = e[k + 1].onset_s;
+    std::array<std::vector<double>, 3> axis;
+    for (std::size_t i = 0; i < rec.valid.size(); ++i) {
+      if (!rec.valid[i] || rec.latency_s[i] < end - 0.1 || rec.latency_s[i] >= end) continue;
+      for (int a = 0; a < 3; ++a) axis[a].push_back(rec.finger_m[i][a]);
+    }
+    std::array<double, 3> m{};
+    for (int a = 0; a < 3; ++a) {
+      if (axis[a].empty()) return {};
+      std::nth_element(axis[a].begin(), axis[a].begin() + axis[a].size() / 2, axis[a].end());
+      m[a] = axis[a][axis[a].size() / 2];
+    }
+    out.push_back(m);
   }
-  for (double& v : sum) v /= std::max(n, 1);
-  return sum;
+  return out;
 }
 
 TEST(WindowRun, AppliesItsCalibrationAsTheHeadlessRunDoes) {
   const fs::path dataset = fresh_dataset("window-calibrated");
   const fs::path files = dataset.parent_path() / "window-calibrated-files";
   const fs::path calib = tracker_calibration(files);
-  // Both runs on one display geometry, so they show the same schedule of targets.
+  // Both runs on one display geometry, so they show the same schedule of targets; a subject who
+  // reaches each target exactly, so where the hand settles does not depend on frame timing.
   const fs::path display = files / "display.json";
   std::ofstream(display) << R"({"width_px": 1280, "height_px": 720, "width_m": 0.64, )"
                          << R"("height_m": 0.36})";
+  const fs::path model = files / "exact.json";
+  std::ofstream(model) << R"({"eps_target": {"h": 0, "c": 0, "d": 0.05}, "eps_reach": 0})";
   RunRequest window = window_request(dataset);
   window.display_file = display;
-  window.device_uri = std::string("sim:?rate=120&") + kTrackerFrame;
+  window.device_uri = "sim:?rate=120&noise_mm=0.5&model=" + model.string() + "&" + kTrackerFrame;
   window.calibration_file = calib;
-  window.duration_s = 3.0;
+  window.duration_s = 6.0;
+  window.schedule.min_interval_s = 0.9;
+  window.schedule.max_interval_s = 1.1;
   window.session = "window";
   window.seed = 5;
   RunRequest headless = window;
   headless.presenter = PresenterChoice::Headless;
-  headless.device_uri = "sim:?rate=120";
+  headless.device_uri = "sim:?rate=120&noise_mm=0.5&model=" + model.string();
   headless.calibration_file.reset();
   headless.session = "headless";
-  const auto w = acquisition::read_motion(run_session(window).paths.motion_tsv());
-  const auto h = acquisition::read_motion(run_session(headless).paths.motion_tsv());
+  const RunResult wr = run_session(window);
+  const RunResult hr = run_session(headless);
+  const auto w = acquisition::read_motion(wr.paths.motion_tsv());
+  const auto h = acquisition::read_motion(hr.paths.motion_tsv());
   EXPECT_EQ(w.position_frame, acquisition::PositionFrame::Screen);
-  // The window run is real time, so compare the same subject's statistics, not sample by sample.
-  const auto mw = mean_position(w), mh = mean_position(h);
-  for (int k = 0; k < 3; ++k) EXPECT_NEAR(mw[k], mh[k], 0.006) << "axis " << k;
-  for (std::size_t i = 0; i < w.valid.size(); ++i) {
-    if (!w.valid[i]) continue;
-    ASSERT_GT(w.finger_m[i][0], -0.05) << i;
-    ASSERT_LT(w.finger_m[i][0], 0.69) << i;
-    ASSERT_GT(w.finger_m[i][1], -0.05) << i;
-    ASSERT_LT(w.finger_m[i][1], 0.41) << i;
-    ASSERT_NEAR(w.finger_m[i][2], mh[2], 0.05) << i;  // goals scatter in depth too
+  const auto we = acquisition::read_events(wr.paths.events_tsv());
+  const auto he = acquisition::read_events(hr.paths.events_tsv());
+  const auto ws = settled_positions(w, we), hs = settled_positions(h, he);
+  ASSERT_GE(ws.size(), 3u);
+  ASSERT_EQ(ws.size(), hs.size());
+  for (std::size_t k = 0; k < ws.size(); ++k) {
+    EXPECT_NEAR(we[k].x_m, he[k].x_m, 1e-9);  // the same targets
+    for (int a = 0; a < 3; ++a) EXPECT_NEAR(ws[k][a], hs[k][a], 0.006) << "target " << k;
   }
 }
 
