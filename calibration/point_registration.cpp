@@ -4,11 +4,12 @@
 #include <Eigen/Dense>
 #include <Eigen/Geometry>
 #include <cmath>
-#include <random>
+#include <cstdint>
 #include <sstream>
 #include <stdexcept>
 
 #include "calibration/calibration_file.hpp"
+#include "fitting/core/random.hpp"
 
 namespace chaserig::calibration {
 using fitting::operator-;
@@ -67,10 +68,12 @@ std::vector<std::array<size_t, 3>> triples(size_t n, int count, unsigned seed) {
         for (size_t c = b + 1; c < n; ++c) out.push_back({a, b, c});
     return out;
   }
-  std::mt19937 rng(seed);
-  std::uniform_int_distribution<size_t> pick(0, n - 1);
+  Rng rng(seed);
+  const auto pick = [&] {
+    return static_cast<size_t>(rng.uniform_int(0, static_cast<std::int64_t>(n) - 1));
+  };
   while (out.size() < static_cast<size_t>(count)) {
-    const size_t a = pick(rng), b = pick(rng), c = pick(rng);
+    const size_t a = pick(), b = pick(), c = pick();
     if (a != b && b != c && a != c) out.push_back({a, b, c});
   }
   return out;

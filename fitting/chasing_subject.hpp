@@ -5,9 +5,9 @@
 #include <cstdint>
 #include <deque>
 #include <functional>
-#include <random>
 #include <vector>
 
+#include "fitting/core/random.hpp"
 #include "fitting/min_jerk.hpp"
 #include "fitting/model_params.hpp"
 
@@ -54,11 +54,10 @@ class ChasingSubject {
   };
   void plan_reach(double onset_s, const Target& target, bool corrective);
   void forget_unservable_targets();
-  double uniform() { return uniform_(rng_); }
+  double uniform() { return rng_.uniform(-1.0, 1.0); }
 
   ModelParams params_;
-  std::mt19937_64 rng_;
-  std::uniform_real_distribution<double> uniform_{-1.0, 1.0};
+  Rng rng_;
   Vec3 initial_hand_;
   Vec3 last_goal_;
   // Targets from the last reach's (while its correction is pending) or the next to activate on.

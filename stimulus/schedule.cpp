@@ -3,9 +3,10 @@
 #include "stimulus/schedule.hpp"
 
 #include <cmath>
-#include <random>
 #include <stdexcept>
 #include <string>
+
+#include "fitting/core/random.hpp"
 
 namespace chaserig::stimulus {
 
@@ -32,10 +33,7 @@ std::vector<ScheduledTarget> generate_schedule(const ScheduleOptions& o,
   if (duration_s && !(*duration_s > 0.0 && *duration_s <= 7 * 24 * 3600.0)) {
     throw std::invalid_argument("schedule: duration must be positive and at most a week");
   }
-  std::mt19937_64 rng(o.seed);
-  std::uniform_real_distribution<double> interval(o.min_interval_s, o.max_interval_s);
-  std::uniform_real_distribution<double> x(o.margin_m, display.width_m - o.margin_m);
-  std::uniform_real_distribution<double> y(o.margin_m, display.height_m - o.margin_m);
+  Rng rng(o.seed);
 
   std::vector<ScheduledTarget> out;
   double t = 0.0;
@@ -47,9 +45,9 @@ std::vector<ScheduledTarget> generate_schedule(const ScheduleOptions& o,
     s.onset_s = t;
     // Whole microseconds and micrometres: exactly what the events file records, so a replayed
     // schedule is the same schedule.
-    s.duration_s = std::round(interval(rng) * 1e6) / 1e6;
-    s.x_m = std::round(x(rng) * 1e6) / 1e6;
-    s.y_m = std::round(y(rng) * 1e6) / 1e6;
+    s.duration_s = std::round(rng.uniform(o.min_interval_s, o.max_interval_s) * 1e6) / 1e6;
+    s.x_m = std::round(rng.uniform(o.margin_m, display.width_m - o.margin_m) * 1e6) / 1e6;
+    s.y_m = std::round(rng.uniform(o.margin_m, display.height_m - o.margin_m) * 1e6) / 1e6;
     if (duration_s && t + s.duration_s > *duration_s) s.duration_s = *duration_s - t;
     t += s.duration_s;
     out.push_back(s);

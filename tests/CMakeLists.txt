@@ -38,6 +38,7 @@ function(chaserig_benchmark name)
     CHASERIG_SHARED_DATA="${CHASERIG_SHARED_DATA}")
 endfunction()
 
+add_subdirectory(core)
 add_subdirectory(fitting)
 add_subdirectory(acquisition)
 add_subdirectory(calibration)

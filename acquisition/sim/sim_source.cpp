@@ -4,13 +4,13 @@
 
 #include <cmath>
 #include <iostream>
-#include <random>
 #include <utility>
 
 #include "acquisition/dataset/file_io.hpp"
 #include "acquisition/sim/capture_frame.hpp"
 #include "acquisition/sim/sim_truth.hpp"
 #include "fitting/chasing_subject.hpp"
+#include "fitting/core/random.hpp"
 
 namespace chaserig::acquisition {
 namespace {
@@ -35,8 +35,7 @@ class SimSource final : public Source {
         params_(opt_.model_path.empty() ? fitting::ModelParams{}
                                         : fitting::load_model(opt_.model_path)),
         subject_(params_, opt_.seed, hand_start(ctx, opt_)),
-        noise_rng_(opt_.seed ^ 0x9e3779b97f4a7c15ULL),
-        noise_(0.0, opt_.noise_mm * 1e-3) {
+        noise_rng_(opt_.seed ^ 0x9e3779b97f4a7c15ULL) {
     info_.uri = uri.text();
     info_.scheme = "sim";
     info_.tracking_system = "sim";
@@ -85,8 +84,10 @@ class SimSource final : public Source {
       watch_targets(t);
       const fitting::Vec3 p = subject_.position_at(t_s);
       // Every random draw happens for every sample, so options change only what they govern.
-      const double n0 = noise_(noise_rng_), n1 = noise_(noise_rng_), n2 = noise_(noise_rng_);
-      const double u_drop = unit_(noise_rng_), u_occl = unit_(noise_rng_);
+      const double sd_m = opt_.noise_mm * 1e-3;
+      const double n0 = noise_rng_.normal(0.0, sd_m), n1 = noise_rng_.normal(0.0, sd_m),
+                   n2 = noise_rng_.normal(0.0, sd_m);
+      const double u_drop = noise_rng_.uniform(0.0, 1.0), u_occl = noise_rng_.uniform(0.0, 1.0);
       if (u_drop < opt_.drop) continue;
       if (t_s >= occluded_until_s_ && u_occl < opt_.dropout) {
         occluded_until_s_ = t_s + opt_.dropout_ms * 1e-3;
@@ -142,9 +143,7 @@ class SimSource final : public Source {
   SourceInfo info_;
   fitting::ModelParams params_;
   fitting::ChasingSubject subject_;
-  std::mt19937_64 noise_rng_;
-  std::normal_distribution<double> noise_;
-  std::uniform_real_distribution<double> unit_{0.0, 1.0};
+  Rng noise_rng_;
   std::vector<ShownTarget> pending_;
   std::unique_ptr<SimTruthWriter> truth_;  // streams reaches and targets as they happen
   TimeNs t0_ = 0;

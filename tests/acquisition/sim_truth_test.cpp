@@ -6,9 +6,9 @@
 #include <gtest/gtest.h>
 
 #include <fstream>
-#include <random>
 
 #include "acquisition/dataset/file_io.hpp"
+#include "fitting/core/random.hpp"
 
 namespace chaserig::acquisition {
 namespace {
@@ -44,18 +44,18 @@ Fed feed(SimTruthWriter& writer, double duration_s) {
     fed.reaches.push_back(r);
     writer.add_reach(r);
   });
-  std::mt19937_64 rng(3);
-  std::uniform_real_distribution<double> interval(0.1, 1.6), x(0.05, 0.83), y(0.05, 0.45);
+  Rng rng(3);
   double next_onset_s = 0.0;
   for (int k = 0; k < static_cast<int>(duration_s * 100); ++k) {
     const double t = k / 100.0;
     while (next_onset_s <= t) {
-      const SimTruthTarget g{
-          static_cast<int>(fed.targets.size()), next_onset_s, {x(rng), y(rng), 0.02}};
+      const SimTruthTarget g{static_cast<int>(fed.targets.size()),
+                             next_onset_s,
+                             {rng.uniform(0.05, 0.83), rng.uniform(0.05, 0.45), 0.02}};
       subject.show_target(g.index, g.onset_s, g.position_m);
       writer.add_target(g);
       fed.targets.push_back(g);
-      next_onset_s += interval(rng);
+      next_onset_s += rng.uniform(0.1, 1.6);
     }
     subject.position_at(t);
   }

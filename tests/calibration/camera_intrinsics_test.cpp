@@ -6,8 +6,8 @@
 
 #include <Eigen/Dense>
 #include <cstdio>
-#include <random>
 
+#include "fitting/core/random.hpp"
 #include "synthetic_camera.hpp"
 
 namespace chaserig::calibration {
@@ -82,11 +82,11 @@ TEST(CameraIntrinsics, RecoversFocalLengthsAndPrincipalPointWithinOnePercent) {
 
 TEST(CameraIntrinsics, DropsAViewWithBadCorners) {
   auto views = board_views();
-  std::mt19937 rng(3);
-  std::normal_distribution<double> jitter(0.0, 4.0);
+  Rng rng(3);
   for (auto& det : views[3]) {
     for (auto& c : det.corners_px) {
-      const double du = jitter(rng), dv = jitter(rng);  // in this order on every compiler
+      const double du = rng.normal(0.0, 4.0),
+                   dv = rng.normal(0.0, 4.0);  // in this order on every compiler
       c += cv::Point2d(du, dv);
     }
   }

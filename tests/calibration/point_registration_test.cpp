@@ -7,11 +7,11 @@
 #include <Eigen/Geometry>
 #include <filesystem>
 #include <fstream>
-#include <random>
 
 #include "calibration/calibration_file.hpp"
 #include "calibration/point_table.hpp"
 #include "calibration/still_window.hpp"
+#include "fitting/core/random.hpp"
 
 namespace chaserig::calibration {
 namespace {
@@ -38,17 +38,16 @@ double mapping_error_mm(const Eigen::Matrix4d& fit, const Eigen::Matrix4d& truth
 // `n` screen points on a 0.8 x 0.45 m area (with some depth), seen by a capture system whose frame
 // is T^-1 of the screen's, with Gaussian noise of `noise_mm` per axis.
 std::vector<PointPair> make_pairs(const Eigen::Matrix4d& T, int n, double noise_mm, unsigned seed) {
-  std::mt19937 rng(seed);
-  std::uniform_real_distribution<double> u(0.0, 1.0);
-  std::normal_distribution<double> noise(0.0, noise_mm * 1e-3);
+  Rng rng(seed);
+  const auto noise = [&] { return rng.normal(0.0, noise_mm * 1e-3); };
   const Eigen::Matrix4d inv = T.inverse();
   std::vector<PointPair> pairs;
   for (int i = 0; i < n; ++i) {
     // One draw per statement: the order of function arguments is up to the compiler.
-    const double x = 0.8 * u(rng), y = 0.45 * u(rng), z = 0.05 * u(rng);
+    const double x = rng.uniform(0.0, 0.8), y = rng.uniform(0.0, 0.45), z = rng.uniform(0.0, 0.05);
     const Eigen::Vector4d screen(x, y, z, 1.0);
     Eigen::Vector4d capture = inv * screen;
-    pairs.push_back({{capture.x() + noise(rng), capture.y() + noise(rng), capture.z() + noise(rng)},
+    pairs.push_back({{capture.x() + noise(), capture.y() + noise(), capture.z() + noise()},
                      {screen.x(), screen.y(), screen.z()}});
   }
   return pairs;
@@ -106,9 +105,9 @@ TEST(Registration, RefusesAFitOverTheRmsLimit) {
 
 TEST(Registration, RefusesWhenMostPointsDisagree) {
   auto pairs = make_pairs(known_transform(1.0), 8, 0.0, 6);
-  std::mt19937 rng(7);
-  std::uniform_real_distribution<double> u(-0.3, 0.3);
-  for (size_t i = 0; i < 5; ++i) pairs[i].capture_m = {u(rng), u(rng), u(rng)};
+  Rng rng(7);
+  const auto u = [&] { return rng.uniform(-0.3, 0.3); };
+  for (size_t i = 0; i < 5; ++i) pairs[i].capture_m = {u(), u(), u()};
   const auto reg = register_points(pairs);
   EXPECT_FALSE(reg.accepted);
   EXPECT_NE(reg.refusal.find("agree"), std::string::npos) << reg.refusal;
@@ -156,12 +155,11 @@ TEST(PointTable, ReadsCommaTabAndSpaceSeparatedPairsAndNamesBadLines) {
 }
 
 std::vector<TimedPoint> held_point(int n, double period_s, double jitter_mm) {
-  std::mt19937 rng(9);
-  std::uniform_real_distribution<double> u(-jitter_mm * 1e-3, jitter_mm * 1e-3);
+  Rng rng(9);
+  const auto u = [&] { return rng.uniform(-jitter_mm * 1e-3, jitter_mm * 1e-3); };
   std::vector<TimedPoint> out;
   for (int i = 0; i < n; ++i) {
-    out.push_back(
-        {static_cast<int64_t>(i * period_s * 1e9), {0.3 + u(rng), 0.2 + u(rng), 0.05 + u(rng)}});
+    out.push_back({static_cast<int64_t>(i * period_s * 1e9), {0.3 + u(), 0.2 + u(), 0.05 + u()}});
   }
   return out;
 }

@@ -8,11 +8,11 @@
 
 #include <chrono>
 #include <fstream>
-#include <random>
 #include <thread>
 
 #include "acquisition/dataset/file_io.hpp"
 #include "acquisition/dataset/session_reader.hpp"
+#include "fitting/core/random.hpp"
 #include "test_support.hpp"
 
 namespace chaserig {
@@ -27,8 +27,7 @@ double unix_now_s() {
 
 TEST(CrashSafety, SigkillLosesAtMostAQuarterSecondAndRecoverCloses) {
   testing_support::TempDir dir("crash");
-  std::mt19937 rng(2026);
-  std::uniform_int_distribution<int> kill_after_ms(300, 1500);
+  Rng rng(2026);
   for (int trial = 0; trial < 3; ++trial) {
     const std::string session = "k" + std::to_string(trial);
     const pid_t pid = ::fork();
@@ -48,7 +47,7 @@ TEST(CrashSafety, SigkillLosesAtMostAQuarterSecondAndRecoverCloses) {
     for (int i = 0; i < 3000 && !fs::exists(motion); ++i) {
       std::this_thread::sleep_for(std::chrono::milliseconds(10));
     }
-    std::this_thread::sleep_for(std::chrono::milliseconds(kill_after_ms(rng)));
+    std::this_thread::sleep_for(std::chrono::milliseconds(rng.uniform_int(300, 1500)));
     const double killed_at = unix_now_s();
     ::kill(pid, SIGKILL);
     int status = 0;

@@ -6,7 +6,8 @@
 
 #include <algorithm>
 #include <memory>
-#include <random>
+
+#include "fitting/core/random.hpp"
 
 namespace chaserig::fitting {
 namespace {
@@ -159,15 +160,15 @@ TEST(ChasingSubject, ForgettingEndedReachesAndTargetsLeavesPositionsUnchanged) {
   ChasingSubject s(m, 5, {0.44, 0.25, 0.02});
   const auto history = record_reaches(s);
   const auto& reaches = *history;
-  std::mt19937_64 rng(9);
-  std::uniform_real_distribution<double> interval(0.1, 1.6), x(0.05, 0.83), y(0.05, 0.45);
+  Rng rng(9);
   double next_onset_s = 0.2;
   int shown = 0;
   std::size_t most_running = 0;
   for (int k = 0; k < 1200 * 250; ++k) {
     const double t = k / 250.0;
-    for (; next_onset_s <= t; next_onset_s += interval(rng)) {
-      s.show_target(shown++, next_onset_s, {x(rng), y(rng), 0.02});
+    for (; next_onset_s <= t; next_onset_s += rng.uniform(0.1, 1.6)) {
+      s.show_target(shown++, next_onset_s,
+                    {rng.uniform(0.05, 0.83), rng.uniform(0.05, 0.45), 0.02});
     }
     const Vec3 p = s.position_at(t);
     most_running = std::max(most_running, s.running_reaches().size());

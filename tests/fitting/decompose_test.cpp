@@ -5,8 +5,7 @@
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
-#include <random>
-
+#include "fitting/core/random.hpp"
 #include "fitting/min_jerk.hpp"
 #include "tests/fitting/decomposition_score.hpp"
 #include "tests/fitting/synthetic_chasing.hpp"
@@ -17,14 +16,13 @@ namespace {
 RawTrajectory sample_reaches(const std::vector<MinJerkReach>& reaches, Vec3 start,
                              double duration_s, double rate_hz, double noise_m,
                              std::uint64_t seed = 1) {
-  std::mt19937_64 rng(seed);
-  std::normal_distribution<double> noise(0.0, noise_m);
+  Rng rng(seed);
   RawTrajectory r;
   for (double t = 0.0; t < duration_s; t += 1.0 / rate_hz) {
     Vec3 p = start;
     for (const auto& m : reaches) p = p + m.offset_at(t);
     if (noise_m > 0.0) {
-      for (double& c : p) c += noise(rng);
+      for (double& c : p) c += rng.normal(0.0, noise_m);
     }
     r.t_s.push_back(t);
     r.position_m.push_back(p);

@@ -8,9 +8,9 @@
 
 #include <cmath>
 #include <nlohmann/json.hpp>
-#include <random>
 #include <utility>
 
+#include "fitting/core/random.hpp"
 #include "fitting/correction_threshold_fit.hpp"
 #include "parameter_sets.hpp"
 #include "synthetic_chasing.hpp"
@@ -38,14 +38,12 @@ TEST(ReachLawFit, ExactLineAndUniformSpread) {
   EXPECT_NEAR(likely.a_s_per_m, 0.4, 1e-4);
   EXPECT_NEAR(likely.b_s, 0.3, 1e-4);
 
-  std::mt19937_64 rng(3);
-  std::uniform_real_distribution<double> u(-1, 1), dist(0, 0.8);
-  std::normal_distribution<double> noise(0, 0.02);
+  Rng rng(3);
   l.clear();
   d.clear();
   for (int i = 0; i < 5000; ++i) {
-    l.push_back(dist(rng));
-    const double jitter = 0.1 * u(rng), measured = noise(rng);  // in this order on every compiler
+    l.push_back(rng.uniform(0, 0.8));
+    const double jitter = 0.1 * rng.uniform(-1, 1), measured = rng.normal(0, 0.02);
     d.push_back(0.5 * l.back() + 0.25 + jitter + measured);
   }
   d[0] = 5.0;  // a merged pair or a missed primary: trimmed, not fitted
@@ -73,13 +71,13 @@ TEST(ReachLawFit, TooFewOrDegenerateReachesAreClearErrors) {
 }
 
 TEST(TargetJitterFit, RecoversAJumpAndFallsBackWithFewNearReaches) {
-  std::mt19937_64 rng(5);
-  std::uniform_real_distribution<double> u(-1, 1), dist(0.01, 0.2);
+  Rng rng(5);
+  const auto u = [&] { return rng.uniform(-1, 1); };
   std::vector<EndpointSample> samples;
   for (int i = 0; i < 3000; ++i) {
-    const double l = dist(rng);
+    const double l = rng.uniform(0.01, 0.2);
     const double eps = l <= 0.06 ? 0.4 * l : 0.04;
-    samples.push_back({l, {eps * u(rng), eps * u(rng), eps * u(rng)}});
+    samples.push_back({l, {eps * u(), eps * u(), eps * u()}});
   }
   const auto fit = fit_target_jitter(samples);
   EXPECT_TRUE(fit.piecewise);
@@ -89,7 +87,7 @@ TEST(TargetJitterFit, RecoversAJumpAndFallsBackWithFewNearReaches) {
 
   auto with_outliers = samples;  // 5 % wrong matches: errors of 10-30 cm, scattered in distance
   for (std::size_t i = 0; i < with_outliers.size(); i += 20) {
-    with_outliers[i].error_m = {0.1 + 0.2 * std::abs(u(rng)), -0.15, 0.05};
+    with_outliers[i].error_m = {0.1 + 0.2 * std::abs(u()), -0.15, 0.05};
   }
   const auto robust = fit_target_jitter(with_outliers);
   EXPECT_NEAR(robust.h, 0.4, 0.03);

@@ -9,9 +9,9 @@
 #include <complex>
 #include <limits>
 #include <numbers>
-#include <random>
 
 #include "fitting/butterworth.hpp"
+#include "fitting/core/random.hpp"
 
 namespace chaserig::fitting {
 namespace {
@@ -137,10 +137,9 @@ TEST(Preprocess, MalformedInputGivesClearErrors) {
 
 TEST(Preprocess, EstimatesWhitePositionNoise) {
   RawTrajectory r = line(5000, 240.0, 0.1);
-  std::mt19937_64 rng(3);
-  std::normal_distribution<double> noise(0.0, 0.5e-3);
+  Rng rng(3);
   for (Vec3& p : r.position_m) {
-    for (double& c : p) c += noise(rng);
+    for (double& c : p) c += rng.normal(0.0, 0.5e-3);
   }
   const Preprocessed p = preprocess(r);
   EXPECT_NEAR(estimate_position_noise_m(p.segments[0]), 0.5e-3, 0.05e-3);

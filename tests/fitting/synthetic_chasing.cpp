@@ -5,7 +5,8 @@
 
 #include <algorithm>
 #include <cmath>
-#include <random>
+
+#include "fitting/core/random.hpp"
 
 namespace chaserig::fitting::synthetic {
 namespace {
@@ -26,18 +27,17 @@ Submovement make_submovement(double onset_s, double duration_s, const Vec3& star
 
 SyntheticSession simulate_session(const ModelParams& params, std::uint64_t seed,
                                   const SessionSpec& spec) {
-  std::mt19937_64 rng(seed);
-  std::uniform_real_distribution<double> interval(spec.min_interval_s, spec.max_interval_s);
-  std::uniform_real_distribution<double> x(spec.margin_m, spec.screen_width_m - spec.margin_m);
-  std::uniform_real_distribution<double> y(spec.margin_m, spec.screen_height_m - spec.margin_m);
+  Rng rng(seed);
   const Vec3 centre{spec.screen_width_m / 2, spec.screen_height_m / 2, spec.hover_z_m};
   ChasingSubject subject(params, seed ^ 0x9e3779b97f4a7c15ULL, centre);
   SyntheticSession session;
   session.initial_hand = centre;
   subject.on_reach_planned([&](const PlannedReach& r) { session.reaches.push_back(r); });
   double t = 0.5;
-  for (int i = 0; t < spec.duration_s; ++i, t += interval(rng)) {
-    const double px = x(rng), py = y(rng);
+  for (int i = 0; t < spec.duration_s;
+       ++i, t += rng.uniform(spec.min_interval_s, spec.max_interval_s)) {
+    const double px = rng.uniform(spec.margin_m, spec.screen_width_m - spec.margin_m),
+                 py = rng.uniform(spec.margin_m, spec.screen_height_m - spec.margin_m);
     subject.show_target(i, t, {px, py, spec.hover_z_m});
     session.stimuli.push_back({i, t, {px, py, 0.0}});
   }
@@ -50,8 +50,7 @@ SyntheticSession simulate_session(const ModelParams& params, std::uint64_t seed,
 
 RawTrajectory sample_trajectory(const SyntheticSession& session, double duration_s,
                                 const Sampling& sampling) {
-  std::mt19937_64 rng(sampling.seed);
-  std::normal_distribution<double> noise(0.0, sampling.noise_m);
+  Rng rng(sampling.seed);
   const auto& reaches = session.reaches;  // in onset order
   RawTrajectory raw;
   const auto n = static_cast<std::size_t>(duration_s * sampling.rate_hz);
@@ -69,7 +68,7 @@ RawTrajectory sample_trajectory(const SyntheticSession& session, double duration
     for (std::size_t k = first; k < reaches.size() && reaches[k].onset_s <= t; ++k) {
       p = p + reaches[k].offset_at(t);
     }
-    for (double& c : p) c += noise(rng);
+    for (double& c : p) c += rng.normal(0.0, sampling.noise_m);
     raw.t_s.push_back(t);
     raw.position_m.push_back(p);
   }
@@ -84,20 +83,20 @@ PerturbedSubmovements perturb(const std::vector<Submovement>& truth, std::uint64
     int source;
   };
   if (truth.empty()) return {};
-  std::mt19937_64 rng(seed);
-  std::uniform_real_distribution<double> unit(0.0, 1.0);
-  std::normal_distribution<double> normal(0.0, 1.0);
+  Rng rng(seed);
+  const auto unit = [&] { return rng.uniform(0.0, 1.0); };
+  const auto normal = [&] { return rng.normal(0.0, 1.0); };
 
   std::vector<Item> items;
   for (std::size_t i = 0; i < truth.size(); ++i) {
     const Submovement& t = truth[i];
-    const bool missed = t.amplitude_m < p.drop_below_m && unit(rng) < p.drop_probability;
+    const bool missed = t.amplitude_m < p.drop_below_m && rng.chance(p.drop_probability);
     if (missed) continue;
-    if (t.amplitude_m >= p.split_above_m && unit(rng) < p.split_probability) {
+    if (t.amplitude_m >= p.split_above_m && rng.chance(p.split_probability)) {
       // Two overlapping pulses through a via point off the straight path (feature 4's shape).
       const Vec3 d = t.displacement_m;
       const Vec3 side{-d[1], d[0], 0.0};
-      const Vec3 via = t.start_m + 0.55 * d + (0.15 * unit(rng)) * side;
+      const Vec3 via = t.start_m + 0.55 * d + (0.15 * unit()) * side;
       items.push_back({t.onset_s, 0.6 * t.duration_s, via, static_cast<int>(i)});
       items.push_back(
           {t.onset_s + 0.35 * t.duration_s, 0.65 * t.duration_s, t.end_m(), static_cast<int>(i)});
@@ -108,23 +107,23 @@ PerturbedSubmovements perturb(const std::vector<Submovement>& truth, std::uint64
   const double t0 = truth.front().onset_s, t1 = truth.back().end_s();
   const int n_spurious = static_cast<int>(std::lround(p.spurious_per_s * (t1 - t0)));
   for (int k = 0; k < n_spurious; ++k) {
-    const double onset = t0 + unit(rng) * (t1 - t0);
+    const double onset = t0 + unit() * (t1 - t0);
     // Its goal is the chain's goal just before it plus a small random step.
     Vec3 before = truth.front().start_m;
     for (const Item& it : items) {
       if (it.onset_s <= onset) before = it.goal;
     }
-    Vec3 dir{normal(rng), normal(rng), 0.3 * normal(rng)};
-    const double amp = 0.002 + 0.008 * unit(rng);
+    Vec3 dir{normal(), normal(), 0.3 * normal()};
+    const double amp = 0.002 + 0.008 * unit();
     const Vec3 goal = before + (amp / norm(dir)) * dir;
-    items.push_back({onset, 0.1 + 0.15 * unit(rng), goal, -1});
+    items.push_back({onset, 0.1 + 0.15 * unit(), goal, -1});
     std::stable_sort(items.begin(), items.end(),
                      [](const Item& a, const Item& b) { return a.onset_s < b.onset_s; });
   }
   for (Item& it : items) {
-    it.onset_s += p.onset_sd_s * normal(rng);
-    it.duration_s = std::max(0.03, it.duration_s + p.duration_sd_s * normal(rng));
-    for (double& g : it.goal) g += p.endpoint_sd_m * normal(rng);
+    it.onset_s += p.onset_sd_s * normal();
+    it.duration_s = std::max(0.03, it.duration_s + p.duration_sd_s * normal());
+    for (double& g : it.goal) g += p.endpoint_sd_m * normal();
   }
   std::stable_sort(items.begin(), items.end(),
                    [](const Item& a, const Item& b) { return a.onset_s < b.onset_s; });

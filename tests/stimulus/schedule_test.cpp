@@ -46,6 +46,32 @@ TEST(Schedule, DeterministicBySeedWhateverTheLength) {
   EXPECT_NE(generate_schedule(o, d, std::nullopt, 30.0)[0].x_m, a[0].x_m);
 }
 
+// A recorded seed must give the same targets in every build (gcc and libstdc++ here, clang for
+// the sanitizer suite, libc++ elsewhere): these values were printed with %.17g from one build and
+// are hard-coded, so a change of distribution or draw order shows up as a failure.
+TEST(Schedule, FixedSeedGivesFixedTargets) {
+  ScheduleOptions o;
+  o.seed = 2024;
+  const auto s = generate_schedule(o, calibration::DisplayGeometry{}, 4, std::nullopt);
+  struct Expected {
+    double onset_s, duration_s, x_m, y_m;
+  };
+  const Expected expected[] = {
+      {0, 1.0190269999999999, 0.67432899999999996, 0.15575800000000001},
+      {1.0190269999999999, 0.60144600000000004, 0.054865999999999998, 0.10581599999999999},
+      {1.6204730000000001, 1.5046759999999999, 0.49529400000000001, 0.14294299999999999},
+      {3.125149, 0.90134599999999998, 0.49551000000000001, 0.28991899999999998},
+  };
+  ASSERT_EQ(s.size(), 4u);
+  for (std::size_t i = 0; i < s.size(); ++i) {
+    EXPECT_EQ(s[i].index, static_cast<int>(i));
+    EXPECT_EQ(s[i].onset_s, expected[i].onset_s) << i;
+    EXPECT_EQ(s[i].duration_s, expected[i].duration_s) << i;
+    EXPECT_EQ(s[i].x_m, expected[i].x_m) << i;
+    EXPECT_EQ(s[i].y_m, expected[i].y_m) << i;
+  }
+}
+
 TEST(Schedule, DurationCutsTheLastTarget) {
   const auto s = generate_schedule({}, {}, std::nullopt, 10.0);
   EXPECT_NEAR(schedule_end_s(s), 10.0, 1e-9);
