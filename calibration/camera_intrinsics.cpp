@@ -7,6 +7,8 @@
 #include <stdexcept>
 #include <string>
 
+#include "fitting/core/statistics.hpp"
+
 namespace chaserig::calibration {
 namespace {
 
@@ -90,9 +92,7 @@ IntrinsicsResult calibrate_intrinsics(const PatternLayout& board,
     }
     out.camera.rms_px = std::sqrt(sum_sq / static_cast<double>(points));
 
-    std::vector<double> sorted = out.view_rms_px;
-    std::sort(sorted.begin(), sorted.end());
-    const double limit = std::max(options.max_view_rms_px, 3.0 * sorted[sorted.size() / 2]);
+    const double limit = std::max(options.max_view_rms_px, 3.0 * median(out.view_rms_px));
     const auto worst = std::max_element(out.view_rms_px.begin(), out.view_rms_px.end());
     if (*worst <= limit) return out;
     // Drop the worst view only: one bad view inflates every other view's error.

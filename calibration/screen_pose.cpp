@@ -10,6 +10,8 @@
 #include <stdexcept>
 #include <string>
 
+#include "fitting/core/statistics.hpp"
+
 namespace chaserig::calibration {
 namespace {
 
@@ -117,10 +119,7 @@ ScreenPose estimate_screen_pose(const CameraModel& camera, const PatternLayout& 
   ScreenPose out;
   out.T_screen_from_camera = solve(camera, matches);
   auto residuals = corner_residuals_mm(camera, out.T_screen_from_camera, matches);
-  std::vector<double> sorted = residuals;
-  std::nth_element(sorted.begin(), sorted.begin() + static_cast<long>(sorted.size() / 2),
-                   sorted.end());
-  const double limit_mm = std::max(options.tag_outlier_mm, 5.0 * sorted[sorted.size() / 2]);
+  const double limit_mm = std::max(options.tag_outlier_mm, 5.0 * median(residuals));
   std::vector<Match> kept;
   for (size_t i = 0; i < matches.size(); ++i) {
     const double worst = *std::max_element(residuals.begin() + static_cast<long>(4 * i),

@@ -6,8 +6,8 @@
 #include <nlohmann/json.hpp>
 #include <stdexcept>
 
+#include "fitting/core/statistics.hpp"
 #include "fitting/correction_threshold_fit.hpp"
-#include "fitting/sample_statistics.hpp"
 
 namespace chaserig::fitting {
 

@@ -8,6 +8,7 @@
 #include <stdexcept>
 
 #include "fitting/butterworth.hpp"
+#include "fitting/core/statistics.hpp"
 
 namespace chaserig::fitting {
 namespace {
@@ -20,12 +21,6 @@ std::string fmt(double v) {
 
 bool finite(const Vec3& p) {
   return std::isfinite(p[0]) && std::isfinite(p[1]) && std::isfinite(p[2]);
-}
-
-double median(std::vector<double> v) {
-  const auto mid = v.begin() + static_cast<std::ptrdiff_t>(v.size() / 2);
-  std::nth_element(v.begin(), mid, v.end());
-  return *mid;
 }
 
 // Central differences inside, one-sided at the two ends.

@@ -8,7 +8,7 @@
 #include <tuple>
 #include <utility>
 
-#include "fitting/sample_statistics.hpp"
+#include "fitting/core/statistics.hpp"
 
 namespace chaserig::fitting {
 namespace {

@@ -7,7 +7,7 @@
 #include <stdexcept>
 #include <string>
 
-#include "fitting/sample_statistics.hpp"
+#include "fitting/core/statistics.hpp"
 
 namespace chaserig::fitting {
 namespace {

@@ -7,6 +7,8 @@
 #include <nlohmann/json.hpp>
 #include <stdexcept>
 
+#include "fitting/core/statistics.hpp"
+
 namespace chaserig::stimulus {
 
 std::vector<double> FrameLog::intervals_s() const {
@@ -20,9 +22,8 @@ std::vector<double> FrameLog::intervals_s() const {
 double FrameLog::measured_refresh_hz() const {
   std::vector<double> dt = intervals_s();
   if (dt.empty()) return 0.0;
-  std::nth_element(dt.begin(), dt.begin() + static_cast<std::ptrdiff_t>(dt.size() / 2), dt.end());
-  const double median = dt[dt.size() / 2];
-  return median > 0.0 ? 1.0 / median : 0.0;
+  const double median_s = median(std::move(dt));
+  return median_s > 0.0 ? 1.0 / median_s : 0.0;
 }
 
 double FrameLog::period_s() const {

@@ -8,6 +8,7 @@
 
 #include "acquisition/dataset/file_io.hpp"
 #include "acquisition/dataset/session_reader.hpp"
+#include "fitting/core/statistics.hpp"
 
 namespace chaserig::acquisition {
 
@@ -125,8 +126,7 @@ CsvImportResult import_csv(const std::filesystem::path& csv, const CsvImportOpti
   r.paths = out;
   std::vector<double> dt;
   for (std::size_t i = 1; i < t_s.size(); ++i) dt.push_back(t_s[i] - t_s[i - 1]);
-  std::nth_element(dt.begin(), dt.begin() + static_cast<std::ptrdiff_t>(dt.size() / 2), dt.end());
-  const double median_dt = dt[dt.size() / 2];
+  const double median_dt = median(std::move(dt));
   if (!(median_dt > 0.0)) {
     throw std::runtime_error(csv.string() + ": time column " + std::to_string(o.time_col) +
                              " does not advance (median step 0)");

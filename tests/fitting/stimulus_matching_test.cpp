@@ -6,10 +6,10 @@
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
-#include <algorithm>
 #include <cmath>
 #include <map>
 
+#include "fitting/core/statistics.hpp"
 #include "synthetic_chasing.hpp"
 
 namespace chaserig::fitting {
@@ -238,8 +238,7 @@ TEST_F(MatchingGroundTruth, PerturbedSubmovementsStillMatch) {
   for (const auto& s : m.stimuli) {
     if (s.reached()) rt.push_back(*s.reaction_time_s());
   }
-  std::nth_element(rt.begin(), rt.begin() + rt.size() / 2, rt.end());
-  EXPECT_NEAR(rt[rt.size() / 2], 0.155, 0.003);
+  EXPECT_NEAR(median(rt), 0.155, 0.003);
 }
 
 }  // namespace
