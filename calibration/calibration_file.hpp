@@ -8,7 +8,7 @@
 #include <string>
 #include <vector>
 
-#include "fitting/vec3.hpp"
+#include "fitting/core/vec3.hpp"
 
 namespace chaserig::calibration {
 
@@ -36,7 +36,7 @@ std::string utc_now_iso8601();
 // The scale of T's 3x3 block (1 for a rigid transform).
 double transform_scale(const Eigen::Matrix4d& T);
 
-inline fitting::Vec3 apply(const Eigen::Matrix4d& T, const fitting::Vec3& p) {
+inline Vec3 apply(const Eigen::Matrix4d& T, const Vec3& p) {
   return {T(0, 0) * p[0] + T(0, 1) * p[1] + T(0, 2) * p[2] + T(0, 3),
           T(1, 0) * p[0] + T(1, 1) * p[1] + T(1, 2) * p[2] + T(1, 3),
           T(2, 0) * p[0] + T(2, 1) * p[1] + T(2, 2) * p[2] + T(2, 3)};

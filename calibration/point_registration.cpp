@@ -12,7 +12,6 @@
 #include "fitting/core/random.hpp"
 
 namespace chaserig::calibration {
-using fitting::operator-;
 
 namespace {
 
@@ -45,7 +44,7 @@ Eigen::Matrix4d fit(const std::vector<PointPair>& pairs, const std::vector<size_
 std::vector<double> residuals_mm(const std::vector<PointPair>& pairs, const Eigen::Matrix4d& T) {
   std::vector<double> out;
   for (const auto& pair : pairs)
-    out.push_back(1e3 * fitting::norm(apply(T, pair.capture_m) - pair.screen_m));
+    out.push_back(1e3 * norm(apply(T, pair.capture_m) - pair.screen_m));
   return out;
 }
 

@@ -6,13 +6,13 @@
 #include <string>
 #include <vector>
 
-#include "fitting/vec3.hpp"
+#include "fitting/core/vec3.hpp"
 
 namespace chaserig::calibration {
 
 struct PointPair {
-  fitting::Vec3 capture_m;  // in the capture (tracker) frame
-  fitting::Vec3 screen_m;   // the same physical point in the screen frame
+  Vec3 capture_m;  // in the capture (tracker) frame
+  Vec3 screen_m;   // the same physical point in the screen frame
 };
 
 struct RegistrationOptions {

@@ -5,9 +5,6 @@
 #include <cmath>
 
 namespace chaserig::calibration {
-using fitting::operator+;
-using fitting::operator-;
-using fitting::operator*;
 
 std::optional<StillPoint> still_average(std::span<const TimedPoint> samples,
                                         const StillWindowOptions& options) {
@@ -20,7 +17,7 @@ std::optional<StillPoint> still_average(std::span<const TimedPoint> samples,
   const auto window = samples.subspan(first);
   if (static_cast<int>(window.size()) < options.min_samples) return std::nullopt;
 
-  fitting::Vec3 sum{0, 0, 0};
+  Vec3 sum{0, 0, 0};
   for (const auto& s : window) {
     for (double c : s.position_m) {
       if (!std::isfinite(c)) return std::nullopt;
@@ -31,7 +28,7 @@ std::optional<StillPoint> still_average(std::span<const TimedPoint> samples,
   out.samples = static_cast<int>(window.size());
   out.mean_m = (1.0 / static_cast<double>(window.size())) * sum;
   for (const auto& s : window) {
-    out.spread_mm = std::max(out.spread_mm, 1e3 * fitting::norm(s.position_m - out.mean_m));
+    out.spread_mm = std::max(out.spread_mm, 1e3 * norm(s.position_m - out.mean_m));
   }
   if (out.spread_mm > options.max_spread_mm) return std::nullopt;
   return out;

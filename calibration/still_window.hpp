@@ -6,13 +6,13 @@
 #include <optional>
 #include <span>
 
-#include "fitting/vec3.hpp"
+#include "fitting/core/vec3.hpp"
 
 namespace chaserig::calibration {
 
 struct TimedPoint {
-  int64_t time_ns = 0;       // rig clock
-  fitting::Vec3 position_m;  // NaN components mark a lost sample
+  int64_t time_ns = 0;  // rig clock
+  Vec3 position_m;      // NaN components mark a lost sample
 };
 
 struct StillWindowOptions {
@@ -22,7 +22,7 @@ struct StillWindowOptions {
 };
 
 struct StillPoint {
-  fitting::Vec3 mean_m;
+  Vec3 mean_m;
   double spread_mm = 0.0;  // the largest distance of a window sample from the mean
   int samples = 0;
 };

@@ -27,11 +27,11 @@ class TargetWatch {
 
   // Feeds one admitted sample; the still point once the target has been held.
   std::optional<cal::StillPoint> add(const acq::Sample& s) {
-    const fitting::Vec3 p = s.valid ? s.position_m : fitting::Vec3{kNaN, kNaN, kNaN};
+    const Vec3 p = s.valid ? s.position_m : Vec3{kNaN, kNaN, kNaN};
     if (!moved_) {
       if (!s.valid) return std::nullopt;
       if (!has_start_) start_ = p, has_start_ = true;
-      if (1e3 * fitting::norm(fitting::operator-(p, start_)) < options_.min_move_mm) {
+      if (1e3 * norm(p - start_) < options_.min_move_mm) {
         return std::nullopt;
       }
       moved_ = true;
@@ -47,7 +47,7 @@ class TargetWatch {
 
  private:
   const PointCaptureOptions& options_;
-  fitting::Vec3 start_{};  // where the fingertip was when the target appeared
+  Vec3 start_{};  // where the fingertip was when the target appeared
   bool has_start_ = false;
   bool moved_ = false;
   std::vector<cal::TimedPoint> window_;

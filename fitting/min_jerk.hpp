@@ -2,7 +2,7 @@
 // acceleration shapes, and a reach in 3-D built from them. Everything in seconds and metres.
 #pragma once
 
-#include "fitting/vec3.hpp"
+#include "fitting/core/vec3.hpp"
 
 namespace chaserig::fitting {
 

@@ -5,7 +5,7 @@
 #include <string>
 #include <vector>
 
-#include "fitting/vec3.hpp"
+#include "fitting/core/vec3.hpp"
 
 namespace chaserig::fitting {
 

@@ -2,7 +2,7 @@
 // (the session's `latency` time base) and its centre in the screen frame.
 #pragma once
 
-#include "fitting/vec3.hpp"
+#include "fitting/core/vec3.hpp"
 
 namespace chaserig::fitting {
 

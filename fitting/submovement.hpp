@@ -4,7 +4,7 @@
 
 #include <optional>
 
-#include "fitting/vec3.hpp"
+#include "fitting/core/vec3.hpp"
 
 namespace chaserig::fitting {
 

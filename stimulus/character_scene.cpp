@@ -56,7 +56,7 @@ bool CharacterScene::step() {
   moved_.reset();
 
   const double t_s = acquisition::seconds_from_ns(clock_.now() - t0_);
-  const fitting::Vec3 hand = subject_.position_at(t_s);
+  const Vec3 hand = subject_.position_at(t_s);
   hand_ = {hand[0], hand[1]};
 
   const double px_per_m = display_.width_px / display_.width_m;

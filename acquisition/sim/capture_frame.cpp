@@ -5,8 +5,7 @@
 
 namespace chaserig::acquisition {
 
-CaptureFrame::CaptureFrame(const fitting::Vec3& origin_m, double rx_rad, double ry_rad,
-                           double rz_rad)
+CaptureFrame::CaptureFrame(const Vec3& origin_m, double rx_rad, double ry_rad, double rz_rad)
     : origin_m_(origin_m) {
   const double cx = std::cos(rx_rad), sx = std::sin(rx_rad);
   const double cy = std::cos(ry_rad), sy = std::sin(ry_rad);
@@ -20,9 +19,9 @@ CaptureFrame::CaptureFrame(const fitting::Vec3& origin_m, double rx_rad, double 
   }
 }
 
-fitting::Vec3 CaptureFrame::from_screen(const fitting::Vec3& p_screen) const {
-  const fitting::Vec3 d = fitting::operator-(p_screen, origin_m_);
-  fitting::Vec3 out{};
+Vec3 CaptureFrame::from_screen(const Vec3& p_screen) const {
+  const Vec3 d = p_screen - origin_m_;
+  Vec3 out{};
   for (size_t i = 0; i < 3; ++i) {
     out[i] = rows_[i][0] * d[0] + rows_[i][1] * d[1] + rows_[i][2] * d[2];
   }

@@ -4,7 +4,7 @@
 
 #include <array>
 
-#include "fitting/vec3.hpp"
+#include "fitting/core/vec3.hpp"
 
 namespace chaserig::acquisition {
 
@@ -13,14 +13,14 @@ class CaptureFrame {
   CaptureFrame() = default;  // the screen frame itself
   // Origin in the screen frame (metres) and orientation as rotations about the screen's x, y, z
   // axes (radians), applied in that order: R = Rz Ry Rx.
-  CaptureFrame(const fitting::Vec3& origin_m, double rx_rad, double ry_rad, double rz_rad);
+  CaptureFrame(const Vec3& origin_m, double rx_rad, double ry_rad, double rz_rad);
 
   // A screen-frame point in capture coordinates: R^T (p - origin).
-  fitting::Vec3 from_screen(const fitting::Vec3& p_screen) const;
+  Vec3 from_screen(const Vec3& p_screen) const;
 
  private:
-  fitting::Vec3 origin_m_{0, 0, 0};
-  std::array<fitting::Vec3, 3> rows_{{{1, 0, 0}, {0, 1, 0}, {0, 0, 1}}};  // R^T
+  Vec3 origin_m_{0, 0, 0};
+  std::array<Vec3, 3> rows_{{{1, 0, 0}, {0, 1, 0}, {0, 0, 1}}};  // R^T
 };
 
 }  // namespace chaserig::acquisition

@@ -82,7 +82,7 @@ class SimSource final : public Source {
       const std::uint64_t seq = k_++;
       const double t_s = seconds_from_ns(t - t0_);
       watch_targets(t);
-      const fitting::Vec3 p = subject_.position_at(t_s);
+      const Vec3 p = subject_.position_at(t_s);
       // Every random draw happens for every sample, so options change only what they govern.
       const double sd_m = opt_.noise_mm * 1e-3;
       const double n0 = noise_rng_.normal(0.0, sd_m), n1 = noise_rng_.normal(0.0, sd_m),
@@ -96,7 +96,7 @@ class SimSource final : public Source {
       out.device_time_ns = std::nullopt;
       out.sequence = seq;
       out.valid = t_s >= occluded_until_s_;
-      const fitting::Vec3 c = opt_.frame.from_screen(p);
+      const Vec3 c = opt_.frame.from_screen(p);
       out.position_m = {c[0] + n0, c[1] + n1, c[2] + n2};
       return ReadStatus::Ok;
     }
@@ -110,7 +110,7 @@ class SimSource final : public Source {
   }
 
  private:
-  static fitting::Vec3 hand_start(const SourceContext& ctx, const SimOptions& o) {
+  static Vec3 hand_start(const SourceContext& ctx, const SimOptions& o) {
     return {ctx.rest_position_m[0], ctx.rest_position_m[1], o.hover_mm * 1e-3};
   }
 
@@ -131,7 +131,7 @@ class SimSource final : public Source {
     pending_.clear();
     ctx_.targets->targets_shown_until(t, pending_);
     for (const auto& g : pending_) {
-      const fitting::Vec3 pos{g.position_m[0], g.position_m[1], opt_.hover_mm * 1e-3};
+      const Vec3 pos{g.position_m[0], g.position_m[1], opt_.hover_mm * 1e-3};
       const double onset_s = seconds_from_ns(g.onset_ns - t0_);
       subject_.show_target(g.index, onset_s, pos);
       if (truth_) keep_truth([&] { truth_->add_target({g.index, onset_s, pos}); });

@@ -46,7 +46,7 @@ SimTruthParts sim_truth_parts(const SessionPaths& paths) {
 }
 
 SimTruthWriter::SimTruthWriter(SessionPaths paths, const fitting::ModelParams& params,
-                               fitting::Vec3 initial_hand, const SimTruthInfo& info)
+                               Vec3 initial_hand, const SimTruthInfo& info)
     : paths_(std::move(paths)) {
   const SimTruthParts parts = sim_truth_parts(paths_);
   fs::create_directories(parts.head.parent_path());
@@ -80,7 +80,7 @@ void SimTruthWriter::add_reach(const fitting::PlannedReach& r) {
                           {"duration", r.duration_s},
                           {"start", r.start},
                           {"displacement", r.displacement},
-                          {"amplitude", fitting::norm(r.displacement)},
+                          {"amplitude", norm(r.displacement)},
                           {"target", r.target_index},
                           {"corrective", r.corrective}});
 }

@@ -15,7 +15,7 @@ namespace chaserig::acquisition {
 struct SimTruthTarget {
   int index;
   double onset_s;
-  fitting::Vec3 position_m;
+  Vec3 position_m;
 };
 
 struct SimTruthInfo {
@@ -37,7 +37,7 @@ SimTruthParts sim_truth_parts(const SessionPaths& paths);
 // dataset_description.json. Errors (a full disk) throw std::runtime_error naming the file.
 class SimTruthWriter {
  public:
-  SimTruthWriter(SessionPaths paths, const fitting::ModelParams& params, fitting::Vec3 initial_hand,
+  SimTruthWriter(SessionPaths paths, const fitting::ModelParams& params, Vec3 initial_hand,
                  const SimTruthInfo& info);
   void add_reach(const fitting::PlannedReach& r);
   void add_target(const SimTruthTarget& t);

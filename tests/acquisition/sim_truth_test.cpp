@@ -29,7 +29,7 @@ class SimTruth : public ::testing::Test {
 };
 
 const SimTruthInfo kInfo{7, 1000.0, 0.5, 20.0};
-const fitting::Vec3 kHand{0.44, 0.25, 0.02};
+const Vec3 kHand{0.44, 0.25, 0.02};
 
 // A seeded 10-minute session fed to the writer as the sim source feeds it; returns what the
 // subject planned and the targets shown, as a caller keeping the whole history would see them.
@@ -82,7 +82,7 @@ std::string one_piece_text(const Fed& fed) {
                                  {"duration", r.duration_s},
                                  {"start", r.start},
                                  {"displacement", r.displacement},
-                                 {"amplitude", fitting::norm(r.displacement)},
+                                 {"amplitude", norm(r.displacement)},
                                  {"target", r.target_index},
                                  {"corrective", r.corrective}};
     text += (i ? ",\n    " : "\n    ") + item.dump();
@@ -110,7 +110,7 @@ TEST_F(SimTruth, StreamedTruthIsWhatTheSubjectPlannedInTheOnePieceLayout) {
   for (std::size_t i = 0; i < fed.reaches.size(); ++i) {
     const auto& j = truth["reaches"][i];
     EXPECT_EQ(j["onset"].get<double>(), fed.reaches[i].onset_s) << i;  // exact: round-trip
-    EXPECT_EQ(j["displacement"].get<fitting::Vec3>(), fed.reaches[i].displacement) << i;
+    EXPECT_EQ(j["displacement"].get<std::array<double, 3>>(), fed.reaches[i].displacement) << i;
     EXPECT_EQ(j["target"].get<int>(), fed.reaches[i].target_index) << i;
   }
   ASSERT_EQ(truth["targets"].size(), fed.targets.size());

@@ -29,8 +29,7 @@ double mapping_error_mm(const Eigen::Matrix4d& fit, const Eigen::Matrix4d& truth
                         const std::vector<PointPair>& pairs) {
   double worst = 0.0;
   for (const auto& p : pairs) {
-    worst = std::max(worst, 1e3 * fitting::norm(fitting::operator-(apply(fit, p.capture_m),
-                                                                   apply(truth, p.capture_m))));
+    worst = std::max(worst, 1e3 * norm(apply(fit, p.capture_m) - apply(truth, p.capture_m)));
   }
   return worst;
 }
@@ -140,8 +139,8 @@ TEST(PointTable, ReadsCommaTabAndSpaceSeparatedPairsAndNamesBadLines) {
                          "-1e-3 2 3 4 5 6\n";
   const auto pairs = read_point_table(path);
   ASSERT_EQ(pairs.size(), 3u);
-  EXPECT_EQ(pairs[0].capture_m, (fitting::Vec3{0.1, 0.2, 0.3}));
-  EXPECT_EQ(pairs[1].screen_m, (fitting::Vec3{4, 5, 6}));
+  EXPECT_EQ(pairs[0].capture_m, (Vec3{0.1, 0.2, 0.3}));
+  EXPECT_EQ(pairs[1].screen_m, (Vec3{4, 5, 6}));
   EXPECT_EQ(pairs[2].capture_m[0], -1e-3);
   std::ofstream(path) << "0.1,0.2,0.3,0.4,0.5\n";
   EXPECT_THROW(read_point_table(path), std::runtime_error);
@@ -189,7 +188,7 @@ TEST(Apply, MapsCapturePointsThroughTheTransform) {
   const Eigen::Matrix4d T = known_transform(1.0);
   const Eigen::Vector4d p(0.1, -0.2, 0.3, 1.0);
   const Eigen::Vector4d q = T * p;
-  const fitting::Vec3 out = apply(T, {0.1, -0.2, 0.3});
+  const Vec3 out = apply(T, {0.1, -0.2, 0.3});
   EXPECT_NEAR(out[0], q.x(), 1e-15);
   EXPECT_NEAR(out[1], q.y(), 1e-15);
   EXPECT_NEAR(out[2], q.z(), 1e-15);
