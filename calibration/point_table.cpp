@@ -1,11 +1,13 @@
-// Parses the point-pair table line by line, and writes one.
+// Parses the point-pair table line by line (through the shared delimited-text reader), and
+// writes one.
 #include "calibration/point_table.hpp"
 
-#include <cmath>
 #include <fstream>
 #include <iomanip>
 #include <sstream>
 #include <stdexcept>
+
+#include "fitting/core/delimited_text.hpp"
 
 namespace chaserig::calibration {
 
@@ -16,39 +18,26 @@ std::vector<PointPair> read_point_table(const std::string& path) {
 }
 
 std::vector<PointPair> parse_point_table(std::istream& in, const std::string& path) {
+  std::ostringstream text;
+  text << in.rdbuf();
   std::vector<PointPair> pairs;
-  std::string line;
-  for (int number = 1; std::getline(in, line); ++number) {
+  const auto lines = split_lines(text.str()).lines;
+  for (std::size_t i = 0; i < lines.size(); ++i) {
+    const std::string& line = lines[i];
     const auto first = line.find_first_not_of(" \t\r");
     if (first == std::string::npos || line[first] == '#') continue;
     if (line.compare(first, 9, "capture_x") == 0) continue;
-    for (char& c : line) {
-      if (c == ',' || c == '\t' || c == ';' || c == '\r') c = ' ';
+    // Hand-made tables mix tabs and blanks: a tab separates like any other whitespace here.
+    const Delimiter d = detect_delimiter(line);
+    const auto fields = split_fields(line, d == Delimiter::kTab ? Delimiter::kWhitespace : d);
+    if (fields.size() != 6) {
+      throw line_error(path, i + 1, "expected 6 numbers (capture x y z, screen x y z in metres)");
     }
-    std::istringstream fields(line);
     double v[6];
-    int count = 0;
-    std::string token;
-    while (fields >> token) {
-      if (count == 6) {
-        count = 7;
-        break;
+    for (std::size_t k = 0; k < 6; ++k) {
+      if (!parse_finite_double(fields[k], v[k])) {
+        throw line_error(path, i + 1, "'" + fields[k] + "' is not a number");
       }
-      size_t used = 0;
-      try {
-        v[count] = std::stod(token, &used);
-      } catch (const std::exception&) {
-        used = 0;
-      }
-      if (used != token.size() || !std::isfinite(v[count])) {
-        throw std::runtime_error(path + ":" + std::to_string(number) + ": '" + token +
-                                 "' is not a number");
-      }
-      ++count;
-    }
-    if (count != 6) {
-      throw std::runtime_error(path + ":" + std::to_string(number) +
-                               ": expected 6 numbers (capture x y z, screen x y z in metres)");
     }
     pairs.push_back({{v[0], v[1], v[2]}, {v[3], v[4], v[5]}});
   }

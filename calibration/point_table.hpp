@@ -12,7 +12,7 @@
 
 namespace chaserig::calibration {
 
-// Throws std::runtime_error naming the file and line of the first malformed line.
+// Throws InputError "FILE:LINE: ..." for the first malformed line.
 std::vector<PointPair> read_point_table(const std::string& path);
 std::vector<PointPair> parse_point_table(std::istream& in, const std::string& where);
 // Writes pairs in the format read_point_table reads, with a header line; throws on a write error.

@@ -6,52 +6,18 @@
 #include <cmath>
 #include <stdexcept>
 
-#include "acquisition/dataset/file_io.hpp"
 #include "acquisition/dataset/session_reader.hpp"
+#include "fitting/core/delimited_text.hpp"
 #include "fitting/core/statistics.hpp"
 
 namespace chaserig::acquisition {
 
 namespace {
 
-std::vector<std::string> split_fields(const std::string& line, char delimiter) {
-  std::vector<std::string> out;
-  if (delimiter == ' ') {
-    std::size_t i = 0;
-    while (i < line.size()) {
-      while (i < line.size() && (line[i] == ' ' || line[i] == '\t')) ++i;
-      if (i >= line.size()) break;
-      std::size_t j = i;
-      while (j < line.size() && line[j] != ' ' && line[j] != '\t') ++j;
-      out.push_back(line.substr(i, j - i));
-      i = j;
-    }
-    return out;
-  }
-  std::size_t pos = 0;
-  for (;;) {
-    const auto d = line.find(delimiter, pos);
-    std::string f = line.substr(pos, d == std::string::npos ? std::string::npos : d - pos);
-    const auto b = f.find_first_not_of(" \t\"");
-    const auto e = f.find_last_not_of(" \t\"");
-    out.push_back(b == std::string::npos ? "" : f.substr(b, e - b + 1));
-    if (d == std::string::npos) break;
-    pos = d + 1;
-  }
-  return out;
-}
-
-char detect_delimiter(const std::string& line) {
-  for (char d : {'\t', ',', ';'}) {
-    if (line.find(d) != std::string::npos) return d;
-  }
-  return ' ';
-}
-
 bool all_numeric(const std::vector<std::string>& fields) {
   double v;
   for (const auto& f : fields) {
-    if (!f.empty() && !parse_double(f, v) && f != "nan" && f != "NaN") return false;
+    if (!f.empty() && !parse_finite_double(f, v) && f != "nan" && f != "NaN") return false;
   }
   return !fields.empty();
 }
@@ -63,16 +29,7 @@ CsvImportResult import_csv(const std::filesystem::path& csv, const CsvImportOpti
   if (o.pos_cols.size() < 2 || o.pos_cols.size() > 3) {
     throw std::invalid_argument("--pos-cols: give 2 or 3 columns");
   }
-  const std::string text = read_text_file(csv);
-  std::vector<std::string> lines;
-  for (std::size_t pos = 0; pos < text.size();) {
-    const auto end = text.find('\n', pos);
-    std::string line = text.substr(pos, end == std::string::npos ? std::string::npos : end - pos);
-    if (!line.empty() && line.back() == '\r') line.pop_back();
-    lines.push_back(line);
-    if (end == std::string::npos) break;
-    pos = end + 1;
-  }
+  const std::vector<std::string> lines = read_lines(csv).lines;
   std::size_t first = 0;
   if (o.skip_rows >= 0) {
     first = static_cast<std::size_t>(o.skip_rows);
@@ -84,7 +41,7 @@ CsvImportResult import_csv(const std::filesystem::path& csv, const CsvImportOpti
     }
   }
   if (first >= lines.size()) throw std::runtime_error(csv.string() + ": no data rows");
-  const char delimiter = detect_delimiter(lines[first]);
+  const Delimiter delimiter = detect_delimiter(lines[first]);
   const int max_col = std::max(o.time_col, *std::max_element(o.pos_cols.begin(), o.pos_cols.end()));
 
   std::vector<double> t_s;
@@ -92,28 +49,29 @@ CsvImportResult import_csv(const std::filesystem::path& csv, const CsvImportOpti
   std::vector<bool> valid;
   for (std::size_t i = first; i < lines.size(); ++i) {
     if (lines[i].find_first_not_of(" \t") == std::string::npos) continue;
-    const std::string where = csv.string() + ":" + std::to_string(i + 1) + ": ";
     const auto f = split_fields(lines[i], delimiter);
     if (static_cast<int>(f.size()) < max_col) {
-      throw std::runtime_error(where + "has " + std::to_string(f.size()) + " columns, column " +
-                               std::to_string(max_col) + " is needed");
+      throw line_error(csv, i + 1,
+                       "has " + std::to_string(f.size()) + " columns, column " +
+                           std::to_string(max_col) + " is needed");
     }
     double t = 0.0;
-    if (!parse_double(f[static_cast<std::size_t>(o.time_col - 1)], t)) {
-      throw std::runtime_error(where + "time column " + std::to_string(o.time_col) +
-                               " is not a number: '" + f[static_cast<std::size_t>(o.time_col - 1)] +
-                               "'");
+    if (!parse_finite_double(f[static_cast<std::size_t>(o.time_col - 1)], t)) {
+      throw line_error(csv, i + 1,
+                       "time column " + std::to_string(o.time_col) + " is not a number: '" +
+                           f[static_cast<std::size_t>(o.time_col - 1)] + "'");
     }
     t *= o.time_scale;
     if (!t_s.empty() && t < t_s.back()) {
-      throw std::runtime_error(where + "time goes backwards (" + std::to_string(t) + " s after " +
-                               std::to_string(t_s.back()) + " s)");
+      throw line_error(csv, i + 1,
+                       "time goes backwards (" + std::to_string(t) + " s after " +
+                           std::to_string(t_s.back()) + " s)");
     }
     std::array<double, 3> p{};
     bool ok = true;
     for (std::size_t k = 0; k < o.pos_cols.size(); ++k) {
       double v = 0.0;
-      ok = ok && parse_double(f[static_cast<std::size_t>(o.pos_cols[k] - 1)], v);
+      ok = ok && parse_finite_double(f[static_cast<std::size_t>(o.pos_cols[k] - 1)], v);
       p[k] = v * o.pos_scale;
     }
     t_s.push_back(t);

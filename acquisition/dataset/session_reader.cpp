@@ -2,13 +2,13 @@
 // A last line without its newline is an interrupted write: dropped with a warning, not an error.
 #include "acquisition/dataset/session_reader.hpp"
 
-#include <charconv>
 #include <cmath>
 #include <fstream>
 #include <optional>
 #include <stdexcept>
 
 #include "acquisition/dataset/file_io.hpp"
+#include "fitting/core/delimited_text.hpp"
 
 namespace chaserig::acquisition {
 
@@ -16,32 +16,8 @@ namespace fs = std::filesystem;
 
 namespace {
 
-struct Lines {
-  std::vector<std::string> lines;
-  bool last_complete = true;
-};
-
-Lines read_lines(const fs::path& path) {
-  const std::string text = read_text_file(path);
-  Lines out;
-  std::size_t pos = 0;
-  while (pos < text.size()) {
-    const auto end = text.find('\n', pos);
-    if (end == std::string::npos) {
-      out.lines.push_back(text.substr(pos));
-      out.last_complete = false;
-      break;
-    }
-    std::string line = text.substr(pos, end - pos);
-    if (!line.empty() && line.back() == '\r') line.pop_back();
-    out.lines.push_back(std::move(line));
-    pos = end + 1;
-  }
-  return out;
-}
-
 [[noreturn]] void fail(const fs::path& path, std::size_t line, const std::string& what) {
-  throw std::runtime_error(path.string() + ":" + std::to_string(line) + ": " + what);
+  throw line_error(path, line, what);
 }
 
 std::size_t column_of(const std::vector<std::string>& names, const std::string& name,
@@ -54,37 +30,17 @@ std::size_t column_of(const std::vector<std::string>& names, const std::string& 
 
 }  // namespace
 
-std::vector<std::string> split_tsv(const std::string& line) {
-  std::vector<std::string> fields;
-  std::size_t pos = 0;
-  for (;;) {
-    const auto tab = line.find('\t', pos);
-    fields.push_back(line.substr(pos, tab == std::string::npos ? std::string::npos : tab - pos));
-    if (tab == std::string::npos) break;
-    pos = tab + 1;
-  }
-  return fields;
-}
-
-bool parse_double(const std::string& s, double& out) {
-  const char* begin = s.data();
-  const char* end = s.data() + s.size();
-  if (begin != end && *begin == '+') ++begin;
-  const auto [ptr, ec] = std::from_chars(begin, end, out);
-  return ec == std::errc() && ptr == end && std::isfinite(out);
-}
-
 std::vector<Channel> read_channels(const fs::path& path) {
-  const Lines file = read_lines(path);
+  const TextLines file = read_lines(path);
   if (file.lines.empty()) throw std::runtime_error(path.string() + ": empty channels file");
-  const auto header = split_tsv(file.lines[0]);
+  const auto header = split_fields(file.lines[0], Delimiter::kTab);
   const std::size_t name = column_of(header, "name", path);
   const std::size_t type = column_of(header, "type", path);
   const std::size_t units = column_of(header, "units", path);
   std::vector<Channel> channels;
   for (std::size_t i = 1; i < file.lines.size(); ++i) {
     if (file.lines[i].empty()) continue;
-    const auto f = split_tsv(file.lines[i]);
+    const auto f = split_fields(file.lines[i], Delimiter::kTab);
     if (f.size() != header.size()) {
       fail(path, i + 1,
            "expected " + std::to_string(header.size()) + " columns, got " +
@@ -124,12 +80,12 @@ MotionRecording read_motion(const fs::path& motion_tsv) {
     }
   }
 
-  const Lines file = read_lines(motion_tsv);
+  const TextLines file = read_lines(motion_tsv);
   for (std::size_t i = 0; i < file.lines.size(); ++i) {
     const std::size_t line_no = i + 1;
     const bool last = i + 1 == file.lines.size();
     if (file.lines[i].empty()) continue;
-    const auto f = split_tsv(file.lines[i]);
+    const auto f = split_fields(file.lines[i], Delimiter::kTab);
     try {
       if (f.size() != names.size()) {
         fail(motion_tsv, line_no,
@@ -137,7 +93,8 @@ MotionRecording read_motion(const fs::path& motion_tsv) {
                  std::to_string(f.size()));
       }
       double t = 0.0;
-      if (!parse_double(f[lat], t)) fail(motion_tsv, line_no, "bad latency '" + f[lat] + "'");
+      if (!parse_finite_double(f[lat], t))
+        fail(motion_tsv, line_no, "bad latency '" + f[lat] + "'");
       if (!rec.latency_s.empty() && t < rec.latency_s.back()) {
         fail(motion_tsv, line_no,
              "latency goes backwards (" + f[lat] + " after " +
@@ -149,7 +106,7 @@ MotionRecording read_motion(const fs::path& motion_tsv) {
         const std::string& s = f[pos[k]];
         if (s == "n/a") {
           valid = false;
-        } else if (!parse_double(s, p[k])) {
+        } else if (!parse_finite_double(s, p[k])) {
           fail(motion_tsv, line_no, "bad value '" + s + "' in column " + names[pos[k]]);
         }
       }
@@ -166,9 +123,9 @@ MotionRecording read_motion(const fs::path& motion_tsv) {
 }
 
 std::vector<TargetEvent> read_events(const fs::path& path) {
-  const Lines file = read_lines(path);
+  const TextLines file = read_lines(path);
   if (file.lines.empty()) throw std::runtime_error(path.string() + ": empty events file");
-  const auto header = split_tsv(file.lines[0]);
+  const auto header = split_fields(file.lines[0], Delimiter::kTab);
   const std::size_t onset = column_of(header, "onset", path);
   const std::size_t duration = column_of(header, "duration", path);
   const std::size_t type = column_of(header, "trial_type", path);
@@ -184,7 +141,7 @@ std::vector<TargetEvent> read_events(const fs::path& path) {
   for (std::size_t i = 1; i < file.lines.size(); ++i) {
     if (file.lines[i].empty()) continue;
     const bool truncated = i + 1 == file.lines.size() && !file.last_complete;
-    const auto f = split_tsv(file.lines[i]);
+    const auto f = split_fields(file.lines[i], Delimiter::kTab);
     if (f.size() != header.size()) {
       if (truncated) break;
       fail(path, i + 1,
@@ -195,7 +152,7 @@ std::vector<TargetEvent> read_events(const fs::path& path) {
     TargetEvent e;
     e.index = static_cast<int>(events.size());
     auto number = [&](std::size_t col, double& out) {
-      if (!parse_double(f[col], out)) {
+      if (!parse_finite_double(f[col], out)) {
         fail(path, i + 1, "bad value '" + f[col] + "' in column " + header[col]);
       }
     };

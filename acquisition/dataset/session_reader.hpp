@@ -24,14 +24,9 @@ struct MotionRecording {
   std::vector<std::string> warnings;  // e.g. a truncated last row from an interrupted run
 };
 
-// Throws std::runtime_error "FILE:LINE: ..." on a malformed file. Latency must not decrease.
+// Throws InputError "FILE:LINE: ..." on a malformed file. Latency must not decrease.
 MotionRecording read_motion(const std::filesystem::path& motion_tsv);
 std::vector<Channel> read_channels(const std::filesystem::path& channels_tsv);
 std::vector<TargetEvent> read_events(const std::filesystem::path& events_tsv);
-
-// Splits one TSV line at tabs.
-std::vector<std::string> split_tsv(const std::string& line);
-// Parses a finite double; false on anything else (n/a, nan, text).
-bool parse_double(const std::string& s, double& out);
 
 }  // namespace chaserig::acquisition

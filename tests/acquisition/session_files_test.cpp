@@ -8,6 +8,7 @@
 #include "acquisition/dataset/session_format.hpp"
 #include "acquisition/dataset/session_reader.hpp"
 #include "acquisition/dataset/session_writer.hpp"
+#include "fitting/core/delimited_text.hpp"
 
 namespace chaserig::acquisition {
 namespace {
@@ -55,7 +56,8 @@ TEST_F(SessionFiles, WritesAndReadsBack) {
   EXPECT_EQ(rec.channels[3].name, "finger_z");
   EXPECT_EQ(rec.channels[3].tracked_point, "finger");
   const std::string first = read_text_file(paths().motion_tsv()).substr(0, 40);
-  EXPECT_EQ(split_tsv(first.substr(0, first.find('\n'))).size(), rec.channels.size());
+  EXPECT_EQ(split_fields(first.substr(0, first.find('\n')), Delimiter::kTab).size(),
+            rec.channels.size());
 
   const auto j = read_json_file(paths().motion_json());
   for (const char* key :
@@ -148,10 +150,10 @@ TEST(SessionFormat, RowsOfHugeValuesAreWrittenWhole) {
   // fixed-size buffer once).
   const std::string row = motion_row(1e30, {4.4e40, -1.0, 0.5}, true);
   EXPECT_EQ(row.back(), '\n');
-  const auto fields = split_tsv(row.substr(0, row.size() - 1));
+  const auto fields = split_fields(row.substr(0, row.size() - 1), Delimiter::kTab);
   ASSERT_EQ(fields.size(), 4u);
   double v = 0;
-  ASSERT_TRUE(parse_double(fields[1], v)) << fields[1];
+  ASSERT_TRUE(parse_finite_double(fields[1], v)) << fields[1];
   EXPECT_DOUBLE_EQ(v, 4.4e40);
   TargetEvent e;
   e.onset_s = 1e200;
