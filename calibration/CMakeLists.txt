@@ -8,7 +8,6 @@ add_library(chaserig_calibration
   display_geometry.cpp
   tag_render.cpp
   pattern_layout.cpp
-  json_fields.cpp
   layout_json.cpp
   camera_model.cpp
   camera_intrinsics.cpp

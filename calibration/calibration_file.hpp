@@ -24,10 +24,11 @@ struct CalibrationFile {
   std::string device;   // what was calibrated: a device URI, or the input files
 };
 
-// Reads and validates; throws std::runtime_error naming the file and the field.
+// Reads and validates; throws InputError naming the file and the field.
 CalibrationFile read_calibration(const std::string& path);
 // The same checks on JSON already parsed; `where` names it in messages.
 CalibrationFile calibration_from_json(const nlohmann::json& json, const std::string& where);
+// Written atomically (a crash leaves the old file or the new one); throws OutputError.
 void write_calibration(const std::string& path, const CalibrationFile& calibration);
 
 // The current UTC time as ISO 8601, for `created`.

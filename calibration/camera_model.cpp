@@ -2,12 +2,11 @@
 #include "calibration/camera_model.hpp"
 
 #include <opencv2/calib3d.hpp>
-#include <stdexcept>
 
-#include "calibration/json_fields.hpp"
+#include "fitting/core/json_file.hpp"
 
 namespace chaserig::calibration {
-namespace jf = json_fields;
+namespace jf = chaserig::json;
 
 std::vector<cv::Point2d> undistort_normalized(const CameraModel& camera,
                                               const std::vector<cv::Point2d>& pixels) {
@@ -20,7 +19,7 @@ std::vector<cv::Point2d> undistort_normalized(const CameraModel& camera,
 }
 
 CameraModel read_camera(const std::string& path) {
-  return camera_from_json(jf::read_file(path), path);
+  return camera_from_json(read_json_file(path), path);
 }
 
 CameraModel camera_from_json(const nlohmann::json& json, const std::string& path) {
@@ -28,7 +27,7 @@ CameraModel camera_from_json(const nlohmann::json& json, const std::string& path
   camera.width = jf::integer(jf::member(json, "width", path), path + ": width");
   camera.height = jf::integer(jf::member(json, "height", path), path + ": height");
   if (camera.width <= 0 || camera.height <= 0) {
-    throw std::runtime_error(path + ": width and height must be positive");
+    throw InputError(path + ": width and height must be positive");
   }
   const auto& k = jf::array(jf::member(json, "K", path), 3, path + ": K");
   for (int r = 0; r < 3; ++r) {
@@ -40,7 +39,7 @@ CameraModel camera_from_json(const nlohmann::json& json, const std::string& path
   }
   if (!(camera.K(0, 0) > 0) || !(camera.K(1, 1) > 0) || camera.K(2, 2) != 1.0 ||
       camera.K(1, 0) != 0.0 || camera.K(2, 0) != 0.0 || camera.K(2, 1) != 0.0) {
-    throw std::runtime_error(path + ": K: expected [[fx,0,cx],[0,fy,cy],[0,0,1]] with fx, fy > 0");
+    throw InputError(path + ": K: expected [[fx,0,cx],[0,fy,cy],[0,0,1]] with fx, fy > 0");
   }
   const auto& dist = jf::array(jf::member(json, "dist", path), 5, path + ": dist");
   for (int i = 0; i < 5; ++i) {
@@ -54,7 +53,7 @@ CameraModel camera_from_json(const nlohmann::json& json, const std::string& path
 void write_camera(const std::string& path, const CameraModel& camera) {
   nlohmann::json k = nlohmann::json::array();
   for (int r = 0; r < 3; ++r) k.push_back({camera.K(r, 0), camera.K(r, 1), camera.K(r, 2)});
-  jf::write_file(
+  write_json_atomically(
       path,
       {{"width", camera.width},
        {"height", camera.height},

@@ -3,9 +3,8 @@
 
 #include <cmath>
 #include <nlohmann/json.hpp>
-#include <stdexcept>
 
-#include "calibration/json_fields.hpp"
+#include "fitting/core/json_file.hpp"
 
 namespace chaserig::calibration {
 
@@ -18,14 +17,14 @@ std::array<double, 2> DisplayGeometry::m_from_px(double u_px, double v_px) const
 }
 
 DisplayGeometry display_from_json(const nlohmann::json& j, const std::string& where) {
-  if (!j.is_object()) throw std::runtime_error(where + ": a display must be a JSON object");
+  if (!j.is_object()) throw InputError(where + ": a display must be a JSON object");
   DisplayGeometry d;
   auto pixels = [&](const char* key, int& out) {
     if (!j.contains(key)) return;
     const auto& v = j.at(key);
     if (!v.is_number_integer() || v.get<long long>() < 1 || v.get<long long>() > 100000) {
-      throw std::runtime_error(where + ": field '" + key + "' must be a whole number of pixels " +
-                               "in [1, 100000], got " + v.dump());
+      throw InputError(where + ": field '" + key + "' must be a whole number of pixels " +
+                       "in [1, 100000], got " + v.dump());
     }
     out = v.get<int>();
   };
@@ -34,8 +33,8 @@ DisplayGeometry display_from_json(const nlohmann::json& j, const std::string& wh
     const auto& v = j.at(key);
     if (!v.is_number() || !std::isfinite(v.get<double>()) || v.get<double>() <= 0.0 ||
         v.get<double>() > 100.0) {
-      throw std::runtime_error(where + ": field '" + key + "' must be a length in metres in " +
-                               "(0, 100], got " + v.dump());
+      throw InputError(where + ": field '" + key + "' must be a length in metres in " +
+                       "(0, 100], got " + v.dump());
     }
     out = v.get<double>();
   };
@@ -54,7 +53,7 @@ nlohmann::json display_to_json(const DisplayGeometry& d) {
 }
 
 DisplayGeometry load_display(const std::filesystem::path& path) {
-  return display_from_json(json_fields::read_file(path.string()), path.string());
+  return display_from_json(read_json_file(path), path.string());
 }
 
 }  // namespace chaserig::calibration

@@ -2,12 +2,11 @@
 #include "calibration/layout_json.hpp"
 
 #include <set>
-#include <stdexcept>
 
-#include "calibration/json_fields.hpp"
+#include "fitting/core/json_file.hpp"
 
 namespace chaserig::calibration {
-namespace jf = json_fields;
+namespace jf = chaserig::json;
 
 namespace {
 
@@ -57,26 +56,25 @@ PatternLayout layout_from_json(const nlohmann::json& json, const std::string& wh
     TagPlacement tag;
     tag.id = jf::integer(jf::member(tags[i], "id", at), at + ".id");
     if (tag.id < 0 || tag.id >= family.code_count()) {
-      throw std::runtime_error(at + ".id: " + std::to_string(tag.id) + " is not in " +
-                               layout.family);
+      throw InputError(at + ".id: " + std::to_string(tag.id) + " is not in " + layout.family);
     }
     if (!ids.insert(tag.id).second) {
-      throw std::runtime_error(at + ".id: " + std::to_string(tag.id) + " appears twice");
+      throw InputError(at + ".id: " + std::to_string(tag.id) + " appears twice");
     }
     tag.corners_px = corners_from_json(jf::member(tags[i], "corners_px", at), at + ".corners_px");
     tag.corners_m = corners_from_json(jf::member(tags[i], "corners_m", at), at + ".corners_m");
     layout.tags.push_back(tag);
   }
-  if (layout.tags.empty()) throw std::runtime_error(where + ": tags: the layout has no tags");
+  if (layout.tags.empty()) throw InputError(where + ": tags: the layout has no tags");
   return layout;
 }
 
 PatternLayout read_layout(const std::string& path) {
-  return layout_from_json(jf::read_file(path), path);
+  return layout_from_json(read_json_file(path), path);
 }
 
 void write_layout(const std::string& path, const PatternLayout& layout) {
-  jf::write_file(path, layout_to_json(layout));
+  write_json_atomically(path, layout_to_json(layout));
 }
 
 }  // namespace chaserig::calibration

@@ -4,10 +4,10 @@
 #include <filesystem>
 #include <iostream>
 
-#include "acquisition/dataset/file_io.hpp"
 #include "experiments/commands.hpp"
 #include "experiments/session_fit.hpp"
 #include "experiments/session_runner.hpp"
+#include "fitting/core/json_file.hpp"
 
 namespace chaserig::experiments {
 
@@ -84,13 +84,13 @@ void add_demo_command(CLI::App& app) {
       const auto fit_json = fit_session(fit);
       const auto fit_file = fit_json_path(fit.motion_tsv);
       std::filesystem::create_directories(fit_file.parent_path());
-      acquisition::write_json_atomically(fit_file, fit_json);
+      write_json_atomically(fit_file, fit_json);
       std::cout << "fit       " << fit_file.string() << ": " << fit_json["submovements"].size()
                 << " submovements, E_normalized " << fit_json["e_normalized"].get<double>() << "\n";
       const auto model = fit_model_files({fit_file});
       auto model_file = fit_file;
       model_file.replace_filename(result.paths.prefix() + "_model.json");
-      acquisition::write_json_atomically(model_file, fitting::model_fit_to_json(model));
+      write_json_atomically(model_file, fitting::model_fit_to_json(model));
       std::cout << "model     " << model_file.string() << "\n\n";
       print_parameter_table(fitting::ModelParams{}, model, std::cout);
     } catch (const std::runtime_error& e) {

@@ -3,9 +3,9 @@
 #include <CLI/CLI.hpp>
 #include <iostream>
 
-#include "acquisition/dataset/file_io.hpp"
 #include "experiments/commands.hpp"
 #include "experiments/session_fit.hpp"
+#include "fitting/core/json_file.hpp"
 
 namespace chaserig::experiments {
 
@@ -57,7 +57,7 @@ void add_fit_command(CLI::App& app) {
     const auto fit = fit_session(req);
     if (!fs::path(a->out).parent_path().empty())
       fs::create_directories(fs::path(a->out).parent_path());
-    acquisition::write_json_atomically(a->out, fit);
+    write_json_atomically(a->out, fit);
     for (const auto& w : fit["warnings"])
       std::cerr << "chaserig: warning: " << w.get<std::string>() << "\n";
     std::cout << "fit       " << a->out << ": " << fit["submovements"].size() << " submovements, "
@@ -80,7 +80,7 @@ void add_model_command(CLI::App& app) {
   fit->callback([files, out] {
     const std::vector<fs::path> paths(files->begin(), files->end());
     const auto model = fit_model_files(paths);
-    acquisition::write_json_atomically(*out, fitting::model_fit_to_json(model));
+    write_json_atomically(*out, fitting::model_fit_to_json(model));
     std::cout << "model     " << *out << "\n";
     print_model(model, std::cout);
   });

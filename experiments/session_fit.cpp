@@ -5,8 +5,8 @@
 #include <stdexcept>
 
 #include "acquisition/dataset/bids_paths.hpp"
-#include "acquisition/dataset/file_io.hpp"
 #include "acquisition/dataset/session_reader.hpp"
+#include "fitting/core/json_file.hpp"
 #include "fitting/fit_file.hpp"
 
 namespace chaserig::experiments {
@@ -106,12 +106,11 @@ DatasetFitResult fit_dataset(const fs::path& dataset, const fitting::DecomposeOp
   const fs::path root = dataset / "derivatives" / "chaserig-fit";
   fs::create_directories(root);
   if (!fs::exists(root / "dataset_description.json")) {
-    acq::write_json_atomically(
-        root / "dataset_description.json",
-        {{"Name", "ChaseRig submovement fits"},
-         {"BIDSVersion", "1.9.0"},
-         {"DatasetType", "derivative"},
-         {"GeneratedBy", {{{"Name", "chaserig fit"}, {"Version", "0.1.0"}}}}});
+    write_json_atomically(root / "dataset_description.json",
+                          {{"Name", "ChaseRig submovement fits"},
+                           {"BIDSVersion", "1.9.0"},
+                           {"DatasetType", "derivative"},
+                           {"GeneratedBy", {{{"Name", "chaserig fit"}, {"Version", "0.1.0"}}}}});
   }
   for (std::size_t i = 0; i < fits.size(); ++i) {
     if (!fits[i].error.empty()) {
@@ -123,8 +122,7 @@ DatasetFitResult fit_dataset(const fs::path& dataset, const fitting::DecomposeOp
       const auto stimuli = events ? stimuli_of(*events) : std::vector<fitting::Stimulus>{};
       const fs::path out = fit_json_path(readable[i]);
       fs::create_directories(out.parent_path());
-      acq::write_json_atomically(out,
-                                 fit_json(fits[i].result, stimuli, readable[i], recs[i].warnings));
+      write_json_atomically(out, fit_json(fits[i].result, stimuli, readable[i], recs[i].warnings));
       result.written.push_back(out);
     } catch (const std::exception& e) {
       result.failures.push_back(readable[i].string() + ": " + e.what());
@@ -136,7 +134,7 @@ DatasetFitResult fit_dataset(const fs::path& dataset, const fitting::DecomposeOp
 fitting::ModelFit fit_model_files(const std::vector<fs::path>& fit_files) {
   std::vector<fitting::SessionInput> sessions;
   for (const auto& f : fit_files) {
-    sessions.push_back(fitting::session_from_fit_json(acq::read_json_file(f), f.string()));
+    sessions.push_back(fitting::session_from_fit_json(read_json_file(f), f.string()));
   }
   return fitting::fit_model(sessions);
 }

@@ -11,12 +11,12 @@
 #include <stdexcept>
 
 #include "acquisition/clock.hpp"
-#include "acquisition/dataset/file_io.hpp"
 #include "acquisition/dataset/session_reader.hpp"
 #include "acquisition/registry.hpp"
 #include "acquisition/sample_guard.hpp"
 #include "calibration/calibration_file.hpp"
 #include "experiments/commands.hpp"
+#include "fitting/core/json_file.hpp"
 #include "stimulus/frame_log.hpp"
 #include "stimulus/headless_presenter.hpp"
 #include "stimulus/window_display.hpp"
@@ -65,7 +65,7 @@ ReplayStimulus replay_stimulus(const acq::DeviceUri& uri) {
     }
   }
   if (fs::exists(original.events_json())) {
-    const auto sidecar = acq::read_json_file(original.events_json());
+    const auto sidecar = read_json_file(original.events_json());
     if (sidecar.contains("ChaseRig") && sidecar["ChaseRig"].contains("Display")) {
       r.display = calibration::display_from_json(
           sidecar["ChaseRig"]["Display"], original.events_json().string() + " ChaseRig.Display");

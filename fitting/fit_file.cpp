@@ -6,50 +6,22 @@
 #include <nlohmann/json.hpp>
 #include <stdexcept>
 
+#include "fitting/core/json_file.hpp"
+
 namespace chaserig::fitting {
 namespace {
 
 nlohmann::json vec_json(const Vec3& v) { return nlohmann::json::array({v[0], v[1], v[2]}); }
 
-const nlohmann::json& field(const nlohmann::json& obj, const char* key, const std::string& where,
-                            const std::string& path) {
-  if (!obj.is_object() || !obj.contains(key)) {
-    throw std::runtime_error(where + ": missing field '" + path + "." + key + "'");
-  }
-  return obj.at(key);
-}
-
-double number(const nlohmann::json& obj, const char* key, const std::string& where,
-              const std::string& path) {
-  const auto& v = field(obj, key, where, path);
-  if (!v.is_number() || !std::isfinite(v.get<double>())) {
-    throw std::runtime_error(where + ": field '" + path + "." + key + "' must be a finite number");
-  }
-  return v.get<double>();
-}
-
-Vec3 vec(const nlohmann::json& obj, const char* key, const std::string& where,
-         const std::string& path) {
-  const auto& v = field(obj, key, where, path);
-  const std::string name = path + "." + key;
-  if (!v.is_array() || v.size() != 3) {
-    throw std::runtime_error(where + ": field '" + name + "' must be an array [x, y, z]");
-  }
+// A Vec3 member: an array of 3 finite numbers.
+Vec3 vec(const nlohmann::json& obj, const char* key, const std::string& where) {
+  const std::string name = json::member_name(where, key);
+  const auto& v = json::array(json::member(obj, key, where), 3, name);
   Vec3 out;
   for (std::size_t k = 0; k < 3; ++k) {
-    if (!v[k].is_number() || !std::isfinite(v[k].get<double>())) {
-      throw std::runtime_error(where + ": field '" + name + "' must hold finite numbers");
-    }
-    out[k] = v[k].get<double>();
+    out[k] = json::number(v[k], name + "[" + std::to_string(k) + "]");
   }
   return out;
-}
-
-const nlohmann::json& array(const nlohmann::json& fit, const char* key, const std::string& where) {
-  if (!fit.is_object() || !fit.contains(key) || !fit.at(key).is_array()) {
-    throw std::runtime_error(where + ": field '" + key + "' must be an array");
-  }
-  return fit.at(key);
 }
 
 }  // namespace
@@ -88,30 +60,27 @@ nlohmann::json submovements_to_json(const std::vector<Submovement>& submovements
 
 SessionInput session_from_fit_json(const nlohmann::json& fit, const std::string& where) {
   SessionInput session;
-  const auto& subs = array(fit, "submovements", where);
+  const auto& subs = json::array(json::member(fit, "submovements", where),
+                                 json::member_name(where, "submovements"));
   for (std::size_t i = 0; i < subs.size(); ++i) {
-    const std::string path = "submovements[" + std::to_string(i) + "]";
+    const std::string path = where + ": submovements[" + std::to_string(i) + "]";
     Submovement s;
-    s.onset_s = number(subs[i], "onset", where, path);
-    s.duration_s = number(subs[i], "end", where, path) - s.onset_s;
-    if (s.duration_s <= 0.0) {
-      throw std::runtime_error(where + ": field '" + path + ".end' must be after its onset");
-    }
-    s.start_m = vec(subs[i], "start", where, path);
-    s.displacement_m = vec(subs[i], "displacement", where, path);
+    s.onset_s = json::required_number(subs[i], "onset", path);
+    s.duration_s = json::required_number(subs[i], "end", path) - s.onset_s;
+    if (s.duration_s <= 0.0) throw InputError(path + ".end: must be after its onset");
+    s.start_m = vec(subs[i], "start", path);
+    s.displacement_m = vec(subs[i], "displacement", path);
     s.amplitude_m = norm(s.displacement_m);
     s.peak_speed_mps = 1.875 * s.amplitude_m / s.duration_s;
     session.submovements.push_back(s);
   }
-  const auto& stimuli = array(fit, "stimuli", where);
+  const auto& stimuli =
+      json::array(json::member(fit, "stimuli", where), json::member_name(where, "stimuli"));
   for (std::size_t i = 0; i < stimuli.size(); ++i) {
-    const std::string path = "stimuli[" + std::to_string(i) + "]";
-    const auto& index = field(stimuli[i], "index", where, path);
-    if (!index.is_number_integer()) {
-      throw std::runtime_error(where + ": field '" + path + ".index' must be an integer");
-    }
-    session.stimuli.push_back({index.get<int>(), number(stimuli[i], "onset", where, path),
-                               vec(stimuli[i], "position", where, path)});
+    const std::string path = where + ": stimuli[" + std::to_string(i) + "]";
+    const int index = json::integer(json::member(stimuli[i], "index", path), path + ".index");
+    const double onset_s = json::required_number(stimuli[i], "onset", path);
+    session.stimuli.push_back({index, onset_s, vec(stimuli[i], "position", path)});
   }
   return session;
 }

@@ -1,4 +1,4 @@
 # Tests of the shared base library chaserig_core (fitting/core).
 chaserig_test(core
-  SOURCES random_test.cpp statistics_test.cpp delimited_text_test.cpp
+  SOURCES random_test.cpp statistics_test.cpp json_file_test.cpp delimited_text_test.cpp
   LIBS chaserig_core)

@@ -10,8 +10,8 @@
 #include <fstream>
 #include <thread>
 
-#include "acquisition/dataset/file_io.hpp"
 #include "acquisition/dataset/session_reader.hpp"
+#include "fitting/core/json_file.hpp"
 #include "fitting/core/random.hpp"
 #include "test_support.hpp"
 
@@ -57,7 +57,7 @@ TEST(CrashSafety, SigkillLosesAtMostAQuarterSecondAndRecoverCloses) {
     const auto events_json = ses / "motion" / ("sub-01_ses-" + session + "_task-chase_events.json");
     const auto events_tsv = ses / "motion" / ("sub-01_ses-" + session + "_task-chase_events.tsv");
     const double started_at =
-        acquisition::read_json_file(events_json)["ChaseRig"]["StartedAtUnix_s"].get<double>();
+        read_json_file(events_json)["ChaseRig"]["StartedAtUnix_s"].get<double>();
 
     const auto r = run_command(std::string(CHASERIG_EXE) + " recover " + ses.string());
     ASSERT_EQ(r.exit_code, 0) << r.output;
@@ -67,7 +67,7 @@ TEST(CrashSafety, SigkillLosesAtMostAQuarterSecondAndRecoverCloses) {
         << "trial " << trial << ": lost more than 0.25 s of samples";
     // Every sample up to the last one is there, at the device's rate.
     EXPECT_NEAR(static_cast<double>(rec.latency_s.size()), rec.latency_s.back() * 240.0 + 1, 1.0);
-    const auto sidecar = acquisition::read_json_file(events_json);
+    const auto sidecar = read_json_file(events_json);
     EXPECT_TRUE(sidecar["ChaseRig"].contains("Interruption"));
     // The ground truth streamed until the kill is assembled from its parts: every target in the
     // events was seen by the subject (each is handed to the kernel before its event row is).
@@ -75,7 +75,7 @@ TEST(CrashSafety, SigkillLosesAtMostAQuarterSecondAndRecoverCloses) {
                            ("ses-" + session) /
                            ("sub-01_ses-" + session + "_task-chase_truth.json");
     EXPECT_NE(r.output.find("truth"), std::string::npos) << r.output;
-    const auto truth_json = acquisition::read_json_file(truth);
+    const auto truth_json = read_json_file(truth);
     EXPECT_GE(truth_json["targets"].size(), acquisition::read_events(events_tsv).size());
     if (rec.latency_s.back() > 0.5) {
       EXPECT_FALSE(truth_json["reaches"].empty());

@@ -2,9 +2,9 @@
 // invalid sample, reported at the end, and the session goes on (or ends cleanly, data kept).
 #include <gtest/gtest.h>
 
-#include "acquisition/dataset/file_io.hpp"
 #include "acquisition/dataset/session_reader.hpp"
 #include "experiments/session_runner.hpp"
+#include "fitting/core/json_file.hpp"
 #include "test_support.hpp"
 
 namespace chaserig::experiments {
@@ -34,7 +34,7 @@ TEST(DeviceFaults, StallIsAGapAndTheSessionGoesOn) {
     gap = std::max(gap, rec.latency_s[i] - rec.latency_s[i - 1]);
   }
   EXPECT_NEAR(gap, 1.5, 0.02);
-  const auto sidecar = acquisition::read_json_file(r.paths.events_json());
+  const auto sidecar = read_json_file(r.paths.events_json());
   EXPECT_EQ(sidecar["ChaseRig"]["DeviceFaults"]["Stalls"], 1);
 }
 

@@ -2,7 +2,7 @@
 // fitted into derivatives, a model from the fits, the real li-square recordings, and bad input.
 #include <gtest/gtest.h>
 
-#include "acquisition/dataset/file_io.hpp"
+#include "fitting/core/json_file.hpp"
 #include "test_support.hpp"
 
 namespace chaserig {
@@ -24,7 +24,7 @@ TEST(FitCommands, SessionToFitJsonToModel) {
       d + "/sub-1/ses-a/motion/sub-1_ses-a_task-chase_tracksys-sim_motion.tsv";
   auto r = run_command(kExe + " fit " + motion + " --out " + d + "/fit.json");
   ASSERT_EQ(r.exit_code, 0) << r.output;
-  const auto fit = acquisition::read_json_file(d + "/fit.json");
+  const auto fit = read_json_file(d + "/fit.json");
   for (const char* key :
        {"method", "threshold", "e_normalized", "submovements", "targets", "stimuli"}) {
     EXPECT_TRUE(fit.contains(key)) << key;
@@ -46,7 +46,7 @@ TEST(FitCommands, SessionToFitJsonToModel) {
 
   r = run_command(kExe + " model fit " + d + "/fit.json --out " + d + "/model.json");
   ASSERT_EQ(r.exit_code, 0) << r.output;
-  const auto model = acquisition::read_json_file(d + "/model.json");
+  const auto model = read_json_file(d + "/model.json");
   EXPECT_NEAR(model["t_reaction"].get<double>(), 0.155, 0.01);
   EXPECT_TRUE(model["reach"].contains("r2"));
   EXPECT_GT(model["n_submovements"].get<int>(), 100);
@@ -57,7 +57,7 @@ TEST(FitCommands, SessionToFitJsonToModel) {
 
   r = run_command(kExe + " fit " + motion + " --method paper --out " + d + "/paper.json");
   ASSERT_EQ(r.exit_code, 0) << r.output;
-  EXPECT_EQ(acquisition::read_json_file(d + "/paper.json")["method"], "paper");
+  EXPECT_EQ(read_json_file(d + "/paper.json")["method"], "paper");
 
   r = run_command(kExe + " fit " + d);  // the whole dataset, into derivatives
   ASSERT_EQ(r.exit_code, 0) << r.output;
@@ -84,7 +84,7 @@ TEST(FitCommands, RealTrackerRecordingsImportAndFitUnderTheThreshold) {
                                "_task-chase_tracksys-imported_motion.tsv";
     const auto r = run_command(kExe + " fit " + motion + " --out " + d + "/" + ses + ".json");
     ASSERT_EQ(r.exit_code, 0) << r.output;
-    const auto fit = acquisition::read_json_file(d + "/" + ses + ".json");
+    const auto fit = read_json_file(d + "/" + ses + ".json");
     EXPECT_LE(fit["e_normalized"].get<double>(), fit["threshold"].get<double>()) << file;
     EXPECT_GE(fit["submovements"].size(), 2u) << file;
     for (const auto& m : fit["submovements"]) {
@@ -112,7 +112,7 @@ TEST(FitCommands, BadInputIsAClearError) {
   EXPECT_NE(r.output.find("--out"), std::string::npos) << r.output;
   r = run_command(kExe + " fit " + motion + " --method magic --out x.json");
   EXPECT_EQ(r.exit_code, 2) << r.output;
-  acquisition::write_file_atomically(d + "/broken.json", "{\"submovements\": 3}");
+  write_file_atomically(d + "/broken.json", "{\"submovements\": 3}");
   r = run_command(kExe + " model fit " + d + "/broken.json --out " + d + "/m.json");
   EXPECT_EQ(r.exit_code, 3) << r.output;
   EXPECT_NE(r.output.find("broken.json"), std::string::npos) << r.output;

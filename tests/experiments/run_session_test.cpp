@@ -4,10 +4,10 @@
 
 #include <cstdlib>
 
-#include "acquisition/dataset/file_io.hpp"
 #include "acquisition/dataset/session_reader.hpp"
 #include "calibration/calibration_file.hpp"
 #include "experiments/session_runner.hpp"
+#include "fitting/core/json_file.hpp"
 #include "test_support.hpp"
 
 namespace chaserig::experiments {
@@ -39,7 +39,7 @@ TEST(RunSession, RecordsASimSessionWithGroundTruth) {
   ASSERT_GT(events.size(), 10u);
   EXPECT_NEAR(events.back().onset_s + events.back().duration_s, 20.0, 1e-6);
   ASSERT_TRUE(r.truth.has_value());
-  const auto truth = acquisition::read_json_file(*r.truth);
+  const auto truth = read_json_file(*r.truth);
   ASSERT_GT(truth["reaches"].size(), 5u);
   const auto& reach = truth["reaches"][0];
   for (const char* key : {"onset", "duration", "start", "displacement", "target"}) {
@@ -55,13 +55,11 @@ TEST(RunSession, SameSeedSameSession) {
   testing_support::TempDir dir("run_seed");
   const RunResult a = run_session(sim_request(dir.path(), "a"));
   const RunResult b = run_session(sim_request(dir.path(), "b"));
-  EXPECT_EQ(acquisition::read_text_file(a.paths.motion_tsv()),
-            acquisition::read_text_file(b.paths.motion_tsv()));
+  EXPECT_EQ(read_text_file(a.paths.motion_tsv()), read_text_file(b.paths.motion_tsv()));
   auto c_req = sim_request(dir.path(), "c");
   c_req.seed = 12;
   const RunResult c = run_session(c_req);
-  EXPECT_NE(acquisition::read_text_file(a.paths.motion_tsv()),
-            acquisition::read_text_file(c.paths.motion_tsv()));
+  EXPECT_NE(read_text_file(a.paths.motion_tsv()), read_text_file(c.paths.motion_tsv()));
 }
 
 TEST(RunSession, ReplayOfARecordingGivesTheSameSamplesAndEvents) {
@@ -75,10 +73,8 @@ TEST(RunSession, ReplayOfARecordingGivesTheSameSamplesAndEvents) {
   const RunResult again = run_session(replay);
   EXPECT_EQ(again.stop_reason, "end of stream");
   EXPECT_EQ(again.paths.tracksys, "sim");
-  EXPECT_EQ(acquisition::read_text_file(original.paths.motion_tsv()),
-            acquisition::read_text_file(again.paths.motion_tsv()));
-  EXPECT_EQ(acquisition::read_text_file(original.paths.events_tsv()),
-            acquisition::read_text_file(again.paths.events_tsv()));
+  EXPECT_EQ(read_text_file(original.paths.motion_tsv()), read_text_file(again.paths.motion_tsv()));
+  EXPECT_EQ(read_text_file(original.paths.events_tsv()), read_text_file(again.paths.events_tsv()));
 }
 
 TEST(RunSession, CalibrationMapsSamplesIntoTheScreenFrame) {

@@ -9,9 +9,9 @@
 #include <nlohmann/json.hpp>
 #include <string>
 
-#include "acquisition/dataset/file_io.hpp"
 #include "acquisition/dataset/session_reader.hpp"
 #include "experiments/session_runner.hpp"
+#include "fitting/core/json_file.hpp"
 #include "stimulus/gl_window.hpp"
 #include "tests/stimulus/xvfb_display.hpp"
 
@@ -57,13 +57,13 @@ TEST(WindowRun, EventsCarryFramesAndTheSidecarTheFrameFacts) {
       EXPECT_GT(events[k].onset_s, events[k - 1].onset_s);
     }
   }
-  const auto sidecar = acquisition::read_json_file(result.paths.events_json());
+  const auto sidecar = read_json_file(result.paths.events_json());
   EXPECT_GT(sidecar["StimulusPresentation"]["ScreenRefreshRate"].get<double>(), 0.0);
   const auto& rig = sidecar["ChaseRig"];
   EXPECT_EQ(rig["Presenter"], "window");
   EXPECT_TRUE(rig["StimulusDroppedFrames"].is_number_integer());
   EXPECT_GT(rig["StimulusFrames"].get<int>(), 10);
-  const auto motion = acquisition::read_json_file(result.paths.motion_json());
+  const auto motion = read_json_file(result.paths.motion_json());
   EXPECT_FALSE(motion.contains("StimulusDroppedFrames"));
   EXPECT_FALSE(motion.contains("ScreenRefreshRate"));
   ASSERT_TRUE(result.frame_log);

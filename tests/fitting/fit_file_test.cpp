@@ -46,19 +46,20 @@ TEST(FitFile, MalformedFieldsNameTheirPath) {
       {"submovements",
        {{{"onset", 1.0}, {"end", 1.5}, {"start", {0, 0, 0}}, {"displacement", {0.1, 0}}}}},
       {"stimuli", nlohmann::json::array()}};
-  EXPECT_THAT(
-      [&] { session_from_fit_json(fit, "f.json"); },
-      ThrowsMessage<std::runtime_error>(HasSubstr("f.json: field 'submovements[0].displacement'")));
+  EXPECT_THAT([&] { session_from_fit_json(fit, "f.json"); },
+              ThrowsMessage<std::runtime_error>(
+                  HasSubstr("f.json: submovements[0].displacement: expected an array of 3")));
   fit["submovements"][0]["displacement"] = {0.1, 0, 0};
   fit["submovements"][0]["end"] = 0.5;
-  EXPECT_THAT([&] { session_from_fit_json(fit, "f.json"); },
-              ThrowsMessage<std::runtime_error>(HasSubstr("'submovements[0].end' must be after")));
+  EXPECT_THAT(
+      [&] { session_from_fit_json(fit, "f.json"); },
+      ThrowsMessage<std::runtime_error>(HasSubstr("f.json: submovements[0].end: must be after")));
   fit["submovements"][0]["end"] = 1.5;
   fit["stimuli"] = {{{"index", 0}, {"position", {0, 0, 0}}}};
   EXPECT_THAT([&] { session_from_fit_json(fit, "f.json"); },
-              ThrowsMessage<std::runtime_error>(HasSubstr("missing field 'stimuli[0].onset'")));
+              ThrowsMessage<std::runtime_error>(HasSubstr("f.json: stimuli[0].onset: missing")));
   EXPECT_THAT([&] { session_from_fit_json(nlohmann::json::object(), "f.json"); },
-              ThrowsMessage<std::runtime_error>(HasSubstr("'submovements' must be an array")));
+              ThrowsMessage<std::runtime_error>(HasSubstr("f.json: submovements: missing")));
 }
 
 }  // namespace
