@@ -110,7 +110,7 @@ TEST_F(SimTruth, StreamedTruthIsWhatTheSubjectPlannedInTheOnePieceLayout) {
   for (std::size_t i = 0; i < fed.reaches.size(); ++i) {
     const auto& j = truth["reaches"][i];
     EXPECT_EQ(j["onset"].get<double>(), fed.reaches[i].onset_s) << i;  // exact: round-trip
-    EXPECT_EQ(j["displacement"].get<std::array<double, 3>>(), fed.reaches[i].displacement) << i;
+    EXPECT_EQ((j["displacement"].get<std::array<double, 3>>()), fed.reaches[i].displacement) << i;
     EXPECT_EQ(j["target"].get<int>(), fed.reaches[i].target_index) << i;
   }
   ASSERT_EQ(truth["targets"].size(), fed.targets.size());
