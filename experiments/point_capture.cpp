@@ -27,7 +27,7 @@ class TargetWatch {
 
   // Feeds one admitted sample; the still point once the target has been held.
   std::optional<cal::StillPoint> add(const acq::Sample& s) {
-    const Vec3 p = s.valid ? s.position_m : Vec3{kNaN, kNaN, kNaN};
+    const Vec3 p = s.valid ? Vec3{s.position_m} : Vec3{kNaN, kNaN, kNaN};
     if (!moved_) {
       if (!s.valid) return std::nullopt;
       if (!has_start_) start_ = p, has_start_ = true;
