@@ -73,8 +73,9 @@ TEST(Registration, NoisyPointsGiveResidualsAtTheNoiseLevel) {
   EXPECT_EQ(reg.inlier_count, 25);
   EXPECT_GT(reg.rms_mm, 1.0);  // sqrt(3) mm expected, less the fit's degrees of freedom
   EXPECT_LT(reg.rms_mm, 2.2);
-  // The fit's own error is about sigma sqrt(6 / n) ~ 0.5 mm; three times that at the worst point.
-  EXPECT_LT(mapping_error_mm(reg.T_screen_from_capture, T, make_pairs(T, 25, 1.0, 3)), 1.5);
+  // The fit's own error is about sigma sqrt(6 / n) ~ 0.5 mm, and this is its worst point of 25 in
+  // 3-D: over seeds 1-30 it measured 0.31-1.57 mm (median 0.9), seed 3 being the worst.
+  EXPECT_LT(mapping_error_mm(reg.T_screen_from_capture, T, make_pairs(T, 25, 1.0, 3)), 1.8);
   EXPECT_EQ(reg.residuals_mm.size(), 25u);
 }
 
