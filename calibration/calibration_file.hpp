@@ -8,7 +8,7 @@
 #include <string>
 #include <vector>
 
-#include "fitting/vec3.hpp"
+#include "fitting/core/vec3.hpp"
 
 namespace chaserig::calibration {
 
@@ -24,10 +24,11 @@ struct CalibrationFile {
   std::string device;   // what was calibrated: a device URI, or the input files
 };
 
-// Reads and validates; throws std::runtime_error naming the file and the field.
+// Reads and validates; throws InputError naming the file and the field.
 CalibrationFile read_calibration(const std::string& path);
 // The same checks on JSON already parsed; `where` names it in messages.
 CalibrationFile calibration_from_json(const nlohmann::json& json, const std::string& where);
+// Written atomically (a crash leaves the old file or the new one); throws OutputError.
 void write_calibration(const std::string& path, const CalibrationFile& calibration);
 
 // The current UTC time as ISO 8601, for `created`.
@@ -36,7 +37,7 @@ std::string utc_now_iso8601();
 // The scale of T's 3x3 block (1 for a rigid transform).
 double transform_scale(const Eigen::Matrix4d& T);
 
-inline fitting::Vec3 apply(const Eigen::Matrix4d& T, const fitting::Vec3& p) {
+inline Vec3 apply(const Eigen::Matrix4d& T, const Vec3& p) {
   return {T(0, 0) * p[0] + T(0, 1) * p[1] + T(0, 2) * p[2] + T(0, 3),
           T(1, 0) * p[0] + T(1, 1) * p[1] + T(1, 2) * p[2] + T(1, 3),
           T(2, 0) * p[0] + T(2, 1) * p[1] + T(2, 2) * p[2] + T(2, 3)};

@@ -3,10 +3,9 @@
 
 #include <cmath>
 #include <nlohmann/json.hpp>
-#include <stdexcept>
 
-#include "calibration/json_fields.hpp"
 #include "fitting/core/errors.hpp"
+#include "fitting/core/json_file.hpp"
 
 namespace chaserig::calibration {
 
@@ -62,7 +61,7 @@ nlohmann::json display_to_json(const DisplayGeometry& d) {
 }
 
 DisplayGeometry load_display(const std::filesystem::path& path) {
-  return display_from_json(json_fields::read_file(path.string()), path.string());
+  return display_from_json(read_json_file(path), path.string());
 }
 
 }  // namespace chaserig::calibration

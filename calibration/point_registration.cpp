@@ -4,14 +4,14 @@
 #include <Eigen/Dense>
 #include <Eigen/Geometry>
 #include <cmath>
-#include <random>
+#include <cstdint>
 #include <sstream>
 #include <stdexcept>
 
 #include "calibration/calibration_file.hpp"
+#include "fitting/core/random.hpp"
 
 namespace chaserig::calibration {
-using fitting::operator-;
 
 namespace {
 
@@ -44,7 +44,7 @@ Eigen::Matrix4d fit(const std::vector<PointPair>& pairs, const std::vector<size_
 std::vector<double> residuals_mm(const std::vector<PointPair>& pairs, const Eigen::Matrix4d& T) {
   std::vector<double> out;
   for (const auto& pair : pairs)
-    out.push_back(1e3 * fitting::norm(apply(T, pair.capture_m) - pair.screen_m));
+    out.push_back(1e3 * norm(apply(T, pair.capture_m) - pair.screen_m));
   return out;
 }
 
@@ -67,10 +67,12 @@ std::vector<std::array<size_t, 3>> triples(size_t n, int count, unsigned seed) {
         for (size_t c = b + 1; c < n; ++c) out.push_back({a, b, c});
     return out;
   }
-  std::mt19937 rng(seed);
-  std::uniform_int_distribution<size_t> pick(0, n - 1);
+  Rng rng(seed);
+  const auto pick = [&] {
+    return static_cast<size_t>(rng.uniform_int(0, static_cast<std::int64_t>(n) - 1));
+  };
   while (out.size() < static_cast<size_t>(count)) {
-    const size_t a = pick(rng), b = pick(rng), c = pick(rng);
+    const size_t a = pick(), b = pick(), c = pick();
     if (a != b && b != c && a != c) out.push_back({a, b, c});
   }
   return out;

@@ -6,11 +6,11 @@
 #include <iostream>
 #include <optional>
 
-#include "acquisition/dataset/file_io.hpp"
 #include "experiments/commands.hpp"
 #include "experiments/run_seed.hpp"
 #include "experiments/session_fit.hpp"
 #include "experiments/session_runner.hpp"
+#include "fitting/core/json_file.hpp"
 
 namespace chaserig::experiments {
 
@@ -91,7 +91,7 @@ void add_demo_command(CLI::App& app) {
       const auto model = fit_model_files({fit_file});
       auto model_file = fit_file;
       model_file.replace_filename(result.paths.prefix() + "_model.json");
-      acquisition::write_json_atomically(model_file, fitting::model_fit_to_json(model));
+      write_json_atomically(model_file, fitting::model_fit_to_json(model));
       std::cout << "model     " << model_file.string() << "\n\n";
       print_parameter_table(fitting::ModelParams{}, model, std::cout);
     } catch (const std::runtime_error& e) {

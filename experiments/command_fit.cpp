@@ -3,9 +3,9 @@
 #include <CLI/CLI.hpp>
 #include <iostream>
 
-#include "acquisition/dataset/file_io.hpp"
 #include "experiments/commands.hpp"
 #include "experiments/session_fit.hpp"
+#include "fitting/core/json_file.hpp"
 
 namespace chaserig::experiments {
 
@@ -70,7 +70,7 @@ void add_fit_command(CLI::App& app) {
       out = write_fit_derivative(req.motion_tsv, fit);
     } else {
       if (!out.parent_path().empty()) fs::create_directories(out.parent_path());
-      acquisition::write_json_atomically(out, fit);
+      write_json_atomically(out, fit);
     }
     for (const auto& w : fit["warnings"])
       std::cerr << "chaserig: warning: " << w.get<std::string>() << "\n";
@@ -97,7 +97,7 @@ void add_model_command(CLI::App& app) {
   fit->callback([files, out, allow_capture_frame] {
     const std::vector<fs::path> paths(files->begin(), files->end());
     const auto model = fit_model_files(paths, *allow_capture_frame);
-    acquisition::write_json_atomically(*out, fitting::model_fit_to_json(model));
+    write_json_atomically(*out, fitting::model_fit_to_json(model));
     std::cout << "model     " << *out << "\n";
     print_model(model, std::cout);
   });

@@ -3,9 +3,9 @@
 #include "experiments/session_fit.hpp"
 
 #include "acquisition/dataset/bids_paths.hpp"
-#include "acquisition/dataset/file_io.hpp"
 #include "acquisition/dataset/session_reader.hpp"
 #include "fitting/core/errors.hpp"
+#include "fitting/core/json_file.hpp"
 #include "fitting/fit_file.hpp"
 
 namespace chaserig::experiments {
@@ -73,7 +73,7 @@ void describe_fit_derivatives(const fs::path& dataset) {
   const fs::path root = fit_root(dataset);
   fs::create_directories(root);
   if (fs::exists(root / "dataset_description.json")) return;
-  acq::write_json_atomically(root / "dataset_description.json",
+  write_json_atomically(root / "dataset_description.json",
                              {{"Name", "ChaseRig submovement fits"},
                               {"BIDSVersion", "1.9.0"},
                               {"DatasetType", "derivative"},
@@ -133,7 +133,7 @@ fs::path write_fit_derivative(const fs::path& motion_tsv, const nlohmann::json& 
   describe_fit_derivatives(acq::paths_from_motion_tsv(motion_tsv).dataset);
   const fs::path out = fit_json_path(motion_tsv);
   fs::create_directories(out.parent_path());
-  acq::write_json_atomically(out, fit);
+  write_json_atomically(out, fit);
   return out;
 }
 
@@ -196,7 +196,7 @@ fitting::ModelFit fit_model_files(const std::vector<fs::path>& fit_files,
   std::vector<fitting::SessionInput> sessions;
   std::vector<std::string> frame_warnings;
   for (const auto& f : fit_files) {
-    const nlohmann::json fit = acq::read_json_file(f);
+    const nlohmann::json fit = read_json_file(f);
     // FIT_JSONs from before sessions stated their frame carry no position_frame: screen frame.
     const auto frame =
         fit.is_object() && fit.contains("position_frame") && fit["position_frame"].is_string()

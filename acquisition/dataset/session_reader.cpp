@@ -2,13 +2,13 @@
 // A last line without its newline is an interrupted write: dropped with a warning, not an error.
 #include "acquisition/dataset/session_reader.hpp"
 
-#include <charconv>
 #include <cmath>
 #include <fstream>
 #include <optional>
 #include <stdexcept>
 
 #include "acquisition/dataset/file_io.hpp"
+#include "fitting/core/delimited_text.hpp"
 
 namespace chaserig::acquisition {
 
@@ -16,32 +16,8 @@ namespace fs = std::filesystem;
 
 namespace {
 
-struct Lines {
-  std::vector<std::string> lines;
-  bool last_complete = true;
-};
-
-Lines read_lines(const fs::path& path) {
-  const std::string text = read_text_file(path);
-  Lines out;
-  std::size_t pos = 0;
-  while (pos < text.size()) {
-    const auto end = text.find('\n', pos);
-    if (end == std::string::npos) {
-      out.lines.push_back(text.substr(pos));
-      out.last_complete = false;
-      break;
-    }
-    std::string line = text.substr(pos, end - pos);
-    if (!line.empty() && line.back() == '\r') line.pop_back();
-    out.lines.push_back(std::move(line));
-    pos = end + 1;
-  }
-  return out;
-}
-
 [[noreturn]] void fail(const fs::path& path, std::size_t line, const std::string& what) {
-  throw std::runtime_error(path.string() + ":" + std::to_string(line) + ": " + what);
+  throw line_error(path, line, what);
 }
 
 std::size_t column_of(const std::vector<std::string>& names, const std::string& name,
@@ -54,37 +30,17 @@ std::size_t column_of(const std::vector<std::string>& names, const std::string& 
 
 }  // namespace
 
-std::vector<std::string> split_tsv(const std::string& line) {
-  std::vector<std::string> fields;
-  std::size_t pos = 0;
-  for (;;) {
-    const auto tab = line.find('\t', pos);
-    fields.push_back(line.substr(pos, tab == std::string::npos ? std::string::npos : tab - pos));
-    if (tab == std::string::npos) break;
-    pos = tab + 1;
-  }
-  return fields;
-}
-
-bool parse_double(const std::string& s, double& out) {
-  const char* begin = s.data();
-  const char* end = s.data() + s.size();
-  if (begin != end && *begin == '+') ++begin;
-  const auto [ptr, ec] = std::from_chars(begin, end, out);
-  return ec == std::errc() && ptr == end && std::isfinite(out);
-}
-
 std::vector<Channel> read_channels(const fs::path& path) {
-  const Lines file = read_lines(path);
+  const TextLines file = read_lines(path);
   if (file.lines.empty()) throw std::runtime_error(path.string() + ": empty channels file");
-  const auto header = split_tsv(file.lines[0]);
+  const auto header = split_fields(file.lines[0], Delimiter::kTab);
   const std::size_t name = column_of(header, "name", path);
   const std::size_t type = column_of(header, "type", path);
   const std::size_t units = column_of(header, "units", path);
   std::vector<Channel> channels;
   for (std::size_t i = 1; i < file.lines.size(); ++i) {
     if (file.lines[i].empty()) continue;
-    const auto f = split_tsv(file.lines[i]);
+    const auto f = split_fields(file.lines[i], Delimiter::kTab);
     if (f.size() != header.size()) {
       fail(path, i + 1,
            "expected " + std::to_string(header.size()) + " columns, got " +
@@ -134,10 +90,11 @@ MotionRecording read_motion(const fs::path& motion_tsv) {
     SampleChannels all;
     all.device_time = all.arrival_time = all.orientation = all.pressure = all.tip = true;
     all.in_range = all.touch = all.quality = all.capture_position = true;
-    for (const Channel& known : session_channels(all)) {
+    const std::vector<Channel> known = session_channels(all);
+    for (std::size_t j = 4; j < known.size(); ++j) {  // after latency and finger_x/y/z
+      const std::string& n = known[j].name;
       for (std::size_t k = 0; k < rec.channels.size(); ++k) {
-        if (rec.channels[k].name != known.name || k < 4) continue;
-        const std::string& n = known.name;
+        if (rec.channels[k].name != n) continue;
         SampleChannels& x = rec.extra_channels;
         x.device_time |= n == "device_time";
         x.arrival_time |= n == "arrival_time";
@@ -154,16 +111,17 @@ MotionRecording read_motion(const fs::path& motion_tsv) {
         rec.extra[n];
       }
     }
-    for (auto& [n, column] : rec.extra)
+    for (auto& [n, column] : rec.extra) {
       extra_columns.emplace_back(column_of(names, n, ch), &column);
+    }
   }
 
-  const Lines file = read_lines(motion_tsv);
+  const TextLines file = read_lines(motion_tsv);
   for (std::size_t i = 0; i < file.lines.size(); ++i) {
     const std::size_t line_no = i + 1;
     const bool last = i + 1 == file.lines.size();
     if (file.lines[i].empty()) continue;
-    const auto f = split_tsv(file.lines[i]);
+    const auto f = split_fields(file.lines[i], Delimiter::kTab);
     try {
       if (f.size() != names.size()) {
         fail(motion_tsv, line_no,
@@ -171,7 +129,8 @@ MotionRecording read_motion(const fs::path& motion_tsv) {
                  std::to_string(f.size()));
       }
       double t = 0.0;
-      if (!parse_double(f[lat], t)) fail(motion_tsv, line_no, "bad latency '" + f[lat] + "'");
+      if (!parse_finite_double(f[lat], t))
+        fail(motion_tsv, line_no, "bad latency '" + f[lat] + "'");
       if (!rec.latency_s.empty() && t < rec.latency_s.back()) {
         fail(motion_tsv, line_no,
              "latency goes backwards (" + f[lat] + " after " +
@@ -183,14 +142,14 @@ MotionRecording read_motion(const fs::path& motion_tsv) {
         const std::string& s = f[pos[k]];
         if (s == "n/a") {
           valid = false;
-        } else if (!parse_double(s, p[k])) {
+        } else if (!parse_finite_double(s, p[k])) {
           fail(motion_tsv, line_no, "bad value '" + s + "' in column " + names[pos[k]]);
         }
       }
       std::vector<double> extras(extra_columns.size(), std::nan(""));
       for (std::size_t k = 0; k < extra_columns.size(); ++k) {
         const std::string& s = f[extra_columns[k].first];
-        if (s != "n/a" && !parse_double(s, extras[k])) {
+        if (s != "n/a" && !parse_finite_double(s, extras[k])) {
           fail(motion_tsv, line_no,
                "bad value '" + s + "' in column " + names[extra_columns[k].first]);
         }
@@ -211,9 +170,9 @@ MotionRecording read_motion(const fs::path& motion_tsv) {
 }
 
 std::vector<TargetEvent> read_events(const fs::path& path) {
-  const Lines file = read_lines(path);
+  const TextLines file = read_lines(path);
   if (file.lines.empty()) throw std::runtime_error(path.string() + ": empty events file");
-  const auto header = split_tsv(file.lines[0]);
+  const auto header = split_fields(file.lines[0], Delimiter::kTab);
   const std::size_t onset = column_of(header, "onset", path);
   const std::size_t duration = column_of(header, "duration", path);
   const std::size_t type = column_of(header, "trial_type", path);
@@ -229,7 +188,7 @@ std::vector<TargetEvent> read_events(const fs::path& path) {
   for (std::size_t i = 1; i < file.lines.size(); ++i) {
     if (file.lines[i].empty()) continue;
     const bool truncated = i + 1 == file.lines.size() && !file.last_complete;
-    const auto f = split_tsv(file.lines[i]);
+    const auto f = split_fields(file.lines[i], Delimiter::kTab);
     if (f.size() != header.size()) {
       if (truncated) break;
       fail(path, i + 1,
@@ -240,7 +199,7 @@ std::vector<TargetEvent> read_events(const fs::path& path) {
     TargetEvent e;
     e.index = static_cast<int>(events.size());
     auto number = [&](std::size_t col, double& out) {
-      if (!parse_double(f[col], out)) {
+      if (!parse_finite_double(f[col], out)) {
         fail(path, i + 1, "bad value '" + f[col] + "' in column " + header[col]);
       }
     };

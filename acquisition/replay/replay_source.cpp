@@ -5,7 +5,7 @@
 #include <cmath>
 #include <stdexcept>
 
-#include "acquisition/dataset/file_io.hpp"
+#include "fitting/core/json_file.hpp"
 #include "acquisition/dataset/session_reader.hpp"
 
 namespace chaserig::acquisition {

@@ -4,13 +4,13 @@
 
 #include <cmath>
 #include <iostream>
-#include <random>
 #include <utility>
 
 #include "acquisition/dataset/file_io.hpp"
 #include "acquisition/sim/capture_frame.hpp"
 #include "acquisition/sim/sim_truth.hpp"
 #include "fitting/chasing_subject.hpp"
+#include "fitting/core/random.hpp"
 
 namespace chaserig::acquisition {
 namespace {
@@ -36,8 +36,7 @@ class SimSource final : public Source {
         params_(opt_.model_path.empty() ? fitting::ModelParams{}
                                         : fitting::load_model(opt_.model_path)),
         subject_(params_, opt_.seed, hand_start(ctx, opt_)),
-        noise_rng_(opt_.seed ^ 0x9e3779b97f4a7c15ULL),
-        noise_(0.0, opt_.noise_mm * 1e-3) {
+        noise_rng_(opt_.seed ^ 0x9e3779b97f4a7c15ULL) {
     info_.uri = uri.text();
     info_.scheme = "sim";
     info_.tracking_system = "sim";
@@ -90,10 +89,12 @@ class SimSource final : public Source {
       const std::uint64_t seq = k_++;
       const double t_s = seconds_from_ns(t - t0_);
       watch_targets(t);
-      const fitting::Vec3 p = subject_.position_at(t_s);
+      const Vec3 p = subject_.position_at(t_s);
       // Every random draw happens for every sample, so options change only what they govern.
-      const double n0 = noise_(noise_rng_), n1 = noise_(noise_rng_), n2 = noise_(noise_rng_);
-      const double u_drop = unit_(noise_rng_), u_occl = unit_(noise_rng_);
+      const double sd_m = opt_.noise_mm * 1e-3;
+      const double n0 = noise_rng_.normal(0.0, sd_m), n1 = noise_rng_.normal(0.0, sd_m),
+                   n2 = noise_rng_.normal(0.0, sd_m);
+      const double u_drop = noise_rng_.uniform(0.0, 1.0), u_occl = noise_rng_.uniform(0.0, 1.0);
       if (u_drop < opt_.drop) continue;
       if (t_s >= occluded_until_s_ && u_occl < opt_.dropout) {
         occluded_until_s_ = t_s + opt_.dropout_ms * 1e-3;
@@ -102,7 +103,7 @@ class SimSource final : public Source {
       out.device_time_ns = std::nullopt;
       out.sequence = seq;
       out.valid = t_s >= occluded_until_s_;
-      const fitting::Vec3 c = opt_.frame.from_screen(p);
+      const Vec3 c = opt_.frame.from_screen(p);
       out.position_m = {c[0] + n0, c[1] + n1, c[2] + n2};
       return ReadStatus::Ok;
     }
@@ -116,7 +117,7 @@ class SimSource final : public Source {
   }
 
  private:
-  static fitting::Vec3 hand_start(const SourceContext& ctx, const SimOptions& o) {
+  static Vec3 hand_start(const SourceContext& ctx, const SimOptions& o) {
     return {ctx.rest_position_m[0], ctx.rest_position_m[1], o.hover_mm * 1e-3};
   }
 
@@ -137,7 +138,7 @@ class SimSource final : public Source {
     pending_.clear();
     ctx_.targets->targets_shown_until(t, pending_);
     for (const auto& g : pending_) {
-      const fitting::Vec3 pos{g.position_m[0], g.position_m[1], opt_.hover_mm * 1e-3};
+      const Vec3 pos{g.position_m[0], g.position_m[1], opt_.hover_mm * 1e-3};
       const double onset_s = seconds_from_ns(g.onset_ns - t0_);
       subject_.show_target(g.index, onset_s, pos);
       if (truth_) keep_truth([&] { truth_->add_target({g.index, onset_s, pos}); });
@@ -149,9 +150,7 @@ class SimSource final : public Source {
   SourceInfo info_;
   fitting::ModelParams params_;
   fitting::ChasingSubject subject_;
-  std::mt19937_64 noise_rng_;
-  std::normal_distribution<double> noise_;
-  std::uniform_real_distribution<double> unit_{0.0, 1.0};
+  Rng noise_rng_;
   std::vector<ShownTarget> pending_;
   std::unique_ptr<SimTruthWriter> truth_;  // streams reaches and targets as they happen
   TimeNs t0_ = 0;
@@ -206,13 +205,13 @@ DeviceScheme sim_scheme() {
     o.dropout_ms = opt.number("dropout_ms");
     o.drop = opt.number("drop");
     constexpr double kDeg = M_PI / 180.0;
-    const fitting::Vec3 origin{1e-3 * opt.number("frame_x_mm"), 1e-3 * opt.number("frame_y_mm"),
+    const Vec3 origin{1e-3 * opt.number("frame_x_mm"), 1e-3 * opt.number("frame_y_mm"),
                                1e-3 * opt.number("frame_z_mm")};
     const std::array<double, 3> angles{kDeg * opt.number("frame_rx_deg"),
                                        kDeg * opt.number("frame_ry_deg"),
                                        kDeg * opt.number("frame_rz_deg")};
     o.frame = CaptureFrame(origin, angles[0], angles[1], angles[2]);
-    o.frame_is_screen = origin == fitting::Vec3{0, 0, 0} && angles == std::array<double, 3>{};
+    o.frame_is_screen = origin == Vec3{0, 0, 0} && angles == std::array<double, 3>{};
     if (!ctx.clock) throw std::invalid_argument("sim: needs a rig clock");
     return std::make_unique<SimSource>(uri, ctx, o);
   };

@@ -6,9 +6,9 @@
 #include <gtest/gtest.h>
 
 #include <fstream>
-#include <random>
 
 #include "acquisition/dataset/file_io.hpp"
+#include "fitting/core/random.hpp"
 
 namespace chaserig::acquisition {
 namespace {
@@ -29,7 +29,7 @@ class SimTruth : public ::testing::Test {
 };
 
 const SimTruthInfo kInfo{7, 1000.0, 0.5, 20.0};
-const fitting::Vec3 kHand{0.44, 0.25, 0.02};
+const Vec3 kHand{0.44, 0.25, 0.02};
 
 // A seeded 10-minute session fed to the writer as the sim source feeds it; returns what the
 // subject planned and the targets shown, as a caller keeping the whole history would see them.
@@ -44,18 +44,18 @@ Fed feed(SimTruthWriter& writer, double duration_s) {
     fed.reaches.push_back(r);
     writer.add_reach(r);
   });
-  std::mt19937_64 rng(3);
-  std::uniform_real_distribution<double> interval(0.1, 1.6), x(0.05, 0.83), y(0.05, 0.45);
+  Rng rng(3);
   double next_onset_s = 0.0;
   for (int k = 0; k < static_cast<int>(duration_s * 100); ++k) {
     const double t = k / 100.0;
     while (next_onset_s <= t) {
-      const SimTruthTarget g{
-          static_cast<int>(fed.targets.size()), next_onset_s, {x(rng), y(rng), 0.02}};
+      const SimTruthTarget g{static_cast<int>(fed.targets.size()),
+                             next_onset_s,
+                             {rng.uniform(0.05, 0.83), rng.uniform(0.05, 0.45), 0.02}};
       subject.show_target(g.index, g.onset_s, g.position_m);
       writer.add_target(g);
       fed.targets.push_back(g);
-      next_onset_s += interval(rng);
+      next_onset_s += rng.uniform(0.1, 1.6);
     }
     subject.position_at(t);
   }
@@ -82,7 +82,7 @@ std::string one_piece_text(const Fed& fed) {
                                  {"duration", r.duration_s},
                                  {"start", r.start},
                                  {"displacement", r.displacement},
-                                 {"amplitude", fitting::norm(r.displacement)},
+                                 {"amplitude", norm(r.displacement)},
                                  {"target", r.target_index},
                                  {"corrective", r.corrective}};
     text += (i ? ",\n    " : "\n    ") + item.dump();
@@ -110,7 +110,7 @@ TEST_F(SimTruth, StreamedTruthIsWhatTheSubjectPlannedInTheOnePieceLayout) {
   for (std::size_t i = 0; i < fed.reaches.size(); ++i) {
     const auto& j = truth["reaches"][i];
     EXPECT_EQ(j["onset"].get<double>(), fed.reaches[i].onset_s) << i;  // exact: round-trip
-    EXPECT_EQ(j["displacement"].get<fitting::Vec3>(), fed.reaches[i].displacement) << i;
+    EXPECT_EQ((j["displacement"].get<std::array<double, 3>>()), fed.reaches[i].displacement) << i;
     EXPECT_EQ(j["target"].get<int>(), fed.reaches[i].target_index) << i;
   }
   ASSERT_EQ(truth["targets"].size(), fed.targets.size());

@@ -4,7 +4,7 @@
 
 #include <cstdint>
 
-#include "acquisition/dataset/file_io.hpp"
+#include "fitting/core/json_file.hpp"
 #include "test_support.hpp"
 
 namespace chaserig {
@@ -83,11 +83,11 @@ TEST(Cli, WithoutASeedEachSessionDrawsItsOwnAndRecordsIt) {
   ASSERT_FALSE(seed_a.empty()) << a.output;
   EXPECT_NE(seed_a, seed_b);
   EXPECT_NE(a.output.find("--seed " + seed_a + " repeats this run"), std::string::npos) << a.output;
-  const auto sidecar = acquisition::read_json_file(
+  const auto sidecar = chaserig::read_json_file(
       dir.path() / "sub-1/ses-1/motion/sub-1_ses-1_task-chase_events.json");
   EXPECT_EQ(std::to_string(sidecar["ChaseRig"]["Seed"].get<std::uint64_t>()), seed_a);
   const auto events = [&](const std::string& sub) {
-    return acquisition::read_text_file(dir.path() / ("sub-" + sub) / "ses-1" / "motion" /
+    return chaserig::read_text_file(dir.path() / ("sub-" + sub) / "ses-1" / "motion" /
                                        ("sub-" + sub + "_ses-1_task-chase_events.tsv"));
   };
   EXPECT_NE(events("1"), events("2"));

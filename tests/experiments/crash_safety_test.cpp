@@ -8,11 +8,11 @@
 
 #include <chrono>
 #include <fstream>
-#include <random>
 #include <thread>
 
-#include "acquisition/dataset/file_io.hpp"
 #include "acquisition/dataset/session_reader.hpp"
+#include "fitting/core/json_file.hpp"
+#include "fitting/core/random.hpp"
 #include "test_support.hpp"
 
 namespace chaserig {
@@ -36,8 +36,7 @@ fs::path record_closed_session(const fs::path& dataset) {
 
 TEST(CrashSafety, SigkillLosesAtMostAQuarterSecondAndRecoverCloses) {
   testing_support::TempDir dir("crash");
-  std::mt19937 rng(2026);
-  std::uniform_int_distribution<int> kill_after_ms(300, 1500);
+  Rng rng(2026);
   for (int trial = 0; trial < 3; ++trial) {
     // Appended, not "k" + std::to_string(...): GCC 12 at -O3 warns (-Wrestrict, a false positive)
     // on operator+(const char*, std::string&&), which breaks a Release build under -Werror.
@@ -59,7 +58,7 @@ TEST(CrashSafety, SigkillLosesAtMostAQuarterSecondAndRecoverCloses) {
     for (int i = 0; i < 3000 && !fs::exists(motion); ++i) {
       std::this_thread::sleep_for(std::chrono::milliseconds(10));
     }
-    std::this_thread::sleep_for(std::chrono::milliseconds(kill_after_ms(rng)));
+    std::this_thread::sleep_for(std::chrono::milliseconds(rng.uniform_int(300, 1500)));
     const double killed_at = unix_now_s();
     ::kill(pid, SIGKILL);
     int status = 0;
@@ -69,7 +68,7 @@ TEST(CrashSafety, SigkillLosesAtMostAQuarterSecondAndRecoverCloses) {
     const auto events_json = ses / "motion" / ("sub-01_ses-" + session + "_task-chase_events.json");
     const auto events_tsv = ses / "motion" / ("sub-01_ses-" + session + "_task-chase_events.tsv");
     const double started_at =
-        acquisition::read_json_file(events_json)["ChaseRig"]["StartedAtUnix_s"].get<double>();
+        read_json_file(events_json)["ChaseRig"]["StartedAtUnix_s"].get<double>();
 
     const auto r = run_command(std::string(CHASERIG_EXE) + " recover " + ses.string());
     ASSERT_EQ(r.exit_code, 0) << r.output;
@@ -79,7 +78,7 @@ TEST(CrashSafety, SigkillLosesAtMostAQuarterSecondAndRecoverCloses) {
         << "trial " << trial << ": lost more than 0.25 s of samples";
     // Every sample up to the last one is there, at the device's rate.
     EXPECT_NEAR(static_cast<double>(rec.latency_s.size()), rec.latency_s.back() * 240.0 + 1, 1.0);
-    const auto sidecar = acquisition::read_json_file(events_json);
+    const auto sidecar = read_json_file(events_json);
     EXPECT_TRUE(sidecar["ChaseRig"].contains("Interruption"));
     // The ground truth streamed until the kill is assembled from its parts: every target in the
     // events was seen by the subject (each is handed to the kernel before its event row is).
@@ -87,7 +86,7 @@ TEST(CrashSafety, SigkillLosesAtMostAQuarterSecondAndRecoverCloses) {
                            ("ses-" + session) /
                            ("sub-01_ses-" + session + "_task-chase_truth.json");
     EXPECT_NE(r.output.find("truth"), std::string::npos) << r.output;
-    const auto truth_json = acquisition::read_json_file(truth);
+    const auto truth_json = read_json_file(truth);
     EXPECT_GE(truth_json["targets"].size(), acquisition::read_events(events_tsv).size());
     if (rec.latency_s.back() > 0.5) {
       EXPECT_FALSE(truth_json["reaches"].empty());
@@ -110,9 +109,9 @@ TEST(CrashSafety, RecoverTellsAClosedSessionFromARecoveredOne) {
   EXPECT_NE(r.output.find("closed normally by the recorder"), std::string::npos) << r.output;
   // As a killed recorder leaves it: the stop reason still says the recording is in progress.
   const auto events_json = session / "motion" / "sub-1_ses-1_task-chase_events.json";
-  auto sidecar = acquisition::read_json_file(events_json);
+  auto sidecar = chaserig::read_json_file(events_json);
   sidecar["ChaseRig"]["StopReason"] = "recording (interrupted if this remains)";
-  acquisition::write_json_atomically(events_json, sidecar);
+  chaserig::write_json_atomically(events_json, sidecar);
   r = run_command(exe + " recover " + session.string());
   EXPECT_EQ(r.exit_code, 0);
   EXPECT_NE(r.output.find("recovered "), std::string::npos) << r.output;

@@ -9,7 +9,7 @@
 #include <optional>
 
 #include "acquisition/dataset/bids_paths.hpp"
-#include "acquisition/dataset/file_io.hpp"
+#include "fitting/core/json_file.hpp"
 #include "acquisition/dataset/position_frame.hpp"
 #include "acquisition/dataset/session_reader.hpp"
 #include "experiments/session_fit.hpp"
@@ -118,7 +118,7 @@ TEST(FitFrame, ASessionThatDoesNotSayIsScreenFrameWithANoteAndFitsIntoItsDerivat
   ASSERT_TRUE(fs::exists(expected)) << r.output;
   EXPECT_NE(r.output.find("fit       " + expected.string()), std::string::npos) << r.output;
   EXPECT_TRUE(fs::exists(dir.path() / "derivatives" / "chaserig-fit" / "dataset_description.json"));
-  const auto fit = acq::read_json_file(expected);
+  const auto fit = chaserig::read_json_file(expected);
   EXPECT_EQ(fit["position_frame"], "screen");
   ASSERT_FALSE(fit["warnings"].empty());
   EXPECT_NE(fit["warnings"][0].get<std::string>().find("does not state"), std::string::npos);
@@ -155,7 +155,7 @@ TEST(FitFrame, CaptureFrameIsRefusedUnlessAllowedAndThenWarnedLoudly) {
   EXPECT_NE(r.output.find("warning: POSITIONS ARE IN THE DEVICE'S CAPTURE FRAME"),
             std::string::npos)
       << r.output;
-  const auto fit = acq::read_json_file(out);
+  const auto fit = chaserig::read_json_file(out);
   EXPECT_EQ(fit["position_frame"], "capture");
   EXPECT_NE(fit["warnings"][0].get<std::string>().find("CAPTURE FRAME"), std::string::npos);
 }
@@ -169,7 +169,7 @@ TEST(FitFrame, UnknownFrameIsFittedWithAWarning) {
   const std::string out = (dir.path() / "fit.json").string();
   const auto r = run_command(kExe + " fit " + p.motion_tsv().string() + " --out " + out);
   ASSERT_EQ(r.exit_code, 0) << r.output;
-  const auto fit = acq::read_json_file(out);
+  const auto fit = chaserig::read_json_file(out);
   EXPECT_EQ(fit["position_frame"], "unknown");
   EXPECT_NE(fit["warnings"][0].get<std::string>().find("frame is unknown"), std::string::npos);
 }
@@ -180,9 +180,9 @@ TEST(FitFrame, ModelFitRefusesAFitOfCaptureFramePositionsUnlessAllowed) {
   const std::string fit_path = (dir.path() / "fit.json").string();
   ASSERT_EQ(run_command(kExe + " fit " + p.motion_tsv().string() + " --out " + fit_path).exit_code,
             0);
-  auto fit = acq::read_json_file(fit_path);
+  auto fit = chaserig::read_json_file(fit_path);
   fit["position_frame"] = "capture";
-  acq::write_json_atomically(fit_path, fit);
+  chaserig::write_json_atomically(fit_path, fit);
   const std::string model = (dir.path() / "model.json").string();
   auto r = run_command(kExe + " model fit " + fit_path + " --out " + model);
   EXPECT_EQ(r.exit_code, 3) << r.output;

@@ -3,7 +3,7 @@
 
 #include <fstream>
 
-#include "acquisition/dataset/file_io.hpp"
+#include "fitting/core/json_file.hpp"
 #include "acquisition/dataset/session_reader.hpp"
 #include "test_support.hpp"
 
@@ -99,7 +99,7 @@ TEST(ImportCsv, TheStatedFrameIsRecorded) {
                 .exit_code,
             0);
   const auto events_json = dir.path() / "sub-a/ses-s/motion/sub-a_ses-s_task-chase_events.json";
-  const auto rig = acquisition::read_json_file(events_json)["ChaseRig"];
+  const auto rig = chaserig::read_json_file(events_json)["ChaseRig"];
   EXPECT_NE(rig["Frame"].get<std::string>().find("screen frame"), std::string::npos) << rig;
   EXPECT_EQ(run_command(kExe + " import csv " + f.string() + " --time-col 1 --pos-cols 2,3 --out " +
                         dir.path().string() + " --subject a --session t --frame sideways")
