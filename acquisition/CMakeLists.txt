@@ -17,6 +17,7 @@ add_library(chaserig_acquisition
   dataset/csv_import.cpp
   dataset/file_io.cpp
   dataset/position_frame.cpp
+  dataset/recorded_stimulus.cpp
   dataset/session_format.cpp
   dataset/session_reader.cpp
   dataset/session_recovery.cpp

@@ -2,6 +2,7 @@
 // plugged-in devices. Each driver folder has one public function returning its DeviceScheme.
 #pragma once
 
+#include <filesystem>
 #include <functional>
 #include <memory>
 #include <string>
@@ -26,6 +27,12 @@ struct DeviceScheme {
   // True when the device follows the world's time (live hardware, a real-time replay): the run
   // then uses the steady clock; otherwise a manual clock lets it run as fast as it can.
   std::function<bool(const DeviceOptions&)> paced_by_world;
+  // Drivers with a raw capture format: whether a file is one of theirs (by its first bytes), and
+  // a source that replays it through the driver's own parser. `replay:FILE` routes there.
+  std::function<bool(const std::filesystem::path&)> reads_raw;
+  std::function<std::unique_ptr<Source>(const std::filesystem::path&, const DeviceOptions&,
+                                        const SourceContext&)>
+      open_raw;
 };
 
 }  // namespace chaserig::acquisition

@@ -32,7 +32,19 @@ ResolvedDevice resolve_device(const std::string& text) {
   DeviceUri uri = DeviceUri::parse(text);
   const DeviceScheme& scheme = find_scheme(uri);
   DeviceOptions options(uri, scheme.options);
-  return ResolvedDevice{std::move(uri), &scheme, std::move(options)};
+  ResolvedDevice device{std::move(uri), &scheme, std::move(options)};
+  // A replay of a raw capture runs through the parser of the driver that wrote it.
+  if (scheme.scheme == "replay" && !device.uri.path().empty()) {
+    for (const auto& s : builtin_schemes()) {
+      if (s.reads_raw && s.reads_raw(device.uri.path())) device.raw_driver = &s;
+    }
+  }
+  return device;
+}
+
+std::unique_ptr<Source> ResolvedDevice::open(const SourceContext& context) const {
+  if (raw_driver) return raw_driver->open_raw(uri.path(), options, context);
+  return scheme->open(uri, options, context);
 }
 
 std::unique_ptr<Source> open_source(const std::string& text, const SourceContext& context) {

@@ -20,10 +20,10 @@ struct ResolvedDevice {
   DeviceUri uri;
   const DeviceScheme* scheme;
   DeviceOptions options;
+  // For `replay:` of a raw capture: the driver whose parser reads it.
+  const DeviceScheme* raw_driver = nullptr;
   bool paced_by_world() const { return scheme->paced_by_world(options); }
-  std::unique_ptr<Source> open(const SourceContext& context) const {
-    return scheme->open(uri, options, context);
-  }
+  std::unique_ptr<Source> open(const SourceContext& context) const;
 };
 
 // Throws std::invalid_argument for a malformed URI, an unknown scheme or a bad option.

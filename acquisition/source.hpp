@@ -45,6 +45,11 @@ struct SessionOutput {
   std::filesystem::path dataset;
   std::string subject;
   std::string session;
+  // A live device writes its raw stream to SessionPaths::raw_capture(EXT) in its field's format
+  // (pcap for network streams, hid-recorder text for HID), each record stamped with its arrival
+  // on the rig clock relative to the driver's start() (the session start), so that `replay:` of
+  // the file through the same parser gives the same samples. A replay does not write one again.
+  bool keep_raw = true;
 };
 
 struct SourceContext {

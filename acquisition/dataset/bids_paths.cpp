@@ -36,6 +36,11 @@ fs::path SessionPaths::sim_truth_json() const {
          (prefix() + "_truth.json");
 }
 
+fs::path SessionPaths::raw_capture(const std::string& extension) const {
+  return dataset / "sourcedata" / ("sub-" + subject) / ("ses-" + session) / "motion" /
+         (prefix() + "_tracksys-" + tracksys + "_raw." + extension);
+}
+
 void check_bids_label(const std::string& label, const std::string& what) {
   bool ok = !label.empty();
   for (char c : label) ok = ok && std::isalnum(static_cast<unsigned char>(c));
@@ -76,6 +81,24 @@ SessionPaths paths_from_motion_tsv(const fs::path& motion_tsv) {
   // DATASET/sub-X/ses-Y/motion/file: the dataset is three folders up.
   const fs::path abs = fs::absolute(motion_tsv);
   p.dataset = abs.parent_path().parent_path().parent_path().parent_path();
+  return p;
+}
+
+std::optional<SessionPaths> session_of_raw_capture(const fs::path& raw) {
+  static const std::regex pattern(
+      R"(sub-([A-Za-z0-9]+)_ses-([A-Za-z0-9]+)_task-[A-Za-z0-9]+_tracksys-([A-Za-z0-9]+)_raw\.[A-Za-z0-9]+)");
+  std::smatch m;
+  const std::string name = raw.filename().string();
+  if (!std::regex_match(name, m, pattern)) return std::nullopt;
+  // DATASET/sourcedata/sub-X/ses-Y/motion/file: the dataset is four folders up.
+  const fs::path abs = fs::absolute(raw);
+  const fs::path sourcedata = abs.parent_path().parent_path().parent_path().parent_path();
+  if (sourcedata.filename() != "sourcedata") return std::nullopt;
+  SessionPaths p;
+  p.subject = m[1];
+  p.session = m[2];
+  p.tracksys = m[3];
+  p.dataset = sourcedata.parent_path();
   return p;
 }
 

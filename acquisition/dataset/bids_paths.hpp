@@ -3,6 +3,7 @@
 #pragma once
 
 #include <filesystem>
+#include <optional>
 #include <string>
 
 namespace chaserig::acquisition {
@@ -25,6 +26,9 @@ struct SessionPaths {
   std::filesystem::path events_tsv() const;
   std::filesystem::path events_json() const;
   std::filesystem::path sim_truth_json() const;
+  // A live session's raw device stream, in the field's own format (pcap, hid-recorder, video):
+  // DATASET/sourcedata/sub-ID/ses-ID/motion/sub-ID_ses-ID_task-chase_tracksys-T_raw.EXT
+  std::filesystem::path raw_capture(const std::string& extension) const;
 };
 
 // A BIDS label is letters and digits only; throws std::invalid_argument naming `what`.
@@ -38,5 +42,8 @@ bool is_motion_tsv(const std::filesystem::path& path);
 // Recovers the paths from `.../sub-A/ses-B/motion/sub-A_ses-B_task-chase_tracksys-T_motion.tsv`;
 // throws std::invalid_argument when the name does not follow that pattern.
 SessionPaths paths_from_motion_tsv(const std::filesystem::path& motion_tsv);
+// The session a raw capture under sourcedata/ belongs to (the way back from raw_capture()), or
+// nullopt for a file elsewhere (a standalone recording).
+std::optional<SessionPaths> session_of_raw_capture(const std::filesystem::path& raw);
 
 }  // namespace chaserig::acquisition

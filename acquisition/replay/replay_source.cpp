@@ -5,27 +5,11 @@
 #include <cmath>
 #include <stdexcept>
 
-#include "fitting/core/json_file.hpp"
+#include "acquisition/dataset/recorded_stimulus.hpp"
 #include "acquisition/dataset/session_reader.hpp"
 
 namespace chaserig::acquisition {
 namespace {
-
-namespace fs = std::filesystem;
-
-// The recording's own schedule (its events) and display geometry, which the run shows again.
-RecordedStimulus recorded_stimulus_of(const MotionRecording& rec) {
-  RecordedStimulus r;
-  if (fs::exists(rec.paths.events_tsv())) r.events = read_events(rec.paths.events_tsv());
-  if (fs::exists(rec.paths.events_json())) {
-    const auto sidecar = read_json_file(rec.paths.events_json());
-    if (sidecar.is_object() && sidecar.contains("ChaseRig") && sidecar["ChaseRig"].is_object() &&
-        sidecar["ChaseRig"].contains("Display")) {
-      r.display = sidecar["ChaseRig"]["Display"];
-    }
-  }
-  return r;
-}
 
 class ReplaySource final : public Source {
  public:
@@ -44,7 +28,7 @@ class ReplaySource final : public Source {
     info_.channels = recording_.extra_channels;
     // A session that does not say is screen-frame, as the dataset contract has it.
     info_.position_frame = recording_.position_frame.value_or(PositionFrame::Screen);
-    stimulus_ = recorded_stimulus_of(recording_);
+    stimulus_ = recorded_stimulus_of(recording_.paths);
   }
 
   const SourceInfo& info() const override { return info_; }

@@ -130,6 +130,27 @@ TEST(RunSession, EachSessionStatesItsFrameTruthfully) {
             std::string::npos);
 }
 
+// FNV-1a, 64 bits: a digest that is the same under every compiler and standard library.
+std::uint64_t fnv1a(const std::string& text) {
+  std::uint64_t h = 14695981039346656037ull;
+  for (unsigned char c : text) h = (h ^ c) * 1099511628211ull;
+  return h;
+}
+
+TEST(RunSession, ASeedGivesTheSameBytesUnderEveryCompiler) {
+  // The suite runs under gcc (libstdc++) and, for the sanitizers, clang: both must record these
+  // exact files for this seed, so a recorded Seed reproduces a session anywhere.
+  testing_support::TempDir dir("run_digest");
+  auto req = sim_request(dir.path(), "digest");
+  req.duration_s = 5.0;
+  req.seed = 2026;
+  const RunResult r = run_session(req);
+  const std::string motion = chaserig::read_text_file(r.paths.motion_tsv());
+  const std::string events = chaserig::read_text_file(r.paths.events_tsv());
+  EXPECT_EQ(fnv1a(motion), 16267230570959124539ull) << motion.substr(0, 200);
+  EXPECT_EQ(fnv1a(events), 5071922293219800850ull) << events;
+}
+
 TEST(RunSession, JumpsSetTheNumberOfTargetsAndSaySo) {
   testing_support::TempDir dir("run_jumps");
   auto req = sim_request(dir.path(), "j");

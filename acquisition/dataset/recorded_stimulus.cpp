@@ -1,0 +1,23 @@
+// Reading a session's schedule and display back for a replay.
+#include "acquisition/dataset/recorded_stimulus.hpp"
+
+#include "acquisition/dataset/session_reader.hpp"
+#include "fitting/core/json_file.hpp"
+
+namespace chaserig::acquisition {
+
+RecordedStimulus recorded_stimulus_of(const SessionPaths& session) {
+  namespace fs = std::filesystem;
+  RecordedStimulus r;
+  if (fs::exists(session.events_tsv())) r.events = read_events(session.events_tsv());
+  if (fs::exists(session.events_json())) {
+    const auto sidecar = read_json_file(session.events_json());
+    if (sidecar.contains("ChaseRig") && sidecar["ChaseRig"].is_object() &&
+        sidecar["ChaseRig"].contains("Display")) {
+      r.display = sidecar["ChaseRig"]["Display"];
+    }
+  }
+  return r;
+}
+
+}  // namespace chaserig::acquisition
