@@ -8,6 +8,7 @@
 #include <string>
 #include <vector>
 
+#include "acquisition/dataset/bids_paths.hpp"
 #include "acquisition/device_options.hpp"
 #include "acquisition/device_uri.hpp"
 #include "acquisition/source.hpp"
@@ -33,6 +34,9 @@ struct DeviceScheme {
   std::function<std::unique_ptr<Source>(const std::filesystem::path&, const DeviceOptions&,
                                         const SourceContext&)>
       open_raw;
+  // `chaserig recover`: finishes what the driver left of a killed session (the simulator's
+  // ground truth in parts); returns the files it completed.
+  std::function<std::vector<std::filesystem::path>(const SessionPaths&)> recover;
 };
 
 }  // namespace chaserig::acquisition

@@ -4,7 +4,7 @@
 
 #include "acquisition/dataset/bids_paths.hpp"
 #include "acquisition/dataset/session_recovery.hpp"
-#include "acquisition/sim/sim_truth.hpp"
+#include "acquisition/registry.hpp"
 #include "experiments/commands.hpp"
 
 namespace chaserig::experiments {
@@ -18,11 +18,14 @@ void add_recover_command(CLI::App& app) {
       ->check(CLI::ExistingDirectory);
   cmd->callback([dir] {
     const auto r = acquisition::recover_session(*dir);
-    // A killed simulation leaves its ground truth in parts: what reached the disk is kept.
+    // A driver may have left files of its own in parts (the simulator's ground truth): what
+    // reached the disk is kept.
     const auto paths = acquisition::paths_from_motion_tsv(r.motion_files.front());
-    if (acquisition::finish_sim_truth(paths)) {
-      std::cout << "truth     " << paths.sim_truth_json().string()
-                << " (reaches planned and targets seen before the interruption)\n";
+    for (const auto& scheme : acquisition::builtin_schemes()) {
+      if (!scheme.recover) continue;
+      for (const auto& file : scheme.recover(paths)) {
+        std::cout << "truth     " << file.string() << " (completed from what reached the disk)\n";
+      }
     }
     if (r.state == acquisition::SessionState::ClosedNormally) {
       std::cout << *dir << ": session was closed normally by the recorder; nothing to recover\n";

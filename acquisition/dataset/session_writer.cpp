@@ -37,8 +37,10 @@ void ensure_dataset_files(const fs::path& dataset, const std::string& subject) {
     write_file_atomically(readme,
                           "Hand-chasing sessions recorded with ChaseRig: a target jumps on a "
                           "monitor and the subject chases it with the index fingertip.\n"
-                          "Positions are in the screen frame (metres, origin at the bottom-left "
-                          "corner of the active area, x right, y up, z toward the subject).\n");
+                          "Positions are in metres; each session's channels.tsv states their "
+                          "frame (reference_frame): screen is the screen frame (origin at the "
+                          "bottom-left corner of the active area, x right, y up, z toward the "
+                          "subject), capture a tracking device's own frame.\n");
   }
   const fs::path participants = dataset / "participants.tsv";
   std::string table =

@@ -206,7 +206,7 @@ DeviceScheme sim_scheme() {
     o.drop = opt.number("drop");
     constexpr double kDeg = M_PI / 180.0;
     const Vec3 origin{1e-3 * opt.number("frame_x_mm"), 1e-3 * opt.number("frame_y_mm"),
-                               1e-3 * opt.number("frame_z_mm")};
+                      1e-3 * opt.number("frame_z_mm")};
     const std::array<double, 3> angles{kDeg * opt.number("frame_rx_deg"),
                                        kDeg * opt.number("frame_ry_deg"),
                                        kDeg * opt.number("frame_rz_deg")};
@@ -217,6 +217,11 @@ DeviceScheme sim_scheme() {
   };
   s.discover = [] { return std::vector<std::string>{"sim:"}; };
   s.paced_by_world = [](const DeviceOptions&) { return false; };
+  // A killed run leaves its ground truth in parts: assembled from what reached the disk.
+  s.recover = [](const SessionPaths& p) {
+    return finish_sim_truth(p) ? std::vector<std::filesystem::path>{p.sim_truth_json()}
+                               : std::vector<std::filesystem::path>{};
+  };
   return s;
 }
 

@@ -138,30 +138,38 @@ TEST(Pipeline, OverflowIsReportedWithTheNextDeliveredSample) {
   EXPECT_EQ(pipeline.faults().queue_overflow, 50u);
 }
 
-TEST(Pipeline, InlineReconnectsOnceThenFailsWhenTheDeviceIsGone) {
-  {
-    ScriptedSource source(10, -1, 5);
-    ManualClock clock;
-    PipelineOptions options;
-    options.threaded = false;
-    Pipeline pipeline(source, clock, options);
-    pipeline.start();
-    PipelineState st{};
-    EXPECT_EQ(drain(pipeline, st).size(), 10u);
-    EXPECT_EQ(st, PipelineState::Ended);
-    EXPECT_EQ(pipeline.faults().disconnects, 1u);
-    EXPECT_EQ(pipeline.faults().reconnects, 1u);
-  }
-  ScriptedSource source(10, -1, 5, false);
+// Runs `source` inline on a manual clock to its end: what was delivered, and how it ended.
+struct InlineRun {
+  std::size_t delivered = 0;
+  PipelineState state{};
+  DeviceFaults faults;
+  std::string reason;
+};
+InlineRun run_inline(Source& source) {
   ManualClock clock;
   PipelineOptions options;
   options.threaded = false;
   Pipeline pipeline(source, clock, options);
   pipeline.start();
-  PipelineState st{};
-  EXPECT_EQ(drain(pipeline, st).size(), 5u);
-  EXPECT_EQ(st, PipelineState::Failed);
-  EXPECT_EQ(pipeline.end_reason(), "device error: scripted failure");
+  InlineRun r;
+  r.delivered = drain(pipeline, r.state).size();
+  r.faults = pipeline.faults();
+  r.reason = pipeline.end_reason();
+  return r;
+}
+
+TEST(Pipeline, InlineReconnectsOnceThenFailsWhenTheDeviceIsGone) {
+  ScriptedSource returns(10, -1, 5);
+  const InlineRun a = run_inline(returns);
+  EXPECT_EQ(a.delivered, 10u);
+  EXPECT_EQ(a.state, PipelineState::Ended);
+  EXPECT_EQ(a.faults.disconnects, 1u);
+  EXPECT_EQ(a.faults.reconnects, 1u);
+  ScriptedSource gone(10, -1, 5, false);
+  const InlineRun b = run_inline(gone);
+  EXPECT_EQ(b.delivered, 5u);
+  EXPECT_EQ(b.state, PipelineState::Failed);
+  EXPECT_EQ(b.reason, "device error: scripted failure");
 }
 
 TEST(Pipeline, MapsIntoTheScreenFrameAndKeepsTheRawPosition) {
