@@ -39,9 +39,7 @@ TEST(CrashSafety, SigkillLosesAtMostAQuarterSecondAndRecoverCloses) {
   std::mt19937 rng(2026);
   std::uniform_int_distribution<int> kill_after_ms(300, 1500);
   for (int trial = 0; trial < 3; ++trial) {
-    // Appended, not "k" + std::to_string(...): GCC 12 at -O3 warns (-Wrestrict, a false positive)
-    // on operator+(const char*, std::string&&), which breaks a Release build under -Werror.
-    const std::string session = std::string("k").append(std::to_string(trial));
+    const std::string session = testing_support::numbered("k", trial);
     const pid_t pid = ::fork();
     ASSERT_GE(pid, 0);
     if (pid == 0) {

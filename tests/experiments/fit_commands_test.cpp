@@ -74,7 +74,7 @@ TEST(FitCommands, RealTrackerRecordingsImportAndFitUnderTheThreshold) {
   int n = 0;
   for (const char* file :
        {"li_square_left_10_16.csv", "li_square_right_1_21.csv", "li_square_right_2_2.csv"}) {
-    const std::string ses = "s" + std::to_string(++n);
+    const std::string ses = testing_support::numbered("s", ++n);
     ASSERT_EQ(run_command(kExe + " import csv " + (li / file).string() +
                           " --time-col 8 --pos-cols 2,3,4 --pos-unit cm --out " + d +
                           " --subject li --session " + ses)

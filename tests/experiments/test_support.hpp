@@ -29,6 +29,13 @@ class TempDir {
   std::filesystem::path path_;
 };
 
+// "k0", "s1": a label and a number. Appended, not "k" + std::to_string(n): GCC 12 at -O3 raises a
+// -Wrestrict false positive on operator+(const char*, std::string&&), which breaks a Release
+// build under -Werror.
+inline std::string numbered(const char* label, int n) {
+  return std::string(label).append(std::to_string(n));
+}
+
 struct CommandResult {
   int exit_code = -1;
   std::string output;  // stdout and stderr together
