@@ -125,6 +125,10 @@ std::string motion_row(double latency_s, const std::array<double, 3>& p, bool va
 
 std::string motion_row(double latency_s, const Sample& s, const SampleChannels& x, TimeNs t0) {
   std::string row = motion_row(latency_s, s.position_m, s.valid);
+  if (!x.device_time && !x.arrival_time && !x.orientation && !x.pressure && !x.tip && !x.in_range &&
+      !x.touch && !x.quality && !x.capture_position) {
+    return row;
+  }
   row.pop_back();  // the newline, printed after the extra columns
   auto number = [&](const std::optional<double>& v, const char* fmt) {
     row += v && std::isfinite(*v) ? format(fmt, *v) : std::string("\tn/a");

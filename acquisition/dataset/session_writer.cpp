@@ -108,9 +108,13 @@ void SessionWriter::write_sample(double latency_s, const Sample& sample, TimeNs 
   const auto& p = sample.position_m;
   const bool valid =
       sample.valid && std::isfinite(p[0]) && std::isfinite(p[1]) && std::isfinite(p[2]);
-  Sample s = sample;
-  s.valid = valid;
-  motion_->append(motion_row(latency_s, s, metadata_.channels, t0));
+  if (valid == sample.valid) {
+    motion_->append(motion_row(latency_s, sample, metadata_.channels, t0));
+  } else {
+    Sample s = sample;  // rare: a non-finite position the guard did not see (an import)
+    s.valid = false;
+    motion_->append(motion_row(latency_s, s, metadata_.channels, t0));
+  }
   if (totals_.samples == 0) totals_.first_latency_s = latency_s;
   totals_.last_latency_s = latency_s;
   ++totals_.samples;

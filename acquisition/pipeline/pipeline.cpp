@@ -69,10 +69,12 @@ PipelineState Pipeline::step(TimeNs timeout_ns, std::vector<Delivered>* direct) 
     if (s.valid) s.position_m = options_.to_screen->point(s.position_m);
     if (s.orientation) s.orientation = options_.to_screen->orientation(*s.orientation);
   }
-  Delivered d{s, guard_.dropped_before_last()};
   if (direct) {
-    direct->push_back(std::move(d));
-  } else if (queue_.size() >= options_.queue_capacity) {
+    direct->push_back({std::move(s), guard_.dropped_before_last()});
+    return PipelineState::Running;
+  }
+  Delivered d{std::move(s), guard_.dropped_before_last()};
+  if (queue_.size() >= options_.queue_capacity) {
     ++queue_overflow_;
     ++overflow_pending_;
   } else {

@@ -9,11 +9,11 @@
 #include <optional>
 
 #include "acquisition/dataset/bids_paths.hpp"
-#include "fitting/core/json_file.hpp"
 #include "acquisition/dataset/position_frame.hpp"
 #include "acquisition/dataset/session_reader.hpp"
 #include "experiments/session_fit.hpp"
 #include "fitting/core/errors.hpp"
+#include "fitting/core/json_file.hpp"
 #include "test_support.hpp"
 
 namespace chaserig {
@@ -65,11 +65,6 @@ acq::SessionPaths write_session(const fs::path& dataset, const std::string& subj
 
 // The reader fills MotionRecording::position_frame from channels.tsv once it reads the
 // reference_frame column; until then the end-to-end capture-frame tests have nothing to see.
-bool reader_reads_frames(const fs::path& dir) {
-  const auto p = write_session(dir / "probe", "probe", "capture");
-  return acq::read_motion(p.motion_tsv()).position_frame.has_value();
-}
-
 TEST(PositionFrame, NamesRoundTrip) {
   for (const auto f :
        {acq::PositionFrame::Screen, acq::PositionFrame::Capture, acq::PositionFrame::Unknown}) {
@@ -139,9 +134,6 @@ TEST(FitFrame, DatasetWarningsNameTheirSession) {
 
 TEST(FitFrame, CaptureFrameIsRefusedUnlessAllowedAndThenWarnedLoudly) {
   testing_support::TempDir dir("fit_frame_capture");
-  if (!reader_reads_frames(dir.path())) {
-    GTEST_SKIP() << "session_reader does not read channels.tsv's reference_frame yet";
-  }
   const auto p = write_session(dir.path(), "1", "capture");
   const std::string out = (dir.path() / "fit.json").string();
   auto r = run_command(kExe + " fit " + p.motion_tsv().string() + " --out " + out);
@@ -162,9 +154,6 @@ TEST(FitFrame, CaptureFrameIsRefusedUnlessAllowedAndThenWarnedLoudly) {
 
 TEST(FitFrame, UnknownFrameIsFittedWithAWarning) {
   testing_support::TempDir dir("fit_frame_unknown");
-  if (!reader_reads_frames(dir.path())) {
-    GTEST_SKIP() << "session_reader does not read channels.tsv's reference_frame yet";
-  }
   const auto p = write_session(dir.path(), "1", "unknown");
   const std::string out = (dir.path() / "fit.json").string();
   const auto r = run_command(kExe + " fit " + p.motion_tsv().string() + " --out " + out);
