@@ -150,16 +150,22 @@ RunResult run_session(const RunRequest& req) {
     if (req.jumps) end_s = stimulus::schedule_end_s(schedule);
   }
 
+  // The presenter holds the schedule; the loop keeps only what it needs of it (8 bytes a target).
+  const std::size_t targets = schedule.size();
+  const double schedule_end = stimulus::schedule_end_s(schedule);
+  std::vector<double> planned_durations;
+  planned_durations.reserve(targets);
+  for (const auto& t : schedule) planned_durations.push_back(t.duration_s);
   std::unique_ptr<stimulus::Presenter> presenter;
   stimulus::WindowPresenter* window_presenter = nullptr;  // the same object, for its frame log
   const char* presenter_name = window ? "window" : "headless";
   if (window) {
-    auto wp = std::make_unique<stimulus::WindowPresenter>(std::move(window), display, schedule,
-                                                          req.window, *clock);
+    auto wp = std::make_unique<stimulus::WindowPresenter>(std::move(window), display,
+                                                          std::move(schedule), req.window, *clock);
     window_presenter = wp.get();
     presenter = std::move(wp);
   } else {
-    presenter = std::make_unique<stimulus::HeadlessPresenter>(schedule, display);
+    presenter = std::make_unique<stimulus::HeadlessPresenter>(std::move(schedule), display);
   }
   // Inline, the source watches the presenter itself; threaded, it reads what the loop published.
   acq::PublishedTargets published;
@@ -194,7 +200,7 @@ RunResult run_session(const RunRequest& req) {
         {"MaxInterval_s", req.schedule.max_interval_s},
         {"Margin_m", req.schedule.margin_m},
         {"Source", recorded ? "the replayed recording's events" : "generated from the seed"},
-        {"Targets", schedule.size()}}},
+        {"Targets", targets}}},
       {"StopReason", "recording (interrupted if this remains)"},
       {"Calibration",
        calib ? calibration_facts(*calib, *req.calibration_file) : nlohmann::json("none")},
@@ -217,7 +223,7 @@ RunResult run_session(const RunRequest& req) {
       if (o.time_ns >= onset_cutoff) continue;
       writer.finish_last_event(acq::seconds_from_ns(o.time_ns - t0));
       const auto i = static_cast<std::size_t>(o.index);
-      writer.write_event(to_event(o, t0, i < schedule.size() ? schedule[i].duration_s : 0.0));
+      writer.write_event(to_event(o, t0, i < targets ? planned_durations[i] : 0.0));
       if (threaded) published.publish({o.index, o.time_ns, {o.x_m, o.y_m}});
     }
   };
@@ -231,7 +237,7 @@ RunResult run_session(const RunRequest& req) {
   acq::Pipeline pipeline(*source, *clock, pipeline_options);
   const acq::TimeNs end_ns = end_s ? t0 + acq::ns_from_seconds(*end_s) : INT64_MAX;
   const std::string end_reached =
-      req.jumps ? "all " + std::to_string(schedule.size()) + " targets shown" : "duration reached";
+      req.jumps ? "all " + std::to_string(targets) + " targets shown" : "duration reached";
   if (!started) {
     result.stop_reason = acq::interrupt_requested()
                              ? "interrupted by signal before the first target"
@@ -301,7 +307,7 @@ RunResult run_session(const RunRequest& req) {
         // end, which its schedule remembers.
         stop_ns = last_sample_ns;
         if (recorded) {
-          stop_ns = std::max(stop_ns, t0 + acq::ns_from_seconds(schedule_end_s(schedule)));
+          stop_ns = std::max(stop_ns, t0 + acq::ns_from_seconds(schedule_end));
         }
         stop_ns = std::min(stop_ns, end_ns);
         break;
