@@ -14,7 +14,6 @@ extern "C" void on_stop_signal(int) { g_interrupted.store(true); }
 }  // namespace
 
 bool interrupt_requested() { return g_interrupted.load(); }
-void request_interrupt() { g_interrupted.store(true); }
 
 InterruptScope::InterruptScope() {
   g_interrupted.store(false);

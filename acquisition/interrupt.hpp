@@ -4,9 +4,8 @@
 
 namespace chaserig::acquisition {
 
-// True once SIGINT or SIGTERM arrived while an InterruptScope was alive (or request_interrupt()).
+// True once SIGINT or SIGTERM arrived while an InterruptScope was alive.
 bool interrupt_requested();
-void request_interrupt();
 
 // Installs the handlers for its lifetime (clearing the flag first) and restores the old ones.
 class InterruptScope {

@@ -45,8 +45,8 @@ std::string channels_tsv_text(const std::vector<Channel>& channels) {
   return out;
 }
 
-nlohmann::json channels_sidecar() {
-  return {
+nlohmann::json channels_sidecar(const SampleChannels& x) {
+  nlohmann::json j = {
       {"reference_frame",
        {{"Description", "The frame a position or orientation channel is expressed in"},
         {"Levels",
@@ -58,15 +58,20 @@ nlohmann::json channels_sidecar() {
            {{"Description",
              "The tracking device's own frame, not mapped to the "
              "screen"}}},
-          {"unknown", {{"Description", "Not stated by the data's source (an imported file)"}}}}}}},
-      {"finger_pressure", {{"Description", "Pen or touch pressure, 0-1 of the device range"}}},
-      {"finger_tip", {{"Description", "1 while the pen tip touches the surface"}}},
-      {"finger_in_range", {{"Description", "1 while the pen is within the device's range"}}},
-      {"finger_touch", {{"Description", "1 while the tracked contact touches"}}},
-      {"device_time", {{"Description", "The device's own timestamp of the sample"}}},
-      {"arrival_time",
-       {{"Description",
-         "When the sample's data reached the host, rig clock, seconds since session start"}}}};
+          {"unknown", {{"Description", "Not stated by the data's source (an imported file)"}}}}}}}};
+  // The extra channels this session has, and only those.
+  auto describe = [&](bool declared, const char* name, const std::string& what) {
+    if (declared) j[name] = {{"Description", what}};
+  };
+  describe(x.device_time, "device_time", "The device's own timestamp of the sample");
+  describe(x.arrival_time, "arrival_time",
+           "When the sample's data reached the host, rig clock, seconds since session start");
+  describe(x.pressure, "finger_pressure", "Pen or touch pressure, 0-1 of the device range");
+  describe(x.tip, "finger_tip", "1 while the pen tip touches the surface");
+  describe(x.in_range, "finger_in_range", "1 while the pen is within the device's range");
+  describe(x.touch, "finger_touch", "1 while the tracked contact touches");
+  describe(x.quality, "finger_quality", x.quality_description);
+  return j;
 }
 
 std::string events_header() {

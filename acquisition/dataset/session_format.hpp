@@ -26,8 +26,8 @@ struct Channel {
 std::vector<Channel> session_channels(const SampleChannels& extra = {},
                                       PositionFrame frame = PositionFrame::Screen);
 std::string channels_tsv_text(const std::vector<Channel>& channels = session_channels());
-// channels.json: what each reference_frame level means.
-nlohmann::json channels_sidecar();
+// channels.json: what each reference_frame level means, and the declared extra channels.
+nlohmann::json channels_sidecar(const SampleChannels& extra = {});
 
 // Event columns: onset duration trial_type target_x target_y target_px_x target_px_y frame.
 std::string events_header();

@@ -79,7 +79,7 @@ SessionWriter::SessionWriter(SessionPaths paths, SessionMetadata metadata)
 
   write_file_atomically(paths_.channels_tsv(), channels_tsv_text(session_channels(
                                                    metadata_.channels, metadata_.position_frame)));
-  write_json_atomically(paths_.channels_json(), channels_sidecar());
+  write_json_atomically(paths_.channels_json(), channels_sidecar(metadata_.channels));
   write_json_atomically(paths_.events_json(), events_sidecar_with_run());
   write_json_atomically(paths_.motion_json(), motion_sidecar());
   motion_ = std::make_unique<AppendFile>(paths_.motion_tsv());
