@@ -32,7 +32,10 @@ struct WindowRig {
         std::make_unique<stimulus::GlWindow>(stimulus::window_options_for(std::nullopt, kDisplay));
     screen = std::make_unique<WindowPointScreen>(std::move(window), kDisplay, clock);
     const fs::path model = fs::temp_directory_path() / "chaserig_window_calibration_model.json";
-    std::ofstream(model) << R"({"correction_threshold": 0.002})";
+    // A subject who reaches each target exactly: where the hand is held does not depend on how
+    // the steady clock and the window's frames interleave on a loaded machine.
+    std::ofstream(model) << R"({"eps_target": {"h": 0, "c": 0, "d": 0.05}, "eps_reach": 0, )"
+                         << R"("correction_threshold": 0.002})";
     acquisition::SourceContext ctx;
     ctx.clock = &clock;
     ctx.targets = screen.get();
