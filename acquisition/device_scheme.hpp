@@ -15,6 +15,13 @@
 
 namespace chaserig::acquisition {
 
+// A device plugged in now, as `chaserig devices` lists it.
+struct FoundDevice {
+  std::string uri;
+  std::string description;  // what it is and where (product, node), or why it cannot be used
+  bool usable = true;       // false: present, but this driver cannot record from it
+};
+
 struct DeviceScheme {
   std::string scheme;
   std::string summary;
@@ -24,7 +31,7 @@ struct DeviceScheme {
   std::function<std::unique_ptr<Source>(const DeviceUri&, const DeviceOptions&,
                                         const SourceContext&)>
       open;
-  std::function<std::vector<std::string>()> discover;  // URIs of devices found now
+  std::function<std::vector<FoundDevice>()> discover;  // devices found now (unset: none to find)
   // True when the device follows the world's time (live hardware, a real-time replay): the run
   // then uses the steady clock; otherwise a manual clock lets it run as fast as it can.
   std::function<bool(const DeviceOptions&)> paced_by_world;

@@ -4,6 +4,8 @@
 #include <stdexcept>
 
 #include "acquisition/fault/fault_source.hpp"
+#include "acquisition/hid/hid_source.hpp"
+#include "acquisition/natnet/natnet_source.hpp"
 #include "acquisition/replay/replay_source.hpp"
 #include "acquisition/sim/sim_source.hpp"
 
@@ -11,9 +13,7 @@ namespace chaserig::acquisition {
 
 const std::vector<DeviceScheme>& builtin_schemes() {
   static const std::vector<DeviceScheme> schemes = {
-      sim_scheme(),
-      replay_scheme(),
-      fault_scheme(),
+      sim_scheme(), replay_scheme(), fault_scheme(), hid_scheme(), natnet_scheme(),
   };
   return schemes;
 }

@@ -20,7 +20,12 @@ nlohmann::json DeviceFaults::to_json() const {
           {"LongestGap_s", longest_gap_s},
           {"Disconnects", disconnects},
           {"Reconnects", reconnects},
-          {"QueueOverflow", queue_overflow}};
+          {"QueueOverflow", queue_overflow},
+          {"Absences_s", [&] {
+             auto a = nlohmann::json::array();
+             for (const DeviceAbsence& g : absences) a.push_back({g.from_s, g.to_s});
+             return a;
+           }()}};
 }
 
 bool SampleGuard::admit(Sample& s) {

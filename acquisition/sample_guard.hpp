@@ -5,6 +5,7 @@
 #include <cstdint>
 #include <nlohmann/json.hpp>
 #include <optional>
+#include <vector>
 
 #include "acquisition/sample.hpp"
 
@@ -13,6 +14,12 @@ namespace chaserig::acquisition {
 struct SampleGuardOptions {
   double max_abs_position_m = 10.0;     // beyond this a position is a device fault
   TimeNs stall_after_ns = 500'000'000;  // no sample for this long is a stall
+};
+
+// A time the device was gone, in seconds from the session start (to_s: the end, if it never
+// came back).
+struct DeviceAbsence {
+  double from_s = 0.0, to_s = 0.0;
 };
 
 struct DeviceFaults {
@@ -24,7 +31,8 @@ struct DeviceFaults {
   double longest_gap_s = 0.0;
   std::uint64_t disconnects = 0;
   std::uint64_t reconnects = 0;
-  std::uint64_t queue_overflow = 0;  // samples lost because the writer fell a whole queue behind
+  std::uint64_t queue_overflow = 0;     // samples lost because the writer fell a whole queue behind
+  std::vector<DeviceAbsence> absences;  // an unplugged device's gaps, each closed by its return
   bool any() const;
   nlohmann::json to_json() const;
 };

@@ -58,6 +58,15 @@ struct SourceContext {
   std::optional<SessionOutput> output;
   std::array<double, 3> rest_position_m{};  // where a simulated hand starts (screen centre)
   std::uint64_t seed = 1;                   // the run's --seed, unless the URI gives one
+  // The display's active area (width, height), for a device that is the display (a touch screen).
+  std::optional<std::array<double, 2>> display_size_m;
+};
+
+// After a read error, whether a device that can be unplugged is back (see Source::await_return).
+enum class DeviceReturn {
+  NotExpected,  // not such a device: the pipeline's few immediate reopen attempts apply
+  Absent,       // still gone: the session goes on without samples
+  Back,         // present and settled: reopen it now
 };
 
 class Source {
@@ -70,8 +79,14 @@ class Source {
   virtual ReadStatus read(Sample& out, TimeNs timeout_ns) = 0;
   virtual void stop() = 0;  // idempotent; also called by the destructor of every driver
   virtual std::string error() const { return {}; }  // why the last read returned Error
+  // A device that can leave and come back (USB, Bluetooth) waits up to `timeout_ns` after a read
+  // error for its return, however long the absence; others keep the default.
+  virtual DeviceReturn await_return(TimeNs /*timeout_ns*/) { return DeviceReturn::NotExpected; }
   // The stimulus of the recording this source replays, if it has one.
   virtual const RecordedStimulus* recorded_stimulus() const { return nullptr; }
+  // Facts about the run a driver alone knows (negotiated protocol, clock mapping, packets
+  // skipped), recorded at close in _events.json as ChaseRig.Device; empty: the URI stays there.
+  virtual nlohmann::json session_facts() const { return {}; }
 };
 
 }  // namespace chaserig::acquisition

@@ -22,7 +22,7 @@ add_library(chaserig_experiments
   command_calibrate.cpp
 )
 target_include_directories(chaserig_experiments PUBLIC ${CHASERIG_SOURCE_ROOT})
-target_link_libraries(chaserig_experiments PUBLIC CLI11::CLI11 chaserig_stimulus chaserig_devices chaserig_acquisition
+target_link_libraries(chaserig_experiments PUBLIC CLI11::CLI11 chaserig_stimulus chaserig_devices chaserig_usb chaserig_acquisition
   chaserig_calibration chaserig_fitting
   PRIVATE chaserig_warnings)
 

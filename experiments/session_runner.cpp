@@ -120,6 +120,7 @@ RunResult run_session(const RunRequest& req) {
   ctx.output = acq::SessionOutput{req.dataset, req.subject, req.session};
   const auto centre = display.centre_m();
   ctx.rest_position_m = {centre[0], centre[1], 0.0};
+  ctx.display_size_m = std::array<double, 2>{display.width_m, display.height_m};
   ctx.seed = req.seed;
   std::unique_ptr<acq::Source> source = device.open(ctx);
   const acq::SourceInfo& info = source->info();
@@ -234,6 +235,7 @@ RunResult run_session(const RunRequest& req) {
     stop_ns = last_sample_ns;
   };
 
+  pipeline_options.origin_ns = t0;
   acq::Pipeline pipeline(*source, *clock, pipeline_options);
   const acq::TimeNs end_ns = end_s ? t0 + acq::ns_from_seconds(*end_s) : INT64_MAX;
   const std::string end_reached =
@@ -338,6 +340,7 @@ RunResult run_session(const RunRequest& req) {
     nlohmann::json facts = presenter->session_facts();
     facts["StopReason"] = result.stop_reason;
     facts["DeviceFaults"] = result.faults.to_json();
+    if (auto own = source->session_facts(); !own.empty()) facts["Device"] = own;
     if (const auto hz = presenter->refresh_rate_hz()) writer.set_screen_refresh_rate(*hz);
     writer.close(facts);
     if (window_presenter) {

@@ -17,6 +17,7 @@ Pipeline::Pipeline(Source& source, Clock& clock, PipelineOptions options)
 Pipeline::~Pipeline() { stop(); }
 
 void Pipeline::start() {
+  origin_ns_ = options_.origin_ns.value_or(clock_.now());
   source_.start();
   started_ = true;
   if (options_.threaded) thread_ = std::thread([this] { run_thread(); });
@@ -34,6 +35,13 @@ PipelineState Pipeline::after_failed_read(ReadStatus status) {
   }
   const std::string why = source_.error();
   std::cerr << "chaserig: warning: device error: " << why << "\n";
+  if (source_.await_return(0) != DeviceReturn::NotExpected) {
+    std::lock_guard lock(mutex_);
+    absent_since_ = clock_.now();
+    std::cerr << "chaserig: warning: the device left; the session goes on, and the device is "
+                 "reopened when it returns\n";
+    return PipelineState::Running;
+  }
   while (reconnects_left_-- > 0) {
     try {
       source_.stop();
@@ -51,7 +59,30 @@ PipelineState Pipeline::after_failed_read(ReadStatus status) {
   return PipelineState::Failed;
 }
 
+PipelineState Pipeline::while_absent(TimeNs timeout_ns) {
+  if (source_.await_return(timeout_ns) != DeviceReturn::Back) return PipelineState::Running;
+  try {
+    source_.stop();
+    source_.start();
+  } catch (const std::exception& e) {
+    // Back but not openable yet (permissions being applied, still enumerating): wait on.
+    std::cerr << "chaserig: warning: the device is back but did not open: " << e.what() << "\n";
+    return PipelineState::Running;
+  }
+  const TimeNs now = clock_.now();
+  const DeviceAbsence gap{seconds_from_ns(*absent_since_ - origin_ns_),
+                          seconds_from_ns(now - origin_ns_)};
+  std::lock_guard lock(mutex_);
+  absent_since_.reset();
+  guard_.note_reconnect();
+  absences_.push_back(gap);
+  std::cerr << "chaserig: warning: device back and reopened after " << gap.to_s - gap.from_s
+            << " s away\n";
+  return PipelineState::Running;
+}
+
 PipelineState Pipeline::step(TimeNs timeout_ns, std::vector<Delivered>* direct) {
+  if (absent_since_) return while_absent(timeout_ns);
   Sample s;
   // The read runs unlocked: it is the device's own wait. Everything after it is under the lock,
   // which costs nothing inline and lets faults() read a consistent snapshot while threaded.
@@ -141,6 +172,11 @@ DeviceFaults Pipeline::faults() const {
   std::lock_guard lock(mutex_);
   DeviceFaults f = guard_.faults();
   f.queue_overflow = queue_overflow_;
+  f.absences = absences_;
+  if (absent_since_) {  // still away: the absence lasts to now (the session's end, at close)
+    f.absences.push_back(
+        {seconds_from_ns(*absent_since_ - origin_ns_), seconds_from_ns(clock_.now() - origin_ns_)});
+  }
   return f;
 }
 

@@ -29,7 +29,9 @@ struct PipelineOptions {
   std::size_t queue_capacity = 65536;
   std::optional<FrameMapping> to_screen;  // a calibration; the raw position is kept
   int max_reconnects = 3;                 // reopen attempts after a device error
-  TimeNs read_timeout_ns = 50'000'000;    // how long one read may wait (stop stays prompt)
+  // The session start, from which a device's absences are timed (default: the pipeline's start).
+  std::optional<TimeNs> origin_ns;
+  TimeNs read_timeout_ns = 50'000'000;  // how long one read may wait (stop stays prompt)
   SampleGuardOptions guard;
 };
 
@@ -70,18 +72,23 @@ class Pipeline {
   // One read through guard and mapping; an admitted sample goes to `direct` (inline) or the queue.
   PipelineState step(TimeNs timeout_ns, std::vector<Delivered>* direct);
   PipelineState after_failed_read(ReadStatus status);
+  // While an unplugged device is away: waits for its return, reopens it, closes the absence.
+  PipelineState while_absent(TimeNs timeout_ns);
 
   Source& source_;
   Clock& clock_;
   PipelineOptions options_;
   SampleGuard guard_;
   int reconnects_left_;
+  TimeNs origin_ns_ = 0;
 
   mutable std::mutex mutex_;  // guards everything below, and guard_ while threaded
   std::condition_variable arrived_;
   std::deque<Delivered> queue_;
   std::uint64_t overflow_pending_ = 0;  // dropped since the last queued sample
   std::uint64_t queue_overflow_ = 0;
+  std::vector<DeviceAbsence> absences_;
+  std::optional<TimeNs> absent_since_;  // an unplugged device is away
   PipelineState state_ = PipelineState::Running;
   std::string end_reason_;
   bool stop_requested_ = false;

@@ -120,7 +120,6 @@ DeviceScheme replay_scheme() {
     if (!ctx.clock) throw std::invalid_argument("replay: needs a rig clock");
     return std::make_unique<ReplaySource>(uri, ctx);
   };
-  s.discover = [] { return std::vector<std::string>{}; };
   s.paced_by_world = [](const DeviceOptions& o) { return o.text("pace") == "realtime"; };
   return s;
 }

@@ -215,7 +215,7 @@ DeviceScheme sim_scheme() {
     if (!ctx.clock) throw std::invalid_argument("sim: needs a rig clock");
     return std::make_unique<SimSource>(uri, ctx, o);
   };
-  s.discover = [] { return std::vector<std::string>{"sim:"}; };
+  s.discover = [] { return std::vector<FoundDevice>{{"sim:", "the simulated subject"}}; };
   s.paced_by_world = [](const DeviceOptions&) { return false; };
   // A killed run leaves its ground truth in parts: assembled from what reached the disk.
   s.recover = [](const SessionPaths& p) {

@@ -2,3 +2,15 @@ chaserig_test(acquisition
   SOURCES clock_test.cpp device_uri_test.cpp session_files_test.cpp sim_source_test.cpp
           capture_frame_test.cpp sim_truth_test.cpp pipeline_test.cpp frame_mapping_test.cpp
   LIBS chaserig_devices chaserig_sim chaserig_acquisition)
+# hid: the descriptor and report parsers on real devices' descriptors, the source over scripted
+# transports, and a run recorded then replayed through the whole program (hence experiments).
+chaserig_test(hid
+  SOURCES hid_parser_test.cpp hid_source_test.cpp
+  LIBS chaserig_experiments chaserig_device_hid chaserig_devices chaserig_usb)
+chaserig_test(acquisition_natnet
+  SOURCES natnet_test.cpp natnet_emulator.cpp
+  LIBS chaserig_devices chaserig_device_natnet chaserig_acquisition)
+# usb: when a device that left counts as back, and the udev rule printed for one we cannot open.
+chaserig_test(acquisition_usb
+  SOURCES usb_presence_test.cpp
+  LIBS chaserig_usb)

@@ -15,3 +15,8 @@ chaserig_benchmark(calibration
   LIBS chaserig_calibration)
 # The window presenter: CPU per frame and a real-time run's refresh rate and drops (Xvfb).
 chaserig_benchmark(presenter_window SOURCES presenter_window_bench.cpp LIBS chaserig_stimulus)
+# The HID report parser: reports per second on real pen and touch descriptors.
+chaserig_benchmark(hid_parser SOURCES hid_parser_bench.cpp LIBS chaserig_device_hid)
+# The NatNet driver: parser throughput and packet-arrival-to-writer latency through the emulator.
+chaserig_benchmark(natnet SOURCES natnet_bench.cpp ../acquisition/natnet_emulator.cpp
+  LIBS chaserig_devices chaserig_device_natnet chaserig_acquisition)
