@@ -74,8 +74,10 @@ class Source {
   virtual ~Source() = default;
   virtual const SourceInfo& info() const = 0;
   // Throws with a clear message if the device cannot start; a wait for the device ends promptly
-  // once interrupt_requested() (acquisition/interrupt.hpp).
-  virtual void start() = 0;
+  // once interrupt_requested() (acquisition/interrupt.hpp). `origin_ns` is the session start on
+  // the rig clock (the same on a reopen): a stream's times and a raw capture's stamps count from
+  // it, so a replay of the capture gives the live run's latencies to the nanosecond.
+  virtual void start(TimeNs origin_ns) = 0;
   virtual ReadStatus read(Sample& out, TimeNs timeout_ns) = 0;
   virtual void stop() = 0;  // idempotent; also called by the destructor of every driver
   virtual std::string error() const { return {}; }  // why the last read returned Error

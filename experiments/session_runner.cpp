@@ -73,6 +73,10 @@ nlohmann::json calibration_facts(const calibration::CalibrationFile& c, const fs
 constexpr acq::TimeNs kInlineReadTimeout = 100'000'000;  // 0.1 s: the loop stays responsive
 // A threaded loop without a window wakes this often to show what is due and log it.
 constexpr acq::TimeNs kThreadedPollWait = 5'000'000;
+// At the end the loop waits this long for the device's first sample timed past it, so every
+// sample timed before the end is recorded however late it arrives (a tracker's latency), as a
+// replay of the raw capture records it; a device silent then ends the run here.
+constexpr acq::TimeNs kEndGrace = 500'000'000;
 
 }  // namespace
 
@@ -140,6 +144,9 @@ RunResult run_session(const RunRequest& req) {
     for (const auto& e : recorded->events) {
       schedule.push_back({e.index, e.onset_s, e.duration_s, e.x_m, e.y_m});
     }
+    // To where the recorded session stopped (its last target's end), not past it: what a raw
+    // capture holds after the stop was never recorded by the live run.
+    if (!end_s && !schedule.empty()) end_s = stimulus::schedule_end_s(schedule);
   } else if (req.window.manual) {
     if (!end_s) end_s = kDefaultDuration_s;
   } else {
@@ -238,6 +245,7 @@ RunResult run_session(const RunRequest& req) {
   pipeline_options.origin_ns = t0;
   acq::Pipeline pipeline(*source, *clock, pipeline_options);
   const acq::TimeNs end_ns = end_s ? t0 + acq::ns_from_seconds(*end_s) : INT64_MAX;
+  onset_cutoff = end_ns;
   const std::string end_reached =
       req.jumps ? "all " + std::to_string(targets) + " targets shown" : "duration reached";
   if (!started) {
@@ -320,7 +328,7 @@ RunResult run_session(const RunRequest& req) {
         stop_ns = last_sample_ns;
         break;
       }
-      if (clock->now() >= end_ns) {
+      if (end_ns != INT64_MAX && clock->now() >= end_ns + kEndGrace) {
         result.stop_reason = end_reached;
         stop_ns = end_ns;
         break;

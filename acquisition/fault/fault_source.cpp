@@ -27,11 +27,11 @@ class FaultSource final : public Source {
     info_.model = "simulated subject behind a faulty device";
   }
   const SourceInfo& info() const override { return info_; }
-  void start() override {
+  void start(TimeNs origin_ns) override {
     if (disconnected_ && !plan_.reconnect) throw std::runtime_error("fault: device is gone");
     if (!started_) {
-      inner_->start();
-      t0_ = clock_->now();
+      inner_->start(origin_ns);
+      t0_ = origin_ns;
       started_ = true;
     }
     disconnected_ = false;

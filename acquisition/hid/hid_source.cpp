@@ -126,9 +126,9 @@ HidSource::HidSource(std::unique_ptr<Transport> transport, SourceOptions options
 
 HidSource::~HidSource() { stop(); }
 
-void HidSource::start() {
-  // The stream's times count from the first start (the session start), over every reopen.
-  if (!start_ns_) start_ns_ = clock_->now();
+void HidSource::start(TimeNs origin_ns) {
+  // The stream's times count from the session start, over every reopen.
+  if (!start_ns_) start_ns_ = origin_ns;
   const DeviceIdentity again = transport_->open(*start_ns_);
   open_ = true;
   if (again.descriptor != identity_.descriptor) {

@@ -41,7 +41,7 @@ class HidSource final : public Source {
   ~HidSource() override;
 
   const SourceInfo& info() const override { return info_; }
-  void start() override;
+  void start(TimeNs origin_ns) override;
   ReadStatus read(Sample& out, TimeNs timeout_ns) override;
   void stop() override;
   std::string error() const override { return error_; }

@@ -66,10 +66,10 @@ class NatNetSource final : public Source {
   }
   std::string error() const override { return error_; }
 
-  void start() override {
-    // The first start fixes the time base; a reconnect keeps it, so stamps stay comparable.
+  void start(TimeNs origin_ns) override {
+    // The session start is the time base; a reconnect keeps it, so stamps stay comparable.
     if (!started_once_) {
-      t0_ = ctx_.clock->now();
+      t0_ = origin_ns;
       started_once_ = true;
       if (!replay_file_ && ctx_.output && ctx_.output->keep_raw) {
         raw_ = std::make_unique<PcapWriter>(

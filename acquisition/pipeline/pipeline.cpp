@@ -18,7 +18,7 @@ Pipeline::~Pipeline() { stop(); }
 
 void Pipeline::start() {
   origin_ns_ = options_.origin_ns.value_or(clock_.now());
-  source_.start();
+  source_.start(origin_ns_);
   started_ = true;
   if (options_.threaded) thread_ = std::thread([this] { run_thread(); });
 }
@@ -45,7 +45,7 @@ PipelineState Pipeline::after_failed_read(ReadStatus status) {
   while (reconnects_left_-- > 0) {
     try {
       source_.stop();
-      source_.start();
+      source_.start(origin_ns_);
       std::lock_guard lock(mutex_);
       guard_.note_reconnect();
       std::cerr << "chaserig: warning: device reopened\n";
@@ -63,7 +63,7 @@ PipelineState Pipeline::while_absent(TimeNs timeout_ns) {
   if (source_.await_return(timeout_ns) != DeviceReturn::Back) return PipelineState::Running;
   try {
     source_.stop();
-    source_.start();
+    source_.start(origin_ns_);
   } catch (const std::exception& e) {
     // Back but not openable yet (permissions being applied, still enumerating): wait on.
     std::cerr << "chaserig: warning: the device is back but did not open: " << e.what() << "\n";

@@ -33,8 +33,8 @@ class ReplaySource final : public Source {
 
   const SourceInfo& info() const override { return info_; }
   const RecordedStimulus* recorded_stimulus() const override { return &stimulus_; }
-  void start() override {
-    t0_ = clock_->now();
+  void start(TimeNs origin_ns) override {
+    t0_ = origin_ns;
     next_ = 0;
   }
   void stop() override {}

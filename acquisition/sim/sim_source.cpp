@@ -61,8 +61,8 @@ class SimSource final : public Source {
 
   const SourceInfo& info() const override { return info_; }
 
-  void start() override {
-    t0_ = ctx_.clock->now();  // first: the session clock started just before this call
+  void start(TimeNs origin_ns) override {
+    t0_ = origin_ns;
     k_ = 0;
     if (ctx_.output && !truth_ && !stopped_) {
       SessionPaths paths{ctx_.output->dataset, ctx_.output->subject, ctx_.output->session, "sim"};

@@ -9,7 +9,7 @@ chaserig_test(hid
   LIBS chaserig_experiments chaserig_device_hid chaserig_devices chaserig_usb)
 chaserig_test(acquisition_natnet
   SOURCES natnet_test.cpp natnet_emulator.cpp
-  LIBS chaserig_devices chaserig_device_natnet chaserig_acquisition)
+  LIBS chaserig_experiments chaserig_devices chaserig_device_natnet chaserig_acquisition)
 # usb: when a device that left counts as back, and the udev rule printed for one we cannot open.
 chaserig_test(acquisition_usb
   SOURCES usb_presence_test.cpp

@@ -169,7 +169,7 @@ TEST(HidSource, SamplesAtKnownPositionsAndMalformedReportsSkipped) {
   EXPECT_TRUE(src.info().channels.pressure && src.info().channels.tip &&
               src.info().channels.in_range);
   EXPECT_EQ(src.info().position_frame, PositionFrame::Capture);
-  src.start();
+  src.start(clock.now());
   const TimeNs t0 = clock.now();
   Sample s;
   for (std::size_t i = 0; i < path.size(); ++i) {
@@ -322,7 +322,7 @@ TEST(HidSource, AStandaloneRecordingRunsUnderTheRunsOwnSchedule) {
   auto src = open_source("replay:" + file.string(), ctx);
   EXPECT_EQ(src->recorded_stimulus(), nullptr);
   EXPECT_FALSE(src->info().live);
-  src->start();
+  src->start(clock.now());
   Sample s;
   int n = 0;
   while (src->read(s, kNsPerSecond) == ReadStatus::Ok) ++n;
@@ -361,7 +361,7 @@ TEST(HidSource, MapDisplayPutsATouchScreenInTheScreenFrame) {
   std::vector<Scripted> script = {{0, testing::touch_report(l, {{0, true, 0.467, 0.2635}})}};
   HidSource src(std::make_unique<FakeTransport>(id, script, clock), o, ctx);
   EXPECT_EQ(src.info().position_frame, PositionFrame::Screen);
-  src.start();
+  src.start(clock.now());
   Sample s;
   ASSERT_EQ(src.read(s, kNsPerSecond), ReadStatus::Ok);
   EXPECT_NEAR(s.position_m[0], 0.8856 / 2, 1e-4);

@@ -3,12 +3,17 @@
 // clock mapping within 0.2 ms of the truth, bad packets skipped, drops, errors, raw capture.
 #include <gtest/gtest.h>
 
+#include <atomic>
+#include <chrono>
 #include <filesystem>
+#include <thread>
 
 #include "acquisition/dataset/bids_paths.hpp"
 #include "acquisition/natnet/natnet_packet.hpp"
 #include "acquisition/registry.hpp"
+#include "experiments/session_runner.hpp"
 #include "fitting/core/errors.hpp"
+#include "fitting/core/json_file.hpp"
 #include "tests/acquisition/natnet_emulator.hpp"
 
 namespace chaserig::acquisition {
@@ -178,7 +183,7 @@ TEST(NatNetSource, PositionsAndClockOfEveryVersionThroughTheEmulator) {
     SCOPED_TRACE(v.text());
     Live live(v);
     auto source = open_source(live.uri, live.ctx);
-    source->start();
+    source->start(live.ctx.clock->now());
     EXPECT_TRUE(source->info().channels.orientation);
     // More round trips than the start needs, so one delayed by a busy machine is outvoted.
     ASSERT_TRUE(live.emu.wait_echoes(24, 10 * kNsPerSecond));
@@ -209,7 +214,7 @@ TEST(NatNetSource, PositionsAndClockOfEveryVersionThroughTheEmulator) {
 TEST(NatNetSource, BadPacketsAreCountedAndSkippedAndGapsAndOcclusionShow) {
   Live live({4, 1, 0, 0});
   auto source = open_source(live.uri, live.ctx);
-  source->start();
+  source->start(live.ctx.clock->now());
   live.send(1);
   EXPECT_EQ(live.read_one(*source).sequence, 1u);
   auto frame = testing_support::encode_frame(sample_frame(2), {4, 1, 0, 0});
@@ -238,12 +243,12 @@ TEST(NatNetSource, BadPacketsAreCountedAndSkippedAndGapsAndOcclusionShow) {
 TEST(NatNetSource, ByNumericIdAndByMarker) {
   Live by_id({4, 0, 0, 0}, "body=3");
   auto s = open_source(by_id.uri, by_id.ctx);
-  s->start();
+  s->start(by_id.ctx.clock->now());
   by_id.send(1);
   EXPECT_TRUE(by_id.read_one(*s).valid);
   Live marker({3, 1, 0, 0}, "marker=" + std::to_string((1 << 16) | 4));
   auto m = open_source(marker.uri, marker.ctx);
-  m->start();
+  m->start(marker.ctx.clock->now());
   EXPECT_FALSE(m->info().channels.orientation);
   marker.send(1);
   const Sample got = marker.read_one(*m);
@@ -255,7 +260,7 @@ TEST(NatNetSource, UnknownBodyListsTheOnesThatExist) {
   Live live({4, 1, 0, 0}, "body=thumb");
   auto source = open_source(live.uri, live.ctx);
   try {
-    source->start();
+    source->start(live.ctx.clock->now());
     FAIL() << "started";
   } catch (const DeviceError& e) {
     const std::string what = e.what();
@@ -270,7 +275,7 @@ TEST(NatNetSource, SilentServerNamesAddressAndPort) {
   ctx.clock = &clock;
   auto source = open_source("natnet:?server=127.0.0.1&command_port=9&body=x&timeout=0.3", ctx);
   try {
-    source->start();
+    source->start(clock.now());
     FAIL() << "started";
   } catch (const DeviceError& e) {
     EXPECT_NE(std::string(e.what()).find("127.0.0.1:9"), std::string::npos) << e.what();
@@ -290,7 +295,7 @@ TEST(NatNetSource, ReplayOfTheRawCaptureGivesTheSameSamples) {
     Live live({4, 1, 0, 0}, "body=finger", {{"finger", 3, -1, {}}});
     live.ctx.output = SessionOutput{dir, "01", "01", true};
     auto source = open_source(live.uri, live.ctx);
-    source->start();
+    source->start(live.ctx.clock->now());
     for (std::int32_t n = 1; n <= 40; ++n) {
       live.send(n, n % 10 != 0);
       if (n == 20) live.emu.send({1, 2, 3});
@@ -305,7 +310,7 @@ TEST(NatNetSource, ReplayOfTheRawCaptureGivesTheSameSamples) {
   ctx.clock = &manual;
   auto replay = open_source("replay:" + pcap.string(), ctx);
   EXPECT_FALSE(replay->info().live);
-  replay->start();
+  replay->start(manual.now());
   std::vector<Sample> again;
   Sample s;
   ReadStatus r;
@@ -324,6 +329,59 @@ TEST(NatNetSource, ReplayOfTheRawCaptureGivesTheSameSamples) {
     EXPECT_EQ(*a.arrival_time_ns - a.host_time_ns, *b.arrival_time_ns - b.host_time_ns);
   }
   EXPECT_EQ(replay->session_facts()["SkippedPackets"], 1);
+  std::filesystem::remove_all(dir);
+}
+
+// A whole `natnet:` session through the program against the emulator, then `replay:` of its pcap:
+// the same motion, channels and events files, byte for byte (the capture is stamped from the
+// session start, and the replay drives the presenter from the session's own events).
+TEST(NatNetSession, TheReplayOfALiveRunsCaptureGivesTheSameFilesByteForByte) {
+  const auto dir = std::filesystem::temp_directory_path() / "chaserig_natnet_session";
+  std::filesystem::remove_all(dir);
+  NatNetEmulator emu(EmulatorOptions{{4, 1, 0, 0}, {{"finger", 3, -1, {}}}});
+  SteadyClock clock;
+  std::atomic<bool> done{false};
+  // The feed only has to arrive; nothing is asserted about its timing.
+  std::thread feed([&] {
+    for (std::int32_t n = 1; !done; ++n) {
+      FrameSpec f = sample_frame(n, n % 25 != 0);
+      f.bodies[2].id = 3;
+      f.mid_exposure_ticks = emu.ticks_at(clock.now() - 3'000'000);
+      f.transmit_ticks = emu.ticks_at(clock.now());
+      emu.send_frame(f);
+      std::this_thread::sleep_for(std::chrono::milliseconds(8));
+    }
+  });
+  experiments::RunRequest live;
+  live.device_uri = "natnet:?server=127.0.0.1&command_port=" + std::to_string(emu.command_port()) +
+                    "&body=finger";
+  live.dataset = dir;
+  live.session = "live";
+  live.duration_s = 2.0;
+  experiments::RunResult a;
+  try {
+    a = experiments::run_session(live);
+  } catch (...) {
+    done = true;
+    feed.join();
+    throw;
+  }
+  done = true;
+  feed.join();
+  const auto pcap = a.paths.raw_capture("pcap");
+  ASSERT_TRUE(std::filesystem::exists(pcap)) << pcap;
+  EXPECT_GT(a.totals.samples, 50u);
+
+  experiments::RunRequest replay = live;
+  replay.device_uri = "replay:" + pcap.string();
+  replay.session = "replay";
+  replay.duration_s.reset();
+  replay.seed = 99;  // the session's own schedule, not a new one
+  const auto b = experiments::run_session(replay);
+  EXPECT_FALSE(std::filesystem::exists(b.paths.raw_capture("pcap")));
+  EXPECT_EQ(read_text_file(a.paths.motion_tsv()), read_text_file(b.paths.motion_tsv()));
+  EXPECT_EQ(read_text_file(a.paths.channels_tsv()), read_text_file(b.paths.channels_tsv()));
+  EXPECT_EQ(read_text_file(a.paths.events_tsv()), read_text_file(b.paths.events_tsv()));
   std::filesystem::remove_all(dir);
 }
 

@@ -20,7 +20,7 @@ class ScriptedSource final : public Source {
     info_.scheme = "scripted";
   }
   const SourceInfo& info() const override { return info_; }
-  void start() override {
+  void start(TimeNs) override {
     if (starts_++ > 0 && !reopens_) throw std::runtime_error("gone for good");
   }
   void stop() override {}

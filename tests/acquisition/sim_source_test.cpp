@@ -30,7 +30,7 @@ std::vector<Sample> record(const std::string& uri, int n, TargetFeed* feed = nul
   ctx.targets = feed;
   ctx.rest_position_m = {0.4, 0.25, 0.0};
   auto src = open_source(uri, ctx);
-  src->start();
+  src->start(clock.now());
   std::vector<Sample> out;
   Sample s;
   while (static_cast<int>(out.size()) < n) {
