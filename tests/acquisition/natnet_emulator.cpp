@@ -205,6 +205,15 @@ NatNetEmulator::NatNetEmulator(EmulatorOptions options) : options_(std::move(opt
   data_fd_ = udp_bound();
   command_port_ = port_of(command_fd_);
   data_port_ = port_of(data_fd_);
+  if (!options_.multicast_group.empty()) {
+    const int probe = udp_bound();  // a port free now, for the client to bind
+    multicast_port_ = port_of(probe);
+    ::close(probe);
+    const in_addr loopback{htonl(INADDR_LOOPBACK)};
+    const unsigned char loop = 1;
+    ::setsockopt(data_fd_, IPPROTO_IP, IP_MULTICAST_IF, &loopback, sizeof loopback);
+    ::setsockopt(data_fd_, IPPROTO_IP, IP_MULTICAST_LOOP, &loop, sizeof loop);
+  }
   thread_ = std::thread([this] { run(); });
 }
 
@@ -240,6 +249,10 @@ void NatNetEmulator::send(const std::vector<std::uint8_t>& datagram) {
     to.sin_family = AF_INET;
     to.sin_addr.s_addr = htonl(client_ip_);
     to.sin_port = htons(client_port_);
+  }
+  if (!options_.multicast_group.empty()) {
+    ::inet_pton(AF_INET, options_.multicast_group.c_str(), &to.sin_addr);
+    to.sin_port = htons(multicast_port_);
   }
   ::sendto(data_fd_, datagram.data(), datagram.size(), 0, reinterpret_cast<sockaddr*>(&to),
            sizeof to);

@@ -39,6 +39,8 @@ struct EmulatorOptions {
   std::uint64_t clock_hz = 10'000'000;
   double offset_s = 4321.125;  // server clock = (1 + drift) * rig clock + offset
   double drift_ppm = 50.0;
+  // Multicast, as Motive's default: frames go to this group on loopback instead of the client.
+  std::string multicast_group = {};
 };
 
 class NatNetEmulator {
@@ -46,6 +48,8 @@ class NatNetEmulator {
   explicit NatNetEmulator(EmulatorOptions options);
   ~NatNetEmulator();
   std::uint16_t command_port() const { return command_port_; }
+  // The port multicast frames are sent to (a free one, chosen at construction).
+  std::uint16_t multicast_port() const { return multicast_port_; }
   // The server clock at a rig (steady clock) time, in ticks.
   std::uint64_t ticks_at(acquisition::TimeNs rig_ns) const;
   bool wait_connected(acquisition::TimeNs timeout_ns) const;
@@ -61,7 +65,7 @@ class NatNetEmulator {
   void run();
   EmulatorOptions options_;
   int command_fd_ = -1, data_fd_ = -1;
-  std::uint16_t command_port_ = 0, data_port_ = 0;
+  std::uint16_t command_port_ = 0, data_port_ = 0, multicast_port_ = 0;
   std::atomic<bool> stop_{false}, connected_{false};
   std::atomic<int> keepalives_{0}, echoes_{0};
   std::mutex client_mutex_;

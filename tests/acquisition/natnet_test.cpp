@@ -332,6 +332,38 @@ TEST(NatNetSource, ReplayOfTheRawCaptureGivesTheSameSamples) {
   std::filesystem::remove_all(dir);
 }
 
+// Multicast, Motive's default: the client joins the group on its local interface (loopback
+// here) and takes the frames sent there, while commands still go to the server's command port.
+TEST(NatNetSource, MulticastJoinsTheGroupOnTheLocalInterface) {
+  EmulatorOptions o{{4, 1, 0, 0}, {{"finger", 3, -1, {}}}};
+  o.multicast_group = "239.255.42.99";
+  NatNetEmulator emu(o);
+  SteadyClock clock;
+  SourceContext ctx;
+  ctx.clock = &clock;
+  auto source = open_source("natnet:?server=127.0.0.1&local=127.0.0.1&mode=multicast"
+                            "&group=239.255.42.99&data_port=" +
+                                std::to_string(emu.multicast_port()) +
+                                "&command_port=" + std::to_string(emu.command_port()) +
+                                "&body=finger",
+                            ctx);
+  source->start(clock.now());
+  for (std::int32_t n = 1; n <= 5; ++n) {
+    FrameSpec f = sample_frame(n);
+    f.bodies[2].id = 3;
+    f.mid_exposure_ticks = emu.ticks_at(clock.now());
+    emu.send_frame(f);
+    Sample s;
+    ReadStatus r = ReadStatus::Timeout;
+    for (int i = 0; i < 40 && r == ReadStatus::Timeout; ++i) r = source->read(s, 50'000'000);
+    ASSERT_EQ(r, ReadStatus::Ok) << source->error();
+    EXPECT_EQ(s.sequence, static_cast<std::uint64_t>(n));
+    EXPECT_NEAR(s.position_m[0], 0.2 + 0.001 * n, 1e-6);  // body 3 of sample_frame
+  }
+  EXPECT_EQ(source->session_facts()["Transport"], "multicast");
+  source->stop();
+}
+
 // A whole `natnet:` session through the program against the emulator, then `replay:` of its pcap:
 // the same motion, channels and events files, byte for byte (the capture is stamped from the
 // session start, and the replay drives the presenter from the session's own events).
