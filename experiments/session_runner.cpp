@@ -254,7 +254,12 @@ RunResult run_session(const RunRequest& req) {
                              : "ended by the operator (Esc) before the first target";
   } else {
     presenter->start(t0);
-    pipeline.start();
+    try {
+      pipeline.start();
+    } catch (...) {
+      writer.discard();  // nothing was recorded: the same session can be tried again
+      throw;
+    }
     std::vector<acq::Delivered> batch;
     for (bool done = false; !done;) {
       if (acq::interrupt_requested()) {

@@ -6,6 +6,7 @@
 #include <cmath>
 #include <cstdio>
 #include <fstream>
+#include <sstream>
 #include <stdexcept>
 
 #include "acquisition/dataset/file_io.hpp"
@@ -22,7 +23,7 @@ double SessionTotals::effective_rate_hz() const {
   return (n > 1 && span > 0.0) ? static_cast<double>(n - 1) / span : 0.0;
 }
 
-void ensure_dataset_files(const fs::path& dataset, const std::string& subject) {
+bool ensure_dataset_files(const fs::path& dataset, const std::string& subject) {
   fs::create_directories(dataset);
   const fs::path description = dataset / "dataset_description.json";
   if (!fs::exists(description)) {
@@ -59,6 +60,7 @@ void ensure_dataset_files(const fs::path& dataset, const std::string& subject) {
     if (!table.empty() && table.back() != '\n') table += '\n';
     write_file_atomically(participants, table + row + "\n");
   }
+  return !present;
 }
 
 SessionWriter::SessionWriter(SessionPaths paths, SessionMetadata metadata)
@@ -71,7 +73,7 @@ SessionWriter::SessionWriter(SessionPaths paths, SessionMetadata metadata)
                       ": session already recorded; choose another --session or remove it");
   }
   try {
-    ensure_dataset_files(paths_.dataset, paths_.subject);
+    added_subject_ = ensure_dataset_files(paths_.dataset, paths_.subject);
     fs::create_directories(paths_.motion_dir());
   } catch (const fs::filesystem_error& e) {
     throw OutputError(paths_.session_dir().string() + ": cannot create the session: " + e.what());
@@ -227,6 +229,34 @@ nlohmann::json SessionWriter::events_sidecar_with_run() const {
   rig["Events"] = totals_.events;
   j["ChaseRig"] = rig;
   return j;
+}
+
+void SessionWriter::discard() {
+  if (closed_) return;
+  closed_ = true;
+  motion_->close();
+  events_->close();
+  std::error_code ec;
+  for (const fs::path& f : {paths_.motion_tsv(), paths_.events_tsv(), paths_.channels_tsv(),
+                            paths_.channels_json(), paths_.events_json(), paths_.motion_json()}) {
+    fs::remove(f, ec);
+  }
+  // Folders from the innermost out, each only if nothing else is in it (fs::remove refuses).
+  const fs::path subject_dir = paths_.dataset / ("sub-" + paths_.subject);
+  const fs::path raw_dir = paths_.raw_capture("x").parent_path();
+  for (const fs::path& d :
+       {paths_.motion_dir(), paths_.session_dir(), subject_dir, raw_dir, raw_dir.parent_path(),
+        raw_dir.parent_path().parent_path(), paths_.dataset / "sourcedata"}) {
+    fs::remove(d, ec);
+  }
+  if (!added_subject_ || fs::exists(subject_dir)) return;
+  const fs::path participants = paths_.dataset / "participants.tsv";
+  std::istringstream table(read_text_file(participants));
+  std::string kept;
+  for (std::string line; std::getline(table, line);) {
+    if (line.substr(0, line.find('\t')) != "sub-" + paths_.subject) kept += line + "\n";
+  }
+  write_file_atomically(participants, kept);
 }
 
 void SessionWriter::close(const nlohmann::json& extra) {

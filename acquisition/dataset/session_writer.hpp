@@ -64,6 +64,10 @@ class SessionWriter {
   // Final flush and the sidecars with the measured rate and the totals; `extra` merges into
   // the "ChaseRig" object of _events.json (stop reason, device faults).
   void close(const nlohmann::json& extra = {});
+  // A session whose device never started: removes what this writer made (its files, the
+  // folders left empty, the subject's participants row if it added it), so the same --session
+  // can be tried again. Nothing was recorded, so nothing is lost.
+  void discard();
 
   const SessionPaths& paths() const { return paths_; }
   const SessionTotals& totals() const { return totals_; }
@@ -88,9 +92,11 @@ class SessionWriter {
   std::optional<double> screen_refresh_hz_;
   std::chrono::steady_clock::time_point last_flush_, last_sync_;
   bool closed_ = false;
+  bool added_subject_ = false;
 };
 
-// The BIDS files a dataset needs once (dataset_description.json, README, participants.tsv).
-void ensure_dataset_files(const std::filesystem::path& dataset, const std::string& subject);
+// The BIDS files a dataset needs once (dataset_description.json, README, participants.tsv);
+// true when the subject's row was added now.
+bool ensure_dataset_files(const std::filesystem::path& dataset, const std::string& subject);
 
 }  // namespace chaserig::acquisition

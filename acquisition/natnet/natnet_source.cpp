@@ -77,15 +77,25 @@ class NatNetSource final : public Source {
                 .raw_capture("pcap"));
       }
     }
-    if (replay_file_) {
-      feed_ = std::make_unique<PcapFeed>(*replay_file_);
-    } else {
-      auto udp = std::make_unique<UdpTransport>(opt_.udp, *ctx_.clock, t0_);
-      udp->open();
-      transport_ = udp.get();
-      feed_ = std::move(udp);
+    try {
+      if (replay_file_) {
+        feed_ = std::make_unique<PcapFeed>(*replay_file_);
+      } else {
+        auto udp = std::make_unique<UdpTransport>(opt_.udp, *ctx_.clock, t0_);
+        udp->open();
+        transport_ = udp.get();
+        feed_ = std::move(udp);
+      }
+      handshake();
+    } catch (...) {
+      if (raw_ && frames_ == 0) {  // a server that never streamed: its capture holds nothing
+        const auto path = raw_->path();
+        raw_.reset();
+        std::error_code ec;
+        std::filesystem::remove(path, ec);
+      }
+      throw;
     }
-    handshake();
     last_frame_at_ = ctx_.clock->now();
   }
 

@@ -12,6 +12,7 @@
 #include <algorithm>
 #include <array>
 #include <cerrno>
+#include <cstdio>
 #include <cstring>
 #include <fstream>
 
@@ -190,13 +191,20 @@ bool UdpTransport::next(Datagram& out, TimeNs timeout_ns) {
   return true;
 }
 
-PcapWriter::PcapWriter(const std::filesystem::path& path) {
+PcapWriter::PcapWriter(const std::filesystem::path& path) : path_(path) {
   std::error_code ec;
   std::filesystem::create_directories(path.parent_path(), ec);
+  // "x": never over an existing capture (a session's raw data is not replaced).
+  std::FILE* file = std::fopen(path.c_str(), "wbx");
+  if (!file) {
+    throw OutputError("natnet: cannot create the raw capture " + path.string() + ": " +
+                      std::strerror(errno));
+  }
   pcap_ = pcap_open_dead_with_tstamp_precision(DLT_RAW, 65535, PCAP_TSTAMP_PRECISION_NANO);
-  if (pcap_) dumper_ = pcap_dump_open(static_cast<pcap_t*>(pcap_), path.c_str());
+  if (pcap_) dumper_ = pcap_dump_fopen(static_cast<pcap_t*>(pcap_), file);
   if (!dumper_) {
     const std::string why = pcap_ ? pcap_geterr(static_cast<pcap_t*>(pcap_)) : "pcap_open_dead";
+    std::fclose(file);
     if (pcap_) pcap_close(static_cast<pcap_t*>(pcap_));
     throw OutputError("natnet: cannot write the raw capture " + path.string() + ": " + why);
   }

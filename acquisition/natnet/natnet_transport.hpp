@@ -83,8 +83,10 @@ class PcapWriter {
   PcapWriter& operator=(const PcapWriter&) = delete;
   void write(const Datagram& d);
   void flush();
+  const std::filesystem::path& path() const { return path_; }
 
  private:
+  std::filesystem::path path_;
   void* pcap_ = nullptr;
   void* dumper_ = nullptr;
   std::vector<std::uint8_t> packet_;

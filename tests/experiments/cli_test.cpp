@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <cstdint>
+#include <fstream>
 
 #include "fitting/core/json_file.hpp"
 #include "test_support.hpp"
@@ -33,6 +34,38 @@ TEST(Cli, BadDevicesAndOptionsGiveOneClearError) {
                "--subject: 'a_b' is not a BIDS label");
   expect_error("run --device 'replay:/nope/x_motion.tsv'" + out, 3, "not a session motion file");
   expect_error("frobnicate", 2, "unknown command 'frobnicate'");
+}
+
+// The marker-system drivers' failures through the program: the message names what and where,
+// and the exit says whose fault (3 input, 4 device).
+TEST(Cli, MarkerSystemFailuresGiveOneClearError) {
+  testing_support::TempDir dir("cli_markers");
+  const std::string out = " --out " + dir.path().string() + " --subject 1 --session 1";
+  expect_error("run --device 'natnet:?server=127.0.0.1&command_port=9&body=x&timeout=0.3'" + out, 4,
+               "127.0.0.1:9");
+  // A device that never started leaves nothing: the same session can be tried again.
+  EXPECT_FALSE(std::filesystem::exists(dir.path() / "sub-1")) << "session files left behind";
+  EXPECT_FALSE(std::filesystem::exists(dir.path() / "sourcedata")) << "raw capture left behind";
+  EXPECT_EQ(read_text_file(dir.path() / "participants.tsv"), "participant_id\n");
+  expect_error("run --device 'natnet:?server=motive&body=x'" + out, 3,
+               "server 'motive' is not an IPv4 address");
+  expect_error("run --device 'hid:?path=/dev/hidraw-chaserig-none'" + out, 4,
+               "/dev/hidraw-chaserig-none");
+  expect_error("run --device hid:zz:1" + out, 3, "hid:zz:1");
+  const auto bad = dir.path() / "bad.hid";
+  std::ofstream(bad) << "N: pen\nR: 3 05 0d\nE: one 3 01 02 03\n";
+  expect_error("run --device replay:" + bad.string() + out, 3, "bad.hid:");
+  // A mouse recorded by hid-recorder: refused for having no absolute position.
+  const auto mouse_json =
+      read_json_file(std::string(CHASERIG_SHARED_DATA) + "/real/hid/mouse-mi-wireless.json");
+  const std::string hex = mouse_json.at("rdesc").get<std::string>();
+  const auto mouse = dir.path() / "mouse.hid";
+  std::ofstream(mouse) << "N: MI Wireless Mouse\nI: 3 2717 003b\nR: " << (hex.size() + 1) / 3 << " "
+                       << hex << "\n";
+  expect_error("run --device replay:" + mouse.string() + out, 3, "no absolute position");
+  const auto pcap = dir.path() / "bad.pcap";
+  std::ofstream(pcap, std::ios::binary) << std::string("\xd4\xc3\xb2\xa1", 4) << "garbage";
+  expect_error("run --device replay:" + pcap.string() + out, 3, "bad.pcap");
 }
 
 TEST(Cli, MalformedSessionFileNamesFileAndLine) {
@@ -88,7 +121,7 @@ TEST(Cli, WithoutASeedEachSessionDrawsItsOwnAndRecordsIt) {
   EXPECT_EQ(std::to_string(sidecar["ChaseRig"]["Seed"].get<std::uint64_t>()), seed_a);
   const auto events = [&](const std::string& sub) {
     return chaserig::read_text_file(dir.path() / ("sub-" + sub) / "ses-1" / "motion" /
-                                       ("sub-" + sub + "_ses-1_task-chase_events.tsv"));
+                                    ("sub-" + sub + "_ses-1_task-chase_events.tsv"));
   };
   EXPECT_NE(events("1"), events("2"));
   // A given seed is printed without the advice, and repeats the targets.
