@@ -7,9 +7,17 @@ chaserig_test(acquisition
 chaserig_test(hid
   SOURCES hid_parser_test.cpp hid_source_test.cpp
   LIBS chaserig_experiments chaserig_device_hid chaserig_devices chaserig_usb)
+# natnet: the parser, the clock mapping and the client against a loopback server emulator (also
+# under TSan: the transport has a thread of its own); then whole sessions through the program.
+add_library(chaserig_natnet_emulator STATIC natnet_emulator.cpp)
+target_link_libraries(chaserig_natnet_emulator PUBLIC chaserig_device_natnet
+  PRIVATE chaserig_warnings)
 chaserig_test(acquisition_natnet
-  SOURCES natnet_test.cpp natnet_emulator.cpp
-  LIBS chaserig_experiments chaserig_devices chaserig_device_natnet chaserig_acquisition)
+  SOURCES natnet_test.cpp
+  LIBS chaserig_natnet_emulator chaserig_devices chaserig_device_natnet chaserig_acquisition)
+chaserig_test(acquisition_natnet_session
+  SOURCES natnet_session_test.cpp
+  LIBS chaserig_natnet_emulator chaserig_experiments)
 # usb: when a device that left counts as back, and the udev rule printed for one we cannot open.
 chaserig_test(acquisition_usb
   SOURCES usb_presence_test.cpp

@@ -3,10 +3,7 @@
 // clock mapping within 0.2 ms of the truth, bad packets skipped, drops, errors, raw capture.
 #include <gtest/gtest.h>
 
-#include <atomic>
-#include <chrono>
 #include <filesystem>
-#include <thread>
 
 #include "acquisition/dataset/bids_paths.hpp"
 #include "acquisition/natnet/natnet_packet.hpp"
@@ -362,59 +359,6 @@ TEST(NatNetSource, MulticastJoinsTheGroupOnTheLocalInterface) {
   }
   EXPECT_EQ(source->session_facts()["Transport"], "multicast");
   source->stop();
-}
-
-// A whole `natnet:` session through the program against the emulator, then `replay:` of its pcap:
-// the same motion, channels and events files, byte for byte (the capture is stamped from the
-// session start, and the replay drives the presenter from the session's own events).
-TEST(NatNetSession, TheReplayOfALiveRunsCaptureGivesTheSameFilesByteForByte) {
-  const auto dir = std::filesystem::temp_directory_path() / "chaserig_natnet_session";
-  std::filesystem::remove_all(dir);
-  NatNetEmulator emu(EmulatorOptions{{4, 1, 0, 0}, {{"finger", 3, -1, {}}}});
-  SteadyClock clock;
-  std::atomic<bool> done{false};
-  // The feed only has to arrive; nothing is asserted about its timing.
-  std::thread feed([&] {
-    for (std::int32_t n = 1; !done; ++n) {
-      FrameSpec f = sample_frame(n, n % 25 != 0);
-      f.bodies[2].id = 3;
-      f.mid_exposure_ticks = emu.ticks_at(clock.now() - 3'000'000);
-      f.transmit_ticks = emu.ticks_at(clock.now());
-      emu.send_frame(f);
-      std::this_thread::sleep_for(std::chrono::milliseconds(8));
-    }
-  });
-  experiments::RunRequest live;
-  live.device_uri = "natnet:?server=127.0.0.1&command_port=" + std::to_string(emu.command_port()) +
-                    "&body=finger";
-  live.dataset = dir;
-  live.session = "live";
-  live.duration_s = 2.0;
-  experiments::RunResult a;
-  try {
-    a = experiments::run_session(live);
-  } catch (...) {
-    done = true;
-    feed.join();
-    throw;
-  }
-  done = true;
-  feed.join();
-  const auto pcap = a.paths.raw_capture("pcap");
-  ASSERT_TRUE(std::filesystem::exists(pcap)) << pcap;
-  EXPECT_GT(a.totals.samples, 50u);
-
-  experiments::RunRequest replay = live;
-  replay.device_uri = "replay:" + pcap.string();
-  replay.session = "replay";
-  replay.duration_s.reset();
-  replay.seed = 99;  // the session's own schedule, not a new one
-  const auto b = experiments::run_session(replay);
-  EXPECT_FALSE(std::filesystem::exists(b.paths.raw_capture("pcap")));
-  EXPECT_EQ(read_text_file(a.paths.motion_tsv()), read_text_file(b.paths.motion_tsv()));
-  EXPECT_EQ(read_text_file(a.paths.channels_tsv()), read_text_file(b.paths.channels_tsv()));
-  EXPECT_EQ(read_text_file(a.paths.events_tsv()), read_text_file(b.paths.events_tsv()));
-  std::filesystem::remove_all(dir);
 }
 
 }  // namespace

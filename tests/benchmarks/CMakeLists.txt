@@ -18,5 +18,5 @@ chaserig_benchmark(presenter_window SOURCES presenter_window_bench.cpp LIBS chas
 # The HID report parser: reports per second on real pen and touch descriptors.
 chaserig_benchmark(hid_parser SOURCES hid_parser_bench.cpp LIBS chaserig_device_hid)
 # The NatNet driver: parser throughput and packet-arrival-to-writer latency through the emulator.
-chaserig_benchmark(natnet SOURCES natnet_bench.cpp ../acquisition/natnet_emulator.cpp
-  LIBS chaserig_devices chaserig_device_natnet chaserig_acquisition)
+chaserig_benchmark(natnet SOURCES natnet_bench.cpp
+  LIBS chaserig_natnet_emulator chaserig_devices chaserig_device_natnet chaserig_acquisition)
