@@ -20,6 +20,7 @@ struct Sample {
   // What some devices measure beside the position; a driver declares which (SampleChannels).
   std::optional<std::array<double, 4>> orientation;  // unit quaternion w, x, y, z
   std::optional<double> pressure;                    // 0-1 of the device's range
+  std::optional<std::array<double, 2>> tilt;         // a pen's x and y tilt, in tilt_units
   std::optional<bool> tip, in_range, touch;          // pen tip down, pen in range, touching
   std::optional<double> quality;                     // tracking quality, in the declared units
   std::optional<TimeNs> arrival_time_ns;             // rig clock when the data reached the host
@@ -34,12 +35,18 @@ struct SampleChannels {
   bool device_time = false;
   bool orientation = false;
   bool pressure = false;
+  bool tilt = false;
+  std::string tilt_units = "deg";  // "n/a": the device's logical units (no angle unit given)
   bool tip = false, in_range = false, touch = false;
   bool quality = false;
   std::string quality_units = "n/a";
   std::string quality_description = "tracking quality";
   bool arrival_time = false;
   bool capture_position = false;  // the pipeline sets it when a calibration maps positions
+  bool any() const {
+    return device_time || arrival_time || orientation || pressure || tilt || tip || in_range ||
+           touch || quality || capture_position;
+  }
 };
 
 enum class ReadStatus {

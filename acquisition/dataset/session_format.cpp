@@ -24,6 +24,10 @@ std::vector<Channel> session_channels(const SampleChannels& x, PositionFrame fra
     }
   }
   if (x.pressure) c.push_back({"finger_pressure", "n/a", "MISC", "finger", "n/a"});
+  if (x.tilt) {
+    c.push_back({"finger_tilt_x", "n/a", "MISC", "finger", x.tilt_units});
+    c.push_back({"finger_tilt_y", "n/a", "MISC", "finger", x.tilt_units});
+  }
   if (x.tip) c.push_back({"finger_tip", "n/a", "MISC", "finger", "n/a"});
   if (x.in_range) c.push_back({"finger_in_range", "n/a", "MISC", "finger", "n/a"});
   if (x.touch) c.push_back({"finger_touch", "n/a", "MISC", "finger", "n/a"});
@@ -67,6 +71,12 @@ nlohmann::json channels_sidecar(const SampleChannels& x) {
   describe(x.arrival_time, "arrival_time",
            "When the sample's data reached the host, rig clock, seconds since session start");
   describe(x.pressure, "finger_pressure", "Pen or touch pressure, 0-1 of the device range");
+  const std::string tilt_unit = x.tilt_units == "deg" ? "degrees" : "the device's logical units";
+  describe(x.tilt, "finger_tilt_x",
+           "Pen tilt along the surface's x (HID X Tilt, positive toward +x), in " + tilt_unit);
+  describe(
+      x.tilt, "finger_tilt_y",
+      "Pen tilt along the surface's y (HID Y Tilt, positive toward the user, -y), in " + tilt_unit);
   describe(x.tip, "finger_tip", "1 while the pen tip touches the surface");
   describe(x.in_range, "finger_in_range", "1 while the pen is within the device's range");
   describe(x.touch, "finger_touch", "1 while the tracked contact touches");
@@ -130,10 +140,7 @@ std::string motion_row(double latency_s, const std::array<double, 3>& p, bool va
 
 std::string motion_row(double latency_s, const Sample& s, const SampleChannels& x, TimeNs t0) {
   std::string row = motion_row(latency_s, s.position_m, s.valid);
-  if (!x.device_time && !x.arrival_time && !x.orientation && !x.pressure && !x.tip && !x.in_range &&
-      !x.touch && !x.quality && !x.capture_position) {
-    return row;
-  }
+  if (!x.any()) return row;
   row.pop_back();  // the newline, printed after the extra columns
   auto number = [&](const std::optional<double>& v, const char* fmt) {
     row += v && std::isfinite(*v) ? format(fmt, *v) : std::string("\tn/a");
@@ -156,6 +163,11 @@ std::string motion_row(double latency_s, const Sample& s, const SampleChannels& 
     }
   }
   if (x.pressure) number(s.pressure, "\t%.5f");
+  if (x.tilt) {
+    for (int k = 0; k < 2; ++k) {
+      number(s.tilt ? std::optional<double>((*s.tilt)[k]) : std::nullopt, "\t%.2f");
+    }
+  }
   if (x.tip) flag(s.tip);
   if (x.in_range) flag(s.in_range);
   if (x.touch) flag(s.touch);

@@ -88,7 +88,7 @@ MotionRecording read_motion(const fs::path& motion_tsv) {
   std::vector<std::pair<std::size_t, std::vector<double>*>> extra_columns;
   {
     SampleChannels all;
-    all.device_time = all.arrival_time = all.orientation = all.pressure = all.tip = true;
+    all.device_time = all.arrival_time = all.orientation = all.pressure = all.tilt = all.tip = true;
     all.in_range = all.touch = all.quality = all.capture_position = true;
     const std::vector<Channel> known = session_channels(all);
     for (std::size_t j = 4; j < known.size(); ++j) {  // after latency and finger_x/y/z
@@ -100,6 +100,10 @@ MotionRecording read_motion(const fs::path& motion_tsv) {
         x.arrival_time |= n == "arrival_time";
         x.orientation |= n.rfind("finger_quat_", 0) == 0;
         x.pressure |= n == "finger_pressure";
+        if (n == "finger_tilt_x") {
+          x.tilt = true;
+          x.tilt_units = rec.channels[k].units;
+        }
         x.tip |= n == "finger_tip";
         x.in_range |= n == "finger_in_range";
         x.touch |= n == "finger_touch";

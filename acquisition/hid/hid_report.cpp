@@ -4,6 +4,8 @@
 
 #include <algorithm>
 #include <cmath>
+#include <numbers>
+#include <tuple>
 
 #include "fitting/core/errors.hpp"
 
@@ -69,6 +71,25 @@ std::optional<double> metres_per_unit(const Field& f) {
   return base * std::pow(10.0, f.unit_exponent);
 }
 
+// Degrees per physical unit for an angle (nibble 0: 2 SI rotation, radians; 4 English rotation,
+// degrees; nibble 1 the power, 1), or nullopt.
+std::optional<double> degrees_per_unit(const Field& f) {
+  const std::uint32_t system = f.unit & 0xFu;
+  if ((f.unit & ~0xFFu) != 0 || ((f.unit >> 4) & 0xFu) != 1) return std::nullopt;
+  const double base = system == 2 ? 180.0 / std::numbers::pi : system == 4 ? 1.0 : 0.0;
+  if (base == 0.0) return std::nullopt;
+  return base * std::pow(10.0, f.unit_exponent);
+}
+
+// A tilt field to degrees through its physical range and unit; nullopt without an angle unit.
+std::optional<LinearMap> degrees_map(const Field& f) {
+  const auto unit = degrees_per_unit(f);
+  if (!unit || f.logical_max <= f.logical_min) return std::nullopt;
+  const double per_logical = (static_cast<double>(physical_max(f)) - physical_min(f)) /
+                             (static_cast<double>(f.logical_max) - f.logical_min);
+  return LinearMap{(physical_min(f) - per_logical * f.logical_min) * *unit, per_logical * *unit};
+}
+
 std::optional<double> extent_m(const Field& f) {
   const auto scale = metres_per_unit(f);
   const double span = static_cast<double>(physical_max(f)) - physical_min(f);
@@ -119,6 +140,7 @@ Layout make_layout(const Descriptor& d, const LayoutOptions& options) {
   };
   const Field* first_x = nullptr;
   const Field* first_y = nullptr;
+  bool tilt_x_deg = true, tilt_y_deg = true;  // every tilt field seen has an angle unit
   for (const auto& report : d.reports) {
     if (report.kind != ReportKind::Input) continue;
     ReportLayout r;
@@ -132,8 +154,15 @@ Layout make_layout(const Descriptor& d, const LayoutOptions& options) {
         if (!r.contact_count.present) r.contact_count = ref_of(f);
         continue;
       }
-      if (f.usage == kUsageXTilt && !r.tilt_x.present) r.tilt_x = ref_of(f);
-      if (f.usage == kUsageYTilt && !r.tilt_y.present) r.tilt_y = ref_of(f);
+      for (auto [u, ref, map, deg] :
+           {std::tuple{kUsageXTilt, &r.tilt_x, &r.tilt_x_map, &tilt_x_deg},
+            std::tuple{kUsageYTilt, &r.tilt_y, &r.tilt_y_map, &tilt_y_deg}}) {
+        if (f.usage != u || ref->present) continue;
+        *ref = ref_of(f);
+        const auto m = degrees_map(f);
+        *map = m.value_or(LinearMap{});
+        *deg = *deg && m.has_value();
+      }
       // A touch screen's contacts are its logical collections (Finger, named or not); a pen
       // has one slot however its collections nest.
       int key = 0;
@@ -165,6 +194,9 @@ Layout make_layout(const Descriptor& d, const LayoutOptions& options) {
       continue;
     }
     for (const auto& s : r.slots) out.has_pressure = out.has_pressure || s.pressure.present;
+    if (out.application == Application::Pen) {
+      out.has_tilt = out.has_tilt || (r.tilt_x.present && r.tilt_y.present);
+    }
     out.reports.push_back(std::move(r));
   }
   if (out.reports.empty() || !first_x || !first_y) {
@@ -176,6 +208,12 @@ Layout make_layout(const Descriptor& d, const LayoutOptions& options) {
       throw InputError("HID descriptor: X/Y logical range " + std::to_string(f->logical_min) +
                        ".." + std::to_string(f->logical_max) + " is empty");
     }
+  }
+  out.tilt_in_degrees = out.has_tilt && tilt_x_deg && tilt_y_deg;
+  if (out.has_tilt && !out.tilt_in_degrees) {
+    out.warnings.push_back(
+        "the pen's tilt has no angle unit in the descriptor: recorded in the "
+        "device's logical units");
   }
   const auto w = extent_m(*first_x), h = extent_m(*first_y);
   if (options.surface_mm) {
@@ -261,8 +299,10 @@ Reading ReportParser::pen(const ReportLayout& r, std::span<const std::uint8_t> p
   out.valid = out.in_range;
   out.position_m = position(s, p);
   if (s.pressure.present) out.pressure = fraction(s.pressure, p);
-  if (r.tilt_x.present) out.tilt_x = static_cast<double>(field_value(r.tilt_x, p));
-  if (r.tilt_y.present) out.tilt_y = static_cast<double>(field_value(r.tilt_y, p));
+  if (r.tilt_x.present && r.tilt_y.present) {
+    out.tilt = {r.tilt_x_map.at(field_value(r.tilt_x, p)),
+                r.tilt_y_map.at(field_value(r.tilt_y, p))};
+  }
   return out;
 }
 

@@ -28,6 +28,12 @@ struct FieldRef {
   std::int32_t logical_min = 0, logical_max = 0;
 };
 
+// value = offset + scale * logical: a field in physical units (degrees for tilt).
+struct LinearMap {
+  double offset = 0.0, scale = 1.0;
+  double at(std::int64_t logical) const { return offset + scale * static_cast<double>(logical); }
+};
+
 struct ContactSlot {
   FieldRef tip, in_range, confidence, contact_id, x, y, pressure;
 };
@@ -38,6 +44,7 @@ struct ReportLayout {
   std::size_t bytes = 0;           // on the wire, id byte included when numbered
   std::vector<ContactSlot> slots;  // a pen has one
   FieldRef tilt_x, tilt_y, contact_count;
+  LinearMap tilt_x_map, tilt_y_map;  // to degrees, or the logical value when no angle unit
 };
 
 struct Layout {
@@ -50,6 +57,8 @@ struct Layout {
   std::array<double, 2> surface_m{};  // width (along HID X) and height (along HID Y)
   std::vector<std::string> warnings;  // e.g. surface_mm overriding the descriptor's units
   bool has_pressure = false;
+  bool has_tilt = false;         // X and Y tilt in a pen report
+  bool tilt_in_degrees = false;  // both with an angle unit; otherwise logical units
 };
 
 // Throws chaserig::InputError: no absolute X/Y (a mouse: says so), no digitizer application,
@@ -63,7 +72,7 @@ struct Reading {
   std::array<double, 3> position_m{};
   std::optional<double> pressure;  // 0-1 of the logical range
   bool tip = false, in_range = false;
-  std::optional<double> tilt_x, tilt_y;  // logical units as the device reports them
+  std::optional<std::array<double, 2>> tilt;  // degrees (Layout::tilt_in_degrees) or logical
   std::optional<std::uint32_t> contact_id;
   std::optional<std::uint32_t> contact_count;
 };

@@ -118,6 +118,8 @@ HidSource::HidSource(std::unique_ptr<Transport> transport, SourceOptions options
                 ids + ", " + name_of(layout.application) + ")";
   info_.live = transport_->live();
   info_.channels.pressure = layout.has_pressure;
+  info_.channels.tilt = layout.has_tilt;
+  info_.channels.tilt_units = layout.tilt_in_degrees ? "deg" : "n/a";
   info_.channels.tip = true;
   info_.channels.in_range = true;
   info_.position_frame = options_.map_display ? PositionFrame::Screen : PositionFrame::Capture;
@@ -206,6 +208,7 @@ ReadStatus HidSource::read(Sample& out, TimeNs timeout_ns) {
                           r.position_m[1] / s[1] * display_m_[1], 0.0};
       }
       if (parser_->layout().has_pressure) out.pressure = r.pressure;
+      if (r.valid) out.tilt = r.tilt;
       out.tip = r.tip;
       out.in_range = r.in_range;
       return ReadStatus::Ok;

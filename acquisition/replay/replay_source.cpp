@@ -84,6 +84,9 @@ class ReplaySource final : public Source {
                          value("finger_quat_z").value_or(0)};
     }
     out.pressure = value("finger_pressure");
+    if (const auto tx = value("finger_tilt_x")) {
+      out.tilt = {*tx, value("finger_tilt_y").value_or(0)};
+    }
     out.tip = flag("finger_tip");
     out.in_range = flag("finger_in_range");
     out.touch = flag("finger_touch");

@@ -67,8 +67,11 @@ TEST(HidReport, PenPathDecodesToKnownPositionsInMetres) {
     EXPECT_NEAR(out.position_m[1], y, 1.1e-5);
     EXPECT_EQ(out.position_m[2], 0.0);
     EXPECT_NEAR(*out.pressure, 0.5, 1e-4);
-    EXPECT_EQ(*out.tilt_x, -30.0);
-    EXPECT_EQ(*out.tilt_y, 45.0);
+    // Its tilt has no angle unit: the logical values, as sent.
+    ASSERT_TRUE(out.tilt.has_value());
+    EXPECT_FALSE(l.tilt_in_degrees);
+    EXPECT_EQ((*out.tilt)[0], -30.0);
+    EXPECT_EQ((*out.tilt)[1], 45.0);
   }
   auto away = empty_report(l, r);
   Reading out;
@@ -210,6 +213,51 @@ TEST(HidDescriptor, SurfaceMmOverridesNoOrBogusUnitsWithAWarning) {
   EXPECT_DOUBLE_EQ(o.surface_m[0], 0.9);
   ASSERT_EQ(o.warnings.size(), 1u);
   EXPECT_NE(o.warnings[0].find("overrides"), std::string::npos);
+}
+
+// The minimal pen with X and Y tilt of -90..90 logical over a physical range and unit given.
+std::vector<std::uint8_t> tilted_pen_descriptor(std::uint8_t tilt_unit) {
+  auto d = pen_descriptor(0x11, 0x0f);
+  d.pop_back();  // the end of the collection, after the tilt
+  const std::vector<std::uint8_t> tilt = {0x05, 0x0d, 0x09, 0x3d, 0x09, 0x3e, 0x15, 0xa6, 0x25,
+                                          0x5a, 0x36, 0xd8, 0xdc, 0x46, 0x28, 0x23, 0x65, tilt_unit,
+                                          0x55, 0x0e, 0x75, 0x08, 0x95, 0x02, 0x81, 0x02, 0xc0};
+  d.insert(d.end(), tilt.begin(), tilt.end());
+  return d;
+}
+
+TEST(HidReport, PenTiltInDegreesFromItsUnitOrInLogicalUnitsWithAWarning) {
+  // Physical -9000..9000 of 0.01 degree (English rotation): logical v is v degrees.
+  const Layout l = make_layout(parse_descriptor(tilted_pen_descriptor(0x14)), {});
+  EXPECT_TRUE(l.has_tilt);
+  EXPECT_TRUE(l.tilt_in_degrees);
+  EXPECT_TRUE(l.warnings.empty());
+  const ReportLayout& r = l.reports[0];
+  ReportParser parser(l);
+  auto rep = empty_report(l, r);
+  put(rep, false, r.slots[0].in_range, 1);
+  put(rep, false, r.slots[0].x, 500);
+  put(rep, false, r.slots[0].y, 500);
+  put(rep, false, r.tilt_x, 30);
+  put(rep, false, r.tilt_y, -45);
+  Reading out;
+  ASSERT_EQ(parser.parse(rep, out), ReportResult::Reading);
+  ASSERT_TRUE(out.tilt.has_value());
+  EXPECT_NEAR((*out.tilt)[0], 30.0, 1e-9);
+  EXPECT_NEAR((*out.tilt)[1], -45.0, 1e-9);
+  // Radians (SI rotation): 0.01 rad per physical unit.
+  const Layout rad = make_layout(parse_descriptor(tilted_pen_descriptor(0x12)), {});
+  EXPECT_TRUE(rad.tilt_in_degrees);
+  EXPECT_NEAR(rad.reports[0].tilt_x_map.at(1), 100 * 0.01 * 180.0 / std::numbers::pi, 1e-9);
+  // No angle unit: the logical value, said in a warning.
+  const Layout none = make_layout(parse_descriptor(tilted_pen_descriptor(0x00)), {});
+  EXPECT_TRUE(none.has_tilt);
+  EXPECT_FALSE(none.tilt_in_degrees);
+  ASSERT_EQ(none.warnings.size(), 1u);
+  EXPECT_NE(none.warnings[0].find("tilt"), std::string::npos);
+  EXPECT_NEAR(none.reports[0].tilt_x_map.at(30), 30.0, 1e-12);
+  // The XPPen's real descriptor declares tilt too.
+  EXPECT_TRUE(layout_of("tablet-xppen-artistpro16gen2").has_tilt);
 }
 
 TEST(HidTouch, TracksTheFirstContactUntilItLiftsThenTheNextToTouch) {

@@ -307,6 +307,9 @@ TEST(HidSource, RecordThenReplayGivesIdenticalSessionFiles) {
   EXPECT_EQ(read_text_file(a.paths.events_tsv()), read_text_file(b.paths.events_tsv()));
   EXPECT_EQ(read_text_file(a.paths.channels_tsv()), read_text_file(b.paths.channels_tsv()));
   EXPECT_NE(read_text_file(a.paths.channels_tsv()).find("finger_pressure"), std::string::npos);
+  // The XPPen's tilt has no angle unit: recorded as sent, and the units column says so.
+  EXPECT_NE(read_text_file(a.paths.channels_tsv()).find("finger_tilt_x\tn/a\tMISC\tfinger\tn/a"),
+            std::string::npos);
 }
 
 TEST(HidSource, AStandaloneRecordingRunsUnderTheRunsOwnSchedule) {
