@@ -2,6 +2,7 @@
 // manual clock). Reconnects happen here, once, for every device and presenter.
 #include "acquisition/pipeline/pipeline.hpp"
 
+#include <algorithm>
 #include <chrono>
 #include <iostream>
 
@@ -61,14 +62,26 @@ PipelineState Pipeline::after_failed_read(ReadStatus status) {
 
 PipelineState Pipeline::while_absent(TimeNs timeout_ns) {
   if (source_.await_return(timeout_ns) != DeviceReturn::Back) return PipelineState::Running;
+  const TimeNs attempt = clock_.now();
+  if (attempt < retry_at_) {  // a reopen failed just now: the next try waits its turn
+    clock_.sleep_until(std::min(retry_at_, attempt + timeout_ns));
+    return PipelineState::Running;
+  }
   try {
     source_.stop();
     source_.start(origin_ns_);
   } catch (const std::exception& e) {
-    // Back but not openable yet (permissions being applied, still enumerating): wait on.
-    std::cerr << "chaserig: warning: the device is back but did not open: " << e.what() << "\n";
+    // Back but not openable yet (permissions being applied, still enumerating): try again each
+    // second, saying so once per reason.
+    retry_at_ = attempt + kNsPerSecond;
+    if (e.what() != last_reopen_error_) {
+      last_reopen_error_ = e.what();
+      std::cerr << "chaserig: warning: the device is back but did not open: " << e.what()
+                << " (trying again each second)\n";
+    }
     return PipelineState::Running;
   }
+  last_reopen_error_.clear();
   const TimeNs now = clock_.now();
   const DeviceAbsence gap{seconds_from_ns(*absent_since_ - origin_ns_),
                           seconds_from_ns(now - origin_ns_)};

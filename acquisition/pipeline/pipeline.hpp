@@ -81,6 +81,8 @@ class Pipeline {
   SampleGuard guard_;
   int reconnects_left_;
   TimeNs origin_ns_ = 0;
+  TimeNs retry_at_ = 0;            // while absent: when a failed reopen may be tried again
+  std::string last_reopen_error_;  // warned about once
 
   mutable std::mutex mutex_;  // guards everything below, and guard_ while threaded
   std::condition_variable arrived_;

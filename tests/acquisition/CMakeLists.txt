@@ -8,11 +8,12 @@ chaserig_test(hid
   SOURCES hid_parser_test.cpp hid_source_test.cpp
   LIBS chaserig_experiments chaserig_device_hid chaserig_devices chaserig_usb)
 # natnet: the parser, the clock mapping and the client against a loopback server emulator (also
-# under TSan: the transport has a thread of its own); then whole sessions through the program.
+# under TSan: the transport has a thread of its own; alone, since the clock mapping is checked
+# against the wall clock); then whole sessions through the program.
 add_library(chaserig_natnet_emulator STATIC natnet_emulator.cpp)
 target_link_libraries(chaserig_natnet_emulator PUBLIC chaserig_device_natnet
   PRIVATE chaserig_warnings)
-chaserig_test(acquisition_natnet
+chaserig_test(acquisition_natnet SERIAL
   SOURCES natnet_test.cpp
   LIBS chaserig_natnet_emulator chaserig_devices chaserig_device_natnet chaserig_acquisition)
 chaserig_test(acquisition_natnet_session

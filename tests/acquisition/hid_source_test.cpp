@@ -66,6 +66,10 @@ class FakeTransport final : public Transport {
   DeviceIdentity open(TimeNs origin_ns) override {
     if (next_ == 0) origin_ns_ = origin_ns;
     if (!plugged_in()) throw DeviceError("hid: no HID device 28bd:095b is plugged in");
+    if (next_ > 0 && refused_opens > 0) {
+      --refused_opens;
+      throw DeviceError("hid: cannot open /dev/hidraw-test: Permission denied");
+    }
     ++opens;
     return id_;
   }
@@ -93,6 +97,7 @@ class FakeTransport final : public Transport {
   std::string error() const override { return "unplugged"; }
   bool live() const override { return true; }
   int opens = 0;
+  int refused_opens = 0;  // reopens refused (permissions not yet applied) before one succeeds
 
  private:
   bool plugged_in() const {
@@ -276,6 +281,38 @@ TEST(HidSource, ADeviceThatDisappearsAndReturnsLeavesARecordedGap) {
   EXPECT_EQ(fake->opens, 3);                  // the constructor, start() and the one reopen
   EXPECT_EQ(got[100].sample.sequence, 100u);  // the stream goes on numbered
   EXPECT_GE(got[100].sample.host_time_ns, 2 * kNsPerSecond);
+}
+
+TEST(HidSource, ADeviceBackButRefusingToOpenIsTriedAgainEachSecond) {
+  ManualClock clock;
+  SourceContext ctx;
+  ctx.clock = &clock;
+  auto script = pen_script(circle(100));
+  auto later = pen_script(circle(100, 4'500'000));
+  script.push_back({1'000'000, {}, true});
+  script.insert(script.end(), later.begin(), later.end());
+  auto transport = std::make_unique<FakeTransport>(
+      xppen(), script, clock, std::vector<Seen>{{1'000'000, false}, {1'500'000, true}});
+  transport->refused_opens = 2;
+  HidSource src(std::move(transport), {}, ctx);
+  PipelineOptions po;
+  po.threaded = false;
+  Pipeline pipeline(src, clock, po);
+  pipeline.start();
+  std::vector<Delivered> got;
+  PipelineState st = PipelineState::Running;
+  int polls = 0;
+  while (st == PipelineState::Running && ++polls < 100000) st = pipeline.poll(got, 50'000'000);
+  EXPECT_EQ(st, PipelineState::Ended);
+  EXPECT_EQ(got.size(), 200u);
+  const DeviceFaults f = pipeline.faults();
+  ASSERT_EQ(f.absences.size(), 1u);
+  // Settled at 1.8 s and refused there and a second later: opened at the third try, two
+  // seconds after the first (each try waits its second, then the next 50 ms look).
+  EXPECT_GE(f.absences[0].to_s, 3.8);
+  EXPECT_LE(f.absences[0].to_s, 3.95 + 1e-9);
+  EXPECT_EQ(f.reconnects, 1u);
+  EXPECT_LT(polls, 1000);  // no spinning while it waits its turn
 }
 
 // `hid:` runs over a scripted transport write their raw capture; `replay:` of it gives the same
