@@ -13,6 +13,7 @@ add_library(chaserig_acquisition
   sample_guard.cpp
   pipeline/pipeline.cpp
   dataset/append_file.cpp
+  dataset/background_sync.cpp
   dataset/bids_paths.cpp
   dataset/csv_import.cpp
   dataset/file_io.cpp

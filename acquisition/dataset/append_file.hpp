@@ -21,6 +21,7 @@ class AppendFile {
   void sync();                         // flush + fsync: survives a power cut
   void close();
   const std::filesystem::path& path() const { return path_; }
+  int descriptor() const { return fd_; }  // for a BackgroundSync; -1 once closed
   std::size_t bytes_written() const { return bytes_; }
 
  private:

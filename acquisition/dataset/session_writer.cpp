@@ -88,7 +88,12 @@ SessionWriter::SessionWriter(SessionPaths paths, SessionMetadata metadata)
   events_ = std::make_unique<AppendFile>(paths_.events_tsv());
   events_->append(events_header());
   events_->sync();
-  last_flush_ = last_sync_ = std::chrono::steady_clock::now();
+  last_flush_ = std::chrono::steady_clock::now();
+  sync_ = std::make_unique<BackgroundSync>(
+      std::vector<std::pair<int, std::string>>{
+          {motion_->descriptor(), paths_.motion_tsv().string()},
+          {events_->descriptor(), paths_.events_tsv().string()}},
+      kSyncInterval);
 }
 
 SessionWriter::~SessionWriter() {
@@ -149,10 +154,7 @@ void SessionWriter::checkpoint() {
     motion_->flush();
     last_flush_ = now;
   }
-  if (now - last_sync_ >= kSyncInterval) {
-    motion_->sync();
-    last_sync_ = now;
-  }
+  if (auto failed = sync_->error()) throw OutputError(*failed);
 }
 
 nlohmann::json SessionWriter::motion_sidecar() const {
@@ -234,6 +236,7 @@ nlohmann::json SessionWriter::events_sidecar_with_run() const {
 void SessionWriter::discard() {
   if (closed_) return;
   closed_ = true;
+  sync_->stop();
   motion_->close();
   events_->close();
   std::error_code ec;
@@ -262,6 +265,7 @@ void SessionWriter::discard() {
 void SessionWriter::close(const nlohmann::json& extra) {
   if (closed_) return;
   closed_ = true;
+  sync_->stop();  // before the descriptors close; close() syncs each file itself
   motion_->close();
   events_->close();
   if (events_changed_) {

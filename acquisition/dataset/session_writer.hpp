@@ -1,5 +1,5 @@
 // Writes one Motion-BIDS session incrementally: dataset files and sidecars at open, motion rows
-// and events as they come (flushed often, fsynced on a wall-clock cadence), final metadata at
+// and events as they come (flushed often, fsynced on a thread of its own), final metadata at
 // close.
 #pragma once
 
@@ -13,6 +13,7 @@
 #include <vector>
 
 #include "acquisition/dataset/append_file.hpp"
+#include "acquisition/dataset/background_sync.hpp"
 #include "acquisition/dataset/bids_paths.hpp"
 #include "acquisition/dataset/position_frame.hpp"
 #include "acquisition/dataset/target_event.hpp"
@@ -59,7 +60,8 @@ class SessionWriter {
   // The refresh rate the presenter measured, for StimulusPresentation.ScreenRefreshRate (Hz).
   void set_screen_refresh_rate(double hz) { screen_refresh_hz_ = hz; }
   // Call after every sample: hands rows to the kernel every kFlushInterval of wall time (so a
-  // killed process loses at most that) and fsyncs every kSyncInterval (so a power cut does).
+  // killed process loses at most that); a thread fsyncs every kSyncInterval (so a power cut
+  // does), and its failure surfaces here as an OutputError.
   void checkpoint();
   // Final flush and the sidecars with the measured rate and the totals; `extra` merges into
   // the "ChaseRig" object of _events.json (stop reason, device faults).
@@ -90,7 +92,8 @@ class SessionWriter {
   std::vector<double> durations_;
   bool events_changed_ = false;
   std::optional<double> screen_refresh_hz_;
-  std::chrono::steady_clock::time_point last_flush_, last_sync_;
+  std::chrono::steady_clock::time_point last_flush_;
+  std::unique_ptr<BackgroundSync> sync_;  // motion and events files, until close
   bool closed_ = false;
   bool added_subject_ = false;
 };
