@@ -74,10 +74,10 @@ void describe_fit_derivatives(const fs::path& dataset) {
   fs::create_directories(root);
   if (fs::exists(root / "dataset_description.json")) return;
   write_json_atomically(root / "dataset_description.json",
-                             {{"Name", "ChaseRig submovement fits"},
-                              {"BIDSVersion", "1.9.0"},
-                              {"DatasetType", "derivative"},
-                              {"GeneratedBy", {{{"Name", "chaserig fit"}, {"Version", "0.1.0"}}}}});
+                        {{"Name", "ChaseRig submovement fits"},
+                         {"BIDSVersion", "1.9.0"},
+                         {"DatasetType", "derivative"},
+                         {"GeneratedBy", {{{"Name", "chaserig fit"}, {"Version", "0.1.0"}}}}});
 }
 
 }  // namespace

@@ -7,8 +7,8 @@
 #include <cstdio>
 
 #include "acquisition/dataset/session_reader.hpp"
-#include "fitting/core/errors.hpp"
 #include "fitting/core/delimited_text.hpp"
+#include "fitting/core/errors.hpp"
 #include "fitting/core/statistics.hpp"
 
 namespace chaserig::acquisition {

@@ -23,7 +23,10 @@ FrameSpec finger_frame(std::int32_t number) {
   FrameSpec f;
   f.number = number;
   const float x = 0.2f + 0.001f * static_cast<float>(number);
-  f.bodies.push_back({3, {x, 1.2f, -0.3f}, {0.f, 0.f, 0.6f, 0.8f}, 0.0004f,
+  f.bodies.push_back({3,
+                      {x, 1.2f, -0.3f},
+                      {0.f, 0.f, 0.6f, 0.8f},
+                      0.0004f,
                       std::int16_t(number % 25 != 0 ? 1 : 0)});
   return f;
 }

@@ -338,12 +338,12 @@ TEST(NatNetSource, MulticastJoinsTheGroupOnTheLocalInterface) {
   SteadyClock clock;
   SourceContext ctx;
   ctx.clock = &clock;
-  auto source = open_source("natnet:?server=127.0.0.1&local=127.0.0.1&mode=multicast"
-                            "&group=239.255.42.99&data_port=" +
-                                std::to_string(emu.multicast_port()) +
-                                "&command_port=" + std::to_string(emu.command_port()) +
-                                "&body=finger",
-                            ctx);
+  auto source = open_source(
+      "natnet:?server=127.0.0.1&local=127.0.0.1&mode=multicast"
+      "&group=239.255.42.99&data_port=" +
+          std::to_string(emu.multicast_port()) +
+          "&command_port=" + std::to_string(emu.command_port()) + "&body=finger",
+      ctx);
   source->start(clock.now());
   for (std::int32_t n = 1; n <= 5; ++n) {
     FrameSpec f = sample_frame(n);

@@ -87,6 +87,10 @@ TEST(Cli, DevicesListsSchemesAndOptions) {
   EXPECT_NE(r.output.find("replay:"), std::string::npos);
   EXPECT_NE(r.output.find("noise_mm"), std::string::npos);
   EXPECT_NE(r.output.find("pace"), std::string::npos);
+  EXPECT_NE(r.output.find("natnet:"), std::string::npos);
+  EXPECT_NE(r.output.find("hid:"), std::string::npos);
+  // Present devices, whatever this machine has: the USB section is always there.
+  EXPECT_NE(r.output.find("USB devices present:"), std::string::npos) << r.output;
 }
 
 TEST(Cli, DemoRecordsASession) {

@@ -3,8 +3,8 @@
 
 #include <fstream>
 
-#include "fitting/core/json_file.hpp"
 #include "acquisition/dataset/session_reader.hpp"
+#include "fitting/core/json_file.hpp"
 #include "test_support.hpp"
 
 namespace chaserig {
