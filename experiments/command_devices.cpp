@@ -22,7 +22,8 @@ std::string class_names(const std::vector<int>& classes) {
                        : c == 0xe0 ? "wireless"
                        : c == 0xff ? "vendor"
                                    : nullptr;
-    out += (out.empty() ? "" : ",") + (name ? std::string(name) : std::to_string(c));
+    if (!out.empty()) out += ',';
+    out += name ? std::string(name) : std::to_string(c);
   }
   return out.empty() ? "-" : out;
 }

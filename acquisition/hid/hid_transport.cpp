@@ -228,9 +228,13 @@ std::vector<FoundDevice> discover_hidapi() {
   hid_device_info* all = hid_enumerate(0, 0);
   for (hid_device_info* d = all; d; d = d->next) {
     // hidraw lists each interface once per top-level collection: one line per node is enough.
-    const std::string uri =
-        "hid:" + usb::vid_pid_text(d->vendor_id, d->product_id) +
-        (narrow(d->serial_number).empty() ? "" : ":" + narrow(d->serial_number));
+    // Appended piece by piece: GCC 12 at -O3 sees a false overlap in "literal" + temporary.
+    std::string uri = "hid:";
+    uri += usb::vid_pid_text(d->vendor_id, d->product_id);
+    if (const std::string serial = narrow(d->serial_number); !serial.empty()) {
+      uri += ':';
+      uri += serial;
+    }
     const bool digitizer = d->usage_page == 0x0D && (d->usage == 0x02 || d->usage == 0x04);
     FoundDevice f{
         uri, narrow(d->manufacturer_string) + " " + narrow(d->product_string) + " at " + d->path,

@@ -31,7 +31,10 @@ std::string sysfs_name(libusb_device* dev) {
   const int bus = libusb_get_bus_number(dev);
   if (n <= 0) return "usb" + std::to_string(bus);
   std::string name = std::to_string(bus) + "-";
-  for (int i = 0; i < n; ++i) name += (i ? "." : "") + std::to_string(ports[i]);
+  for (int i = 0; i < n; ++i) {
+    if (i > 0) name += '.';
+    name += std::to_string(ports[i]);
+  }
   return name;
 }
 

@@ -42,11 +42,12 @@ class Writer {
     std::memcpy(bytes.data() + at - 4, &n, 4);
   }
   std::vector<std::uint8_t> message(std::uint16_t id) const {
-    std::vector<std::uint8_t> out(4);
+    // Sized once (GCC 12 at -O3 sees a false out-of-bounds copy in insert after a 4-byte vector).
+    std::vector<std::uint8_t> out(4 + bytes.size());
     const auto n = static_cast<std::uint16_t>(bytes.size());
     std::memcpy(out.data(), &id, 2);
     std::memcpy(out.data() + 2, &n, 2);
-    out.insert(out.end(), bytes.begin(), bytes.end());
+    if (!bytes.empty()) std::memcpy(out.data() + 4, bytes.data(), bytes.size());
     return out;
   }
   std::vector<std::uint8_t> bytes;
