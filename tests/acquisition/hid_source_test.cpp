@@ -242,14 +242,27 @@ TEST(HidSource, ARecordedDescriptorThatIsMalformedIsRefusedOnReplay) {
   EXPECT_THROW(open_source("replay:" + file.string(), ctx), InputError);
 }
 
+// 100 pen reports, the device unplugged at 1 s, then 100 more from `back_us`.
+std::vector<Scripted> unplugged_script(std::int64_t back_us) {
+  auto script = pen_script(circle(100));
+  auto later = pen_script(circle(100, back_us));
+  script.push_back({1'000'000, {}, true});
+  script.insert(script.end(), later.begin(), later.end());
+  return script;
+}
+
+// Polls an inline pipeline until it leaves Running (bounded), counting the polls.
+PipelineState run_to_end(Pipeline& pipeline, std::vector<Delivered>& got, int& polls) {
+  PipelineState st = PipelineState::Running;
+  while (st == PipelineState::Running && ++polls < 100000) st = pipeline.poll(got, 50'000'000);
+  return st;
+}
+
 TEST(HidSource, ADeviceThatDisappearsAndReturnsLeavesARecordedGap) {
   ManualClock clock;
   SourceContext ctx;
   ctx.clock = &clock;
-  auto script = pen_script(circle(100));
-  auto later = pen_script(circle(100, 2'000'000));
-  script.push_back({1'000'000, {}, true});  // unplugged at 1 s, for longer than 3 reopen tries
-  script.insert(script.end(), later.begin(), later.end());
+  const auto script = unplugged_script(2'000'000);  // longer away than 3 reopen tries last
   // Back for 0.05 s at 1.2 s (a flicker, not settled), then for good from 1.5 s, announced twice.
   const std::vector<Seen> presence = {{1'000'000, false},
                                       {1'200'000, true},
@@ -264,9 +277,8 @@ TEST(HidSource, ADeviceThatDisappearsAndReturnsLeavesARecordedGap) {
   Pipeline pipeline(src, clock, po);
   pipeline.start();
   std::vector<Delivered> got;
-  PipelineState st = PipelineState::Running;
-  while (st == PipelineState::Running) st = pipeline.poll(got, 50'000'000);
-  EXPECT_EQ(st, PipelineState::Ended) << pipeline.end_reason();
+  int polls = 0;
+  EXPECT_EQ(run_to_end(pipeline, got, polls), PipelineState::Ended) << pipeline.end_reason();
   EXPECT_EQ(got.size(), 200u);
   const DeviceFaults f = pipeline.faults();
   EXPECT_EQ(f.disconnects, 1u);
@@ -287,12 +299,9 @@ TEST(HidSource, ADeviceBackButRefusingToOpenIsTriedAgainEachSecond) {
   ManualClock clock;
   SourceContext ctx;
   ctx.clock = &clock;
-  auto script = pen_script(circle(100));
-  auto later = pen_script(circle(100, 4'500'000));
-  script.push_back({1'000'000, {}, true});
-  script.insert(script.end(), later.begin(), later.end());
-  auto transport = std::make_unique<FakeTransport>(
-      xppen(), script, clock, std::vector<Seen>{{1'000'000, false}, {1'500'000, true}});
+  auto transport =
+      std::make_unique<FakeTransport>(xppen(), unplugged_script(4'500'000), clock,
+                                      std::vector<Seen>{{1'000'000, false}, {1'500'000, true}});
   transport->refused_opens = 2;
   HidSource src(std::move(transport), {}, ctx);
   PipelineOptions po;
@@ -300,10 +309,8 @@ TEST(HidSource, ADeviceBackButRefusingToOpenIsTriedAgainEachSecond) {
   Pipeline pipeline(src, clock, po);
   pipeline.start();
   std::vector<Delivered> got;
-  PipelineState st = PipelineState::Running;
   int polls = 0;
-  while (st == PipelineState::Running && ++polls < 100000) st = pipeline.poll(got, 50'000'000);
-  EXPECT_EQ(st, PipelineState::Ended);
+  EXPECT_EQ(run_to_end(pipeline, got, polls), PipelineState::Ended);
   EXPECT_EQ(got.size(), 200u);
   const DeviceFaults f = pipeline.faults();
   ASSERT_EQ(f.absences.size(), 1u);
