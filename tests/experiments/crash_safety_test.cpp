@@ -78,14 +78,22 @@ TEST(CrashSafety, SigkillLosesAtMostAQuarterSecondAndRecoverCloses) {
     EXPECT_NEAR(static_cast<double>(rec.latency_s.size()), rec.latency_s.back() * 240.0 + 1, 1.0);
     const auto sidecar = read_json_file(events_json);
     EXPECT_TRUE(sidecar["ChaseRig"].contains("Interruption"));
-    // The ground truth streamed until the kill is assembled from its parts: every target in the
-    // events was seen by the subject (each is handed to the kernel before its event row is).
+    // The ground truth streamed until the kill is assembled from its parts: the targets the
+    // subject saw, in the events' order. Its event row is written before a target is handed to
+    // the acquisition thread, so the one shown in the moment before the kill may be missing.
     const fs::path truth = dir.path() / "derivatives" / "chaserig-sim" / "sub-01" /
                            ("ses-" + session) /
                            ("sub-01_ses-" + session + "_task-chase_truth.json");
     EXPECT_NE(r.output.find("truth"), std::string::npos) << r.output;
     const auto truth_json = read_json_file(truth);
-    EXPECT_GE(truth_json["targets"].size(), acquisition::read_events(events_tsv).size());
+    const auto events = acquisition::read_events(events_tsv);
+    const auto& seen = truth_json["targets"];
+    ASSERT_LE(seen.size(), events.size()) << "trial " << trial;
+    EXPECT_LE(events.size() - seen.size(), 1U) << "trial " << trial;
+    for (std::size_t i = 0; i < seen.size(); ++i) {
+      EXPECT_EQ(seen[i]["index"].get<int>(), events[i].index) << "trial " << trial;
+      EXPECT_NEAR(seen[i]["onset"].get<double>(), events[i].onset_s, 1e-6) << "trial " << trial;
+    }
     if (rec.latency_s.back() > 0.5) {
       EXPECT_FALSE(truth_json["reaches"].empty());
     }
