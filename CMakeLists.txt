@@ -58,8 +58,8 @@ endif()
 set(CHASERIG_SOURCE_ROOT ${CMAKE_CURRENT_SOURCE_DIR})
 
 add_subdirectory(fitting)
-add_subdirectory(acquisition)
 add_subdirectory(calibration)
+add_subdirectory(acquisition)
 add_subdirectory(stimulus)
 add_subdirectory(experiments)
 

@@ -28,13 +28,15 @@ target_include_directories(chaserig_acquisition PUBLIC ${CHASERIG_SOURCE_ROOT})
 target_link_libraries(chaserig_acquisition PUBLIC chaserig_core nlohmann_json::nlohmann_json
   Threads::Threads PRIVATE chaserig_warnings)
 
+add_subdirectory(camera)
 add_subdirectory(hid)
 add_subdirectory(natnet)
 add_subdirectory(replay)
 add_subdirectory(sim)
+add_subdirectory(stereo)
 add_subdirectory(usb)
 
 add_library(chaserig_devices registry.cpp)
 target_link_libraries(chaserig_devices PUBLIC chaserig_acquisition
-  PRIVATE chaserig_device_hid chaserig_device_natnet chaserig_device_replay chaserig_sim
+  PRIVATE chaserig_device_camera chaserig_device_stereo chaserig_device_hid chaserig_device_natnet chaserig_device_replay chaserig_sim
   chaserig_warnings)

@@ -34,13 +34,16 @@ struct DeviceScheme {
   std::function<std::vector<FoundDevice>()> discover;  // devices found now (unset: none to find)
   // True when the device follows the world's time (live hardware, a real-time replay): the run
   // then uses the steady clock; otherwise a manual clock lets it run as fast as it can.
-  std::function<bool(const DeviceOptions&)> paced_by_world;
+  std::function<bool(const DeviceUri&, const DeviceOptions&)> paced_by_world;
   // Drivers with a raw capture format: whether a file is one of theirs (by its first bytes), and
   // a source that replays it through the driver's own parser. `replay:FILE` routes there.
   std::function<bool(const std::filesystem::path&)> reads_raw;
   std::function<std::unique_ptr<Source>(const std::filesystem::path&, const DeviceOptions&,
                                         const SourceContext&)>
       open_raw;
+  // True when `SCHEME:RAW_FILE?options` re-runs one of its raw captures with other options (a
+  // camera's video through another detector): what `chaserig retrack` does.
+  bool reopens_raw = false;
   // `chaserig recover`: finishes what the driver left of a killed session (the simulator's
   // ground truth in parts); returns the files it completed.
   std::function<std::vector<std::filesystem::path>(const SessionPaths&)> recover;

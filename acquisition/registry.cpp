@@ -3,17 +3,20 @@
 
 #include <stdexcept>
 
+#include "acquisition/camera/camera_source.hpp"
 #include "acquisition/fault/fault_source.hpp"
 #include "acquisition/hid/hid_source.hpp"
 #include "acquisition/natnet/natnet_source.hpp"
 #include "acquisition/replay/replay_source.hpp"
 #include "acquisition/sim/sim_source.hpp"
+#include "acquisition/stereo/stereo_source.hpp"
 
 namespace chaserig::acquisition {
 
 const std::vector<DeviceScheme>& builtin_schemes() {
   static const std::vector<DeviceScheme> schemes = {
-      sim_scheme(), replay_scheme(), fault_scheme(), hid_scheme(), natnet_scheme(),
+      sim_scheme(), replay_scheme(), fault_scheme(), hid_scheme(), natnet_scheme(), camera_scheme(),
+      stereo_scheme(),
   };
   return schemes;
 }

@@ -22,7 +22,7 @@ struct ResolvedDevice {
   DeviceOptions options;
   // For `replay:` of a raw capture: the driver whose parser reads it.
   const DeviceScheme* raw_driver = nullptr;
-  bool paced_by_world() const { return scheme->paced_by_world(options); }
+  bool paced_by_world() const { return scheme->paced_by_world(uri, options); }
   std::unique_ptr<Source> open(const SourceContext& context) const;
 };
 

@@ -11,6 +11,7 @@
 
 #include "acquisition/dataset/position_frame.hpp"
 #include "acquisition/dataset/target_event.hpp"
+#include "acquisition/frame_mapping.hpp"
 #include "acquisition/sample.hpp"
 #include "acquisition/target_feed.hpp"
 
@@ -38,6 +39,9 @@ struct SourceInfo {
 struct RecordedStimulus {
   std::vector<TargetEvent> events;
   nlohmann::json display;  // {"width_px", "height_px", "width_m", "height_m"}, or null
+  // The latency of the recording's last sample (its RecordingDuration), when it says: a replay
+  // keeps every sample up to it, also when the recording ended with its device's stream.
+  std::optional<double> last_sample_s;
 };
 
 // Where a recording goes, for devices that write derivatives (the simulator's ground truth).
@@ -60,6 +64,10 @@ struct SourceContext {
   std::uint64_t seed = 1;                   // the run's --seed, unless the URI gives one
   // The display's active area (width, height), for a device that is the display (a touch screen).
   std::optional<std::array<double, 2>> display_size_m;
+  // The run's calibration (capture frame to screen), which the pipeline applies to every sample;
+  // a device that needs the screen's place to measure at all reads it (one camera intersects
+  // its viewing rays with a plane before the screen).
+  std::optional<FrameMapping> to_screen;
 };
 
 // After a read error, whether a device that can be unplugged is back (see Source::await_return).

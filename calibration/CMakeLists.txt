@@ -11,6 +11,7 @@ add_library(chaserig_calibration
   layout_json.cpp
   camera_model.cpp
   camera_intrinsics.cpp
+  stereo_extrinsics.cpp
   screen_pose.cpp
   point_registration.cpp
   point_table.cpp

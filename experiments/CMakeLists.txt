@@ -14,12 +14,14 @@ add_library(chaserig_experiments
   command_devices.cpp
   command_import.cpp
   command_recover.cpp
+  command_retrack.cpp
   command_run.cpp
   command_pattern.cpp
   command_character.cpp
   command_version.cpp
   command_board.cpp
   command_calibrate.cpp
+  command_calibrate_stereo.cpp
 )
 target_include_directories(chaserig_experiments PUBLIC ${CHASERIG_SOURCE_ROOT})
 target_link_libraries(chaserig_experiments PUBLIC CLI11::CLI11 chaserig_stimulus chaserig_devices chaserig_usb chaserig_acquisition

@@ -398,6 +398,8 @@ void run_check(const std::string& path, double max_rms_mm, double max_point_mm) 
 
 }  // namespace
 
+void add_calibrate_stereo_command(CLI::App* calibrate);  // command_calibrate_stereo.cpp
+
 void add_calibrate_command(CLI::App& app) {
   auto* calibrate =
       app.add_subcommand("calibrate", "Calibrate a camera, the screen pose or points");
@@ -500,6 +502,7 @@ void add_calibrate_command(CLI::App& app) {
       ->capture_default_str();
   check->callback(
       [check_path, check_rms, check_point] { run_check(*check_path, *check_rms, *check_point); });
+  add_calibrate_stereo_command(calibrate);
 }
 
 }  // namespace chaserig::experiments

@@ -10,6 +10,7 @@ void add_import_command(CLI::App& app);
 void add_fit_command(CLI::App& app);
 void add_model_command(CLI::App& app);
 void add_recover_command(CLI::App& app);
+void add_retrack_command(CLI::App& app);
 void add_version_command(CLI::App& app);
 void add_board_command(CLI::App& app);
 void add_calibrate_command(CLI::App& app);
@@ -26,6 +27,7 @@ const std::vector<AddCommand>& all_commands() {
       add_fit_command,
       add_model_command,
       add_recover_command,
+      add_retrack_command,
       add_board_command,
       add_calibrate_command,
       add_pattern_command,

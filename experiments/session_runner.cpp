@@ -55,13 +55,13 @@ acq::FrameMapping mapping_of(const Eigen::Matrix4d& T) {
   return m;
 }
 
-nlohmann::json calibration_facts(const calibration::CalibrationFile& c, const fs::path& file) {
+nlohmann::json calibration_facts(const calibration::CalibrationFile& c, const std::string& file) {
   nlohmann::json T = nlohmann::json::array();
   for (int r = 0; r < 4; ++r) {
     T.push_back({c.T_screen_from_capture(r, 0), c.T_screen_from_capture(r, 1),
                  c.T_screen_from_capture(r, 2), c.T_screen_from_capture(r, 3)});
   }
-  return {{"File", file.string()},
+  return {{"File", file},
           {"Kind", c.kind},
           {"Rms_mm", c.rms_mm},
           {"Created", c.created},
@@ -90,6 +90,9 @@ RunResult run_session(const RunRequest& req) {
   std::optional<calibration::DisplayGeometry> file_display;
   if (req.display_file) file_display = calibration::load_display(*req.display_file);
   std::optional<calibration::CalibrationFile> calib;
+  if (req.calibration_json) {
+    calib = calibration::calibration_from_json(*req.calibration_json, req.calibration_origin);
+  }
   if (req.calibration_file) calib = calibration::read_calibration(req.calibration_file->string());
   if (req.window.manual && req.presenter == PresenterChoice::Headless) {
     throw std::invalid_argument(
@@ -126,6 +129,7 @@ RunResult run_session(const RunRequest& req) {
   ctx.rest_position_m = {centre[0], centre[1], 0.0};
   ctx.display_size_m = std::array<double, 2>{display.width_m, display.height_m};
   ctx.seed = req.seed;
+  if (calib) ctx.to_screen = mapping_of(calib->T_screen_from_capture);
   std::unique_ptr<acq::Source> source = device.open(ctx);
   const acq::SourceInfo& info = source->info();
   const acq::RecordedStimulus* recorded = source->recorded_stimulus();
@@ -147,6 +151,11 @@ RunResult run_session(const RunRequest& req) {
     // To where the recorded session stopped (its last target's end), not past it: what a raw
     // capture holds after the stop was never recorded by the live run.
     if (!end_s && !schedule.empty()) end_s = stimulus::schedule_end_s(schedule);
+    // A recording that ended with its device's stream ended at its last sample, which the
+    // events keep only to the microsecond: the end is just past that sample, so it is kept.
+    if (!req.duration_s && recorded->last_sample_s) {
+      end_s = std::max(end_s.value_or(0.0), *recorded->last_sample_s + 1e-9);
+    }
   } else if (req.window.manual) {
     if (!end_s) end_s = kDefaultDuration_s;
   } else {
@@ -192,7 +201,7 @@ RunResult run_session(const RunRequest& req) {
   acq::PipelineOptions pipeline_options;
   pipeline_options.threaded = threaded;
   if (calib) {
-    pipeline_options.to_screen = mapping_of(calib->T_screen_from_capture);
+    pipeline_options.to_screen = ctx.to_screen;
     meta.channels.capture_position = true;
     meta.position_frame = acq::PositionFrame::Screen;
   }
@@ -211,7 +220,9 @@ RunResult run_session(const RunRequest& req) {
         {"Targets", targets}}},
       {"StopReason", "recording (interrupted if this remains)"},
       {"Calibration",
-       calib ? calibration_facts(*calib, *req.calibration_file) : nlohmann::json("none")},
+       calib ? calibration_facts(*calib, req.calibration_file ? req.calibration_file->string()
+                                                              : req.calibration_origin)
+             : nlohmann::json("none")},
       {"StartedAtUnix_s",
        std::chrono::duration<double>(std::chrono::system_clock::now().time_since_epoch()).count()}};
   // Refuses an existing session (OutputError) before anything is recorded, so nothing is lost.

@@ -5,6 +5,7 @@
 #include <cstdint>
 #include <filesystem>
 #include <iosfwd>
+#include <nlohmann/json.hpp>
 #include <optional>
 #include <string>
 
@@ -29,6 +30,9 @@ struct RunRequest {
   std::optional<std::filesystem::path> display_file;
   // A CALIB_JSON: samples are recorded in the screen frame through its transform.
   std::optional<std::filesystem::path> calibration_file;
+  // Or a CALIB_JSON's content, with where it came from (a re-tracked session's own).
+  std::optional<nlohmann::json> calibration_json;
+  std::string calibration_origin;
   stimulus::ScheduleOptions schedule;
   bool realtime = false;
   PresenterChoice presenter = PresenterChoice::Headless;

@@ -17,6 +17,13 @@ RecordedStimulus recorded_stimulus_of(const SessionPaths& session) {
       r.display = sidecar["ChaseRig"]["Display"];
     }
   }
+  if (fs::exists(session.motion_json())) {
+    const auto motion = read_json_file(session.motion_json());
+    if (motion.is_object() && motion.contains("RecordingDuration") &&
+        motion["RecordingDuration"].is_number()) {
+      r.last_sample_s = motion["RecordingDuration"].get<double>();
+    }
+  }
   return r;
 }
 

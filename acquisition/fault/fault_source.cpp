@@ -136,7 +136,7 @@ DeviceScheme fault_scheme() {
     auto inner = sim_scheme().open(uri, opt.restricted_to(sim), ctx);
     return std::make_unique<FaultSource>(std::move(inner), ctx, p, uri.text());
   };
-  s.paced_by_world = [](const DeviceOptions&) { return false; };
+  s.paced_by_world = [](const DeviceUri&, const DeviceOptions&) { return false; };
   return s;
 }
 

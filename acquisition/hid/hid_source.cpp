@@ -293,7 +293,7 @@ DeviceScheme hid_scheme() {
         hid::hidapi_transport(target_of(uri, options, so), *ctx.clock), so, ctx);
   };
   s.discover = [] { return hid::discover_hidapi(); };
-  s.paced_by_world = [](const DeviceOptions&) {
+  s.paced_by_world = [](const DeviceUri&, const DeviceOptions&) {
     return !hid::test_hook().factory || hid::test_hook().paced_by_world;
   };
   s.reads_raw = [](const std::filesystem::path& p) { return hid::looks_like_recording(p); };

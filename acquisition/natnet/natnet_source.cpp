@@ -407,7 +407,7 @@ DeviceScheme natnet_scheme() {
     return std::make_unique<NatNetSource>(uri.text(), ctx, options_from(opt, uri.text()),
                                           std::nullopt);
   };
-  s.paced_by_world = [](const DeviceOptions&) { return true; };
+  s.paced_by_world = [](const DeviceUri&, const DeviceOptions&) { return true; };
   s.reads_raw = [](const std::filesystem::path& p) { return natnet::is_pcap_file(p); };
   s.open_raw = [](const std::filesystem::path& path, const DeviceOptions&,
                   const SourceContext& ctx) -> std::unique_ptr<Source> {

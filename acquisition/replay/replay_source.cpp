@@ -123,7 +123,9 @@ DeviceScheme replay_scheme() {
     if (!ctx.clock) throw std::invalid_argument("replay: needs a rig clock");
     return std::make_unique<ReplaySource>(uri, ctx);
   };
-  s.paced_by_world = [](const DeviceOptions& o) { return o.text("pace") == "realtime"; };
+  s.paced_by_world = [](const DeviceUri&, const DeviceOptions& o) {
+    return o.text("pace") == "realtime";
+  };
   return s;
 }
 

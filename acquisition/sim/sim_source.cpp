@@ -216,7 +216,7 @@ DeviceScheme sim_scheme() {
     return std::make_unique<SimSource>(uri, ctx, o);
   };
   s.discover = [] { return std::vector<FoundDevice>{{"sim:", "the simulated subject"}}; };
-  s.paced_by_world = [](const DeviceOptions&) { return false; };
+  s.paced_by_world = [](const DeviceUri&, const DeviceOptions&) { return false; };
   // A killed run leaves its ground truth in parts: assembled from what reached the disk.
   s.recover = [](const SessionPaths& p) {
     return finish_sim_truth(p) ? std::vector<std::filesystem::path>{p.sim_truth_json()}

@@ -20,3 +20,8 @@ chaserig_benchmark(hid_parser SOURCES hid_parser_bench.cpp LIBS chaserig_device_
 # The NatNet driver: parser throughput and packet-arrival-to-writer latency through the emulator.
 chaserig_benchmark(natnet SOURCES natnet_bench.cpp
   LIBS chaserig_natnet_emulator chaserig_devices chaserig_device_natnet chaserig_acquisition)
+# The camera tracker: frames per second of the blob and AprilTag fingertip detectors.
+chaserig_benchmark(camera SOURCES camera_bench.cpp
+  LIBS chaserig_camera_scene chaserig_device_camera)
+chaserig_benchmark(camera_accuracy SOURCES camera_accuracy_bench.cpp
+  LIBS chaserig_rendered_session)

@@ -1,0 +1,79 @@
+// The `camera:` device: a fingertip marker tracked in the frames of a V4L2 camera or a video
+// file, placed on a plane before the screen, with the frames kept under sourcedata/ so `replay:`
+// and `chaserig retrack` run the same tracker on them. camera_scheme() is the driver's one
+// public entry point; CameraSource is the seam tests use to put a transport underneath.
+#pragma once
+
+#include <filesystem>
+#include <map>
+#include <memory>
+#include <optional>
+
+#include "acquisition/camera/camera_options.hpp"
+#include "acquisition/camera/frame_transport.hpp"
+#include "acquisition/camera/plane_projector.hpp"
+#include "acquisition/camera/raw_video.hpp"
+#include "acquisition/device_scheme.hpp"
+
+namespace chaserig::acquisition {
+
+// camera:N, camera:/dev/videoN or camera:VIDEO_FILE, with detector=blob|apriltag, camera=
+// CAMERA_JSON, plane_mm, the detectors' options and the camera's (width, height, fps, ...).
+DeviceScheme camera_scheme();
+
+namespace camera {
+
+struct CameraConfig {
+  std::string uri;
+  TrackerConfig tracker;
+  std::string camera_file;     // where the camera model came from (a raw capture's sidecar too)
+  nlohmann::json camera_json;  // CAMERA_JSON as read, kept in the raw sidecar
+  calibration::CameraModel camera;
+  double plane_m = 0.02;
+  // The URI's options as given, merged over a re-tracked capture's: kept in the raw sidecar.
+  std::map<std::string, std::string> given;
+};
+
+class CameraSource final : public Source {
+ public:
+  // `copy_of`: a video file whose copy is the raw capture (else live frames are encoded).
+  // Throws std::invalid_argument when the run has no calibration to place the marker with.
+  CameraSource(std::unique_ptr<FrameTransport> transport, CameraConfig config,
+               const SourceContext& ctx, std::optional<RecordedStimulus> stimulus,
+               std::optional<std::filesystem::path> copy_of, bool keep_raw);
+  ~CameraSource() override;
+
+  const SourceInfo& info() const override { return info_; }
+  // Throws InputError when the frames' size is not the camera file's.
+  void start(TimeNs origin_ns) override;
+  ReadStatus read(Sample& out, TimeNs timeout_ns) override;
+  void stop() override;
+  std::string error() const override { return error_; }
+  nlohmann::json session_facts() const override;
+  const RecordedStimulus* recorded_stimulus() const override {
+    return stimulus_ ? &*stimulus_ : nullptr;
+  }
+  const TrackerStats& tracker_stats() const { return tracker_.stats(); }
+
+ private:
+  void open_raw();
+
+  std::unique_ptr<FrameTransport> transport_;
+  CameraConfig config_;
+  Clock* clock_;
+  std::optional<SessionOutput> output_;
+  std::optional<RecordedStimulus> stimulus_;
+  std::optional<std::filesystem::path> copy_of_;
+  bool keep_raw_;
+  PlaneProjector projector_;
+  MarkerTracker tracker_;
+  SourceInfo info_;
+  std::unique_ptr<RawVideoWriter> raw_;
+  std::optional<TimeNs> start_ns_;
+  bool open_ = false;
+  Frame frame_;
+  std::string error_;
+};
+
+}  // namespace camera
+}  // namespace chaserig::acquisition

@@ -1,0 +1,128 @@
+// Writing and reading a camera raw capture: MJPEG frames (a few ms a VGA frame on one core, where
+// lossless FFV1 took 24 ms), the frame table, the sidecar.
+#include "acquisition/camera/raw_video.hpp"
+
+#include <charconv>
+#include <fstream>
+#include <opencv2/imgproc.hpp>
+
+#include "fitting/core/errors.hpp"
+#include "fitting/core/json_file.hpp"
+
+namespace chaserig::acquisition::camera {
+namespace fs = std::filesystem;
+
+namespace {
+constexpr const char* kSidecarKey = "ChaseRigCameraRaw";
+}
+
+fs::path frame_table_of(const fs::path& video) { return fs::path(video).replace_extension(".tsv"); }
+fs::path sidecar_of(const fs::path& video) { return fs::path(video).replace_extension(".json"); }
+
+RawVideoWriter::RawVideoWriter(const fs::path& video, nlohmann::json sidecar, cv::Size size,
+                               double fps, const std::optional<fs::path>& source_file)
+    : video_(video), sidecar_(std::move(sidecar)) {
+  std::error_code ec;
+  fs::create_directories(video.parent_path(), ec);
+  if (fs::exists(video) || fs::exists(frame_table_of(video))) {
+    throw OutputError(video.string() + ": a raw capture is already there (never overwritten)");
+  }
+  table_ = std::make_unique<AppendFile>(frame_table_of(video));
+  table_->append("frame\ttime_ns\n");
+  if (source_file) {
+    fs::copy_file(*source_file, video, ec);
+    if (ec) throw OutputError(video.string() + ": cannot copy the video there: " + ec.message());
+    copied_ = true;
+  } else if (!writer_.open(video.string(), cv::CAP_FFMPEG,
+                           cv::VideoWriter::fourcc('M', 'J', 'P', 'G'), fps > 0 ? fps : 30.0, size,
+                           true)) {
+    throw OutputError(video.string() + ": cannot write MJPEG video there (FFmpeg)");
+  }
+  sidecar_[kSidecarKey] = {{"Frames", video.filename().string()},
+                           {"FrameTable", frame_table_of(video).filename().string()},
+                           {"Encoding", copied_ ? "the re-tracked file, copied" : "MJPEG (AVI)"}};
+  write_json_atomically(sidecar_of(video), sidecar_);
+}
+
+RawVideoWriter::~RawVideoWriter() {
+  try {
+    if (table_) close({});
+  } catch (...) {
+    // close() reports a failure when called explicitly.
+  }
+}
+
+void RawVideoWriter::write(const Frame& frame, TimeNs since_start_ns) {
+  if (!copied_) {
+    if (frame.image.channels() == 3) {
+      writer_.write(frame.image);
+    } else {
+      cv::Mat bgr;
+      cv::cvtColor(frame.image, bgr, cv::COLOR_GRAY2BGR);
+      writer_.write(bgr);
+    }
+  }
+  std::string row = std::to_string(frame.number);
+  row += '\t';
+  row += std::to_string(since_start_ns);
+  row += '\n';
+  table_->append(row);
+  // Handed to the kernel every few frames, so a killed run's table covers its video.
+  if (++rows_ % 8 == 0) table_->flush();
+}
+
+void RawVideoWriter::close(const nlohmann::json& facts) {
+  if (!table_) return;
+  writer_.release();
+  table_->close();
+  table_.reset();
+  for (const auto& [k, v] : facts.items()) sidecar_[kSidecarKey][k] = v;
+  write_json_atomically(sidecar_of(video_), sidecar_);
+}
+
+bool is_raw_video(const fs::path& path) {
+  std::error_code ec;
+  if (!fs::is_regular_file(path, ec) || !fs::is_regular_file(sidecar_of(path), ec)) return false;
+  if (path.extension() == ".json" || path.extension() == ".tsv") return false;
+  try {
+    return read_json_file(sidecar_of(path)).contains(kSidecarKey);
+  } catch (const std::exception&) {
+    return false;
+  }
+}
+
+RawVideo read_raw_video(const fs::path& video) {
+  RawVideo raw;
+  raw.video = video;
+  raw.sidecar = read_json_file(sidecar_of(video));
+  const fs::path table = frame_table_of(video);
+  std::ifstream in(table);
+  if (!in) throw InputError(table.string() + ": cannot read the frame table");
+  std::string line;
+  for (int n = 1; std::getline(in, line); ++n) {
+    // A killed run's last row may be torn: a row is whole once its newline is written.
+    if (in.eof()) break;
+    if (n == 1 || line.empty()) continue;  // the header
+    const auto tab = line.find('\t');
+    std::uint64_t number = 0;
+    TimeNs t = 0;
+    const char* end = line.data() + line.size();
+    const bool ok =
+        tab != std::string::npos &&
+        std::from_chars(line.data(), line.data() + tab, number).ptr == line.data() + tab &&
+        std::from_chars(line.data() + tab + 1, end, t).ptr == end;
+    if (!ok) {
+      throw InputError(table.string() + ":" + std::to_string(n) +
+                       ": expected 'FRAME<TAB>TIME_NS', got '" + line + "'");
+    }
+    if (!raw.table.times_ns.empty() &&
+        (t < raw.table.times_ns.back() || number <= raw.table.numbers.back())) {
+      throw InputError(table.string() + ":" + std::to_string(n) + ": frames out of order");
+    }
+    raw.table.numbers.push_back(number);
+    raw.table.times_ns.push_back(t);
+  }
+  return raw;
+}
+
+}  // namespace chaserig::acquisition::camera

@@ -1,0 +1,27 @@
+// Test helper: a simulated subject recorded at a camera's rate on the marker's plane, and the
+// video a known camera takes of its fingertip, with the display, camera and calibration files a
+// `camera:` run needs: the ground truth for camera tests and the accuracy benchmark.
+#pragma once
+
+#include <array>
+#include <cstdint>
+#include <filesystem>
+#include <functional>
+#include <vector>
+
+#include "camera_scene.hpp"
+
+namespace chaserig::camera_test {
+
+struct RenderedSession {
+  std::filesystem::path dir, display, camera, calibration, video;
+  std::vector<std::array<double, 3>> truth;  // per frame, screen frame, metres
+};
+
+// A 0.5 m x 0.3 m display; `seconds` of the subject at 60 Hz (seed), rendered by `scene` with
+// the frames for which `hidden` is true showing no marker. Throws on failure.
+RenderedSession render_session(const std::filesystem::path& dir, const SceneOptions& scene,
+                               std::uint64_t seed, double seconds,
+                               const std::function<bool(std::size_t)>& hidden);
+
+}  // namespace chaserig::camera_test
