@@ -4,6 +4,7 @@ find_package(OpenCV 4 REQUIRED COMPONENTS core imgproc imgcodecs calib3d videoio
 
 add_library(chaserig_calibration
   tag_family.cpp
+  tag_id_ranges.cpp
   tag_detector.cpp
   display_geometry.cpp
   tag_render.cpp
@@ -11,6 +12,8 @@ add_library(chaserig_calibration
   layout_json.cpp
   camera_model.cpp
   camera_intrinsics.cpp
+  intrinsics_plausibility.cpp
+  view_coverage.cpp
   screen_pose.cpp
   point_registration.cpp
   point_table.cpp

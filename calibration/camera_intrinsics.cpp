@@ -7,6 +7,8 @@
 #include <stdexcept>
 #include <string>
 
+#include "calibration/intrinsics_plausibility.hpp"
+#include "calibration/view_coverage.hpp"
 #include "fitting/core/statistics.hpp"
 
 namespace chaserig::calibration {
@@ -71,9 +73,11 @@ IntrinsicsResult calibrate_intrinsics(const PatternLayout& board,
       object.push_back(v.object);
       image.push_back(v.image);
     }
-    cv::Mat K, dist;
+    cv::Mat K, dist, std_intrinsics, std_extrinsics, view_errors;
     std::vector<cv::Mat> rvecs, tvecs;
-    cv::calibrateCamera(object, image, image_size, K, dist, rvecs, tvecs);
+    // The overload with standard deviations (Python's calibrateCameraExtended).
+    cv::calibrateCamera(object, image, image_size, K, dist, rvecs, tvecs, std_intrinsics,
+                        std_extrinsics, view_errors, options.fix_k3 ? cv::CALIB_FIX_K3 : 0);
     out.camera.width = image_size.width;
     out.camera.height = image_size.height;
     out.camera.K = cv::Matx33d(K);
@@ -94,7 +98,19 @@ IntrinsicsResult calibrate_intrinsics(const PatternLayout& board,
 
     const double limit = std::max(options.max_view_rms_px, 3.0 * median(out.view_rms_px));
     const auto worst = std::max_element(out.view_rms_px.begin(), out.view_rms_px.end());
-    if (*worst <= limit) return out;
+    if (*worst <= limit) {
+      // OpenCV's order starts fx, fy, cx, cy, k1, k2, p1, p2, k3 (then coefficients not fitted).
+      for (size_t i = 0; i < out.report.std_dev.size(); ++i) {
+        out.report.std_dev[i] = std_intrinsics.at<double>(static_cast<int>(i));
+      }
+      out.report.k3_fixed = options.fix_k3;
+      out.report.coverage = view_coverage(image, image_size);
+      out.report.warnings = implausible_intrinsics(out.camera, out.report.std_dev);
+      if (!out.report.coverage.sparse.empty()) {
+        out.report.warnings.push_back(out.report.coverage.advice());
+      }
+      return out;
+    }
     // Drop the worst view only: one bad view inflates every other view's error.
     const auto at = static_cast<size_t>(worst - out.view_rms_px.begin());
     out.dropped_views.push_back(usable[at].index);

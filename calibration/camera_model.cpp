@@ -50,16 +50,34 @@ CameraModel camera_from_json(const nlohmann::json& json, const std::string& path
   return camera;
 }
 
-void write_camera(const std::string& path, const CameraModel& camera) {
+void write_camera(const std::string& path, const CameraModel& camera,
+                  const CameraFitReport* report) {
   nlohmann::json k = nlohmann::json::array();
   for (int r = 0; r < 3; ++r) k.push_back({camera.K(r, 0), camera.K(r, 1), camera.K(r, 2)});
-  write_json_atomically(
-      path,
-      {{"width", camera.width},
-       {"height", camera.height},
-       {"K", k},
-       {"dist", {camera.dist[0], camera.dist[1], camera.dist[2], camera.dist[3], camera.dist[4]}},
-       {"rms_px", camera.rms_px}});
+  nlohmann::json out = {
+      {"width", camera.width},
+      {"height", camera.height},
+      {"K", k},
+      {"dist", {camera.dist[0], camera.dist[1], camera.dist[2], camera.dist[3], camera.dist[4]}},
+      {"rms_px", camera.rms_px}};
+  if (report != nullptr) {
+    nlohmann::json std_dev = nlohmann::json::object();
+    for (size_t i = 0; i < kIntrinsicNames.size(); ++i) {
+      std_dev[kIntrinsicNames[i]] = report->std_dev[i];
+    }
+    nlohmann::json corners = nlohmann::json::array();
+    for (int r = 0; r < ViewCoverage::kRows; ++r) {
+      const auto row = report->coverage.corners.begin() + r * ViewCoverage::kCols;
+      corners.push_back(std::vector<int>(row, row + ViewCoverage::kCols));
+    }
+    out["std"] = std_dev;
+    out["k3_fixed"] = report->k3_fixed;
+    out["coverage"] = {{"grid", {ViewCoverage::kRows, ViewCoverage::kCols}},
+                       {"corners", corners},
+                       {"sparse", report->coverage.sparse}};
+    out["warnings"] = report->warnings;
+  }
+  write_json_atomically(path, out);
 }
 
 }  // namespace chaserig::calibration

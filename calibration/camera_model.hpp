@@ -8,6 +8,8 @@
 #include <string>
 #include <vector>
 
+#include "calibration/view_coverage.hpp"
+
 namespace chaserig::calibration {
 
 struct CameraModel {
@@ -18,12 +20,29 @@ struct CameraModel {
   double rms_px = 0.0;  // reprojection RMS of the calibration that produced it
 };
 
+// Standard deviations of fx, fy, cx, cy, k1, k2, p1, p2, k3 (the order of kIntrinsicNames); 0 for
+// a parameter held fixed.
+using IntrinsicsStd = std::array<double, 9>;
+inline constexpr std::array<const char*, 9> kIntrinsicNames = {"fx", "fy", "cx", "cy", "k1",
+                                                               "k2", "p1", "p2", "k3"};
+
+// What the calibration that produced a camera says of itself, written into CAMERA_JSON as "std"
+// {"fx", ...}, "k3_fixed", "coverage" {"grid", "corners", "sparse"} and "warnings" [...]. Reading
+// ignores them: they describe the fit, and files written without them are as usable.
+struct CameraFitReport {
+  IntrinsicsStd std_dev{};
+  bool k3_fixed = true;
+  ViewCoverage coverage;
+  std::vector<std::string> warnings;
+};
+
 // Ideal (undistorted) normalised image coordinates (x/z, y/z) of distorted pixels.
 std::vector<cv::Point2d> undistort_normalized(const CameraModel& camera,
                                               const std::vector<cv::Point2d>& pixels);
 
 CameraModel read_camera(const std::string& path);  // throws naming the field
 CameraModel camera_from_json(const nlohmann::json& json, const std::string& where);
-void write_camera(const std::string& path, const CameraModel& camera);
+void write_camera(const std::string& path, const CameraModel& camera,
+                  const CameraFitReport* report = nullptr);
 
 }  // namespace chaserig::calibration

@@ -9,6 +9,7 @@
 #include <string>
 
 #include "calibration/tag_family.hpp"
+#include "calibration/tag_id_ranges.hpp"
 #include "calibration/tag_render.hpp"
 
 namespace chaserig::stimulus {
@@ -19,7 +20,7 @@ constexpr int kMarginModules = 1;  // beyond the outer white rings
 
 // The pattern is tag36h11, drawn from the family's own bitmaps by calibration's renderer.
 const calibration::TagFamily& family() {
-  static const calibration::TagFamily f("tag36h11");
+  static const calibration::TagFamily f(calibration::kPatternFamily);
   return f;
 }
 const int kTagBorderModules = family().border_modules();  // the square the detector reports
@@ -74,10 +75,18 @@ TagPattern make_tag_grid(const calibration::DisplayGeometry& d, const TagGridOpt
         (o.tag_mm ? " of " + std::to_string(*o.tag_mm) + " mm" : "") + " does not fit the " +
         std::to_string(d.width_px) + " x " + std::to_string(d.height_px) + " px display");
   }
-  if (o.first_id < 0 || o.first_id + rows * cols > family().code_count()) {
-    throw std::invalid_argument("pattern: tag36h11 has only " +
-                                std::to_string(family().code_count()) + " ids, the grid needs " +
-                                std::to_string(rows * cols));
+  // Ids from kPatternIdEnd on are the printed board's (calibration/tag_id_ranges.hpp).
+  if (o.first_id < 0 || o.first_id + rows * cols > calibration::kPatternIdEnd) {
+    std::string why = "pattern: a grid of ";
+    why += std::to_string(rows * cols);
+    why += " tags needs ids ";
+    why += std::to_string(o.first_id);
+    why += "-";
+    why += std::to_string(o.first_id + rows * cols - 1);
+    why += ", but the pattern has ids 0-";
+    why += std::to_string(calibration::kPatternIdEnd - 1);
+    why += " (the rest are the printed board's); use fewer or larger tags";
+    throw std::invalid_argument(why);
   }
 
   TagPattern p;
@@ -126,8 +135,9 @@ nlohmann::json layout_to_json(const TagPattern& p) {
     }
     tags.push_back({{"id", t.id}, {"corners_px", px}, {"corners_m", m}});
   }
-  return {
-      {"display", calibration::display_to_json(p.display)}, {"family", "tag36h11"}, {"tags", tags}};
+  return {{"display", calibration::display_to_json(p.display)},
+          {"family", calibration::kPatternFamily},
+          {"tags", tags}};
 }
 
 }  // namespace chaserig::stimulus

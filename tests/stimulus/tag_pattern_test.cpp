@@ -126,5 +126,22 @@ TEST(TagPattern, GridThatDoesNotFitIsRefusedByName) {
   }
 }
 
+TEST(TagPattern, GridReachingTheBoardsIdsIsRefused) {
+  // 5 mm tags fill a 40-inch display with far more than the pattern's 300 ids.
+  TagGridOptions o;
+  o.tag_mm = 5.0;
+  try {
+    make_tag_grid(calibration::DisplayGeometry{}, o);
+    FAIL();
+  } catch (const std::invalid_argument& e) {
+    EXPECT_NE(std::string(e.what()).find("the pattern has ids 0-299"), std::string::npos)
+        << e.what();
+  }
+  o.tag_mm.reset();
+  o.rows = 15;
+  o.cols = 20;  // exactly ids 0-299
+  EXPECT_EQ(make_tag_grid(calibration::DisplayGeometry{}, o).tags.back().id, 299);
+}
+
 }  // namespace
 }  // namespace chaserig::stimulus
