@@ -19,6 +19,7 @@ add_library(chaserig_experiments
   command_character.cpp
   command_version.cpp
   command_board.cpp
+  paper_fit.cpp
   command_calibrate.cpp
 )
 target_include_directories(chaserig_experiments PUBLIC ${CHASERIG_SOURCE_ROOT})

@@ -28,6 +28,7 @@
 #include "calibration/point_targets.hpp"
 #include "calibration/screen_pose.hpp"
 #include "calibration/tag_detector.hpp"
+#include "calibration/tag_id_ranges.hpp"
 #include "experiments/commands.hpp"
 #include "experiments/point_capture.hpp"
 #include "experiments/presenter_choice.hpp"
@@ -106,6 +107,7 @@ struct CameraOptions {
   int views = 20;
   double interval_s = 1.0;
   double max_view_rms_px = 1.0;
+  bool fit_k3 = false;
   DetectOptions detect;
 };
 
@@ -155,6 +157,7 @@ void run_camera(const CameraOptions& o) {
   }
   cal::IntrinsicsOptions options;
   options.max_view_rms_px = o.max_view_rms_px;
+  options.fix_k3 = !o.fit_k3;
   const auto result = cal::calibrate_intrinsics(board, views, size, options);
   std::cout << std::fixed << std::setprecision(3);
   for (size_t i = 0; i < result.view_index.size(); ++i) {
@@ -173,7 +176,17 @@ void run_camera(const CameraOptions& o) {
             << c.K(1, 2) << " px; dist " << c.dist[0] << " " << c.dist[1] << " " << c.dist[2] << " "
             << c.dist[3] << " " << c.dist[4] << "\n"
             << "rms " << c.rms_px << " px over " << result.view_index.size() << " views\n";
-  write_output(o.out, [&] { cal::write_camera(o.out, c); });
+  const cal::CameraFitReport& report = result.report;
+  std::cout << "std dev";
+  for (size_t i = 0; i < report.std_dev.size(); ++i) {
+    std::cout << " " << cal::kIntrinsicNames[i] << " " << report.std_dev[i];
+  }
+  std::cout << (report.k3_fixed ? " (k3 fixed at 0; --k3 fits it)" : "") << "\n"
+            << "corners per image cell (3 x 3, from the top-left):";
+  for (int n : report.coverage.corners) std::cout << " " << n;
+  std::cout << "\n";
+  for (const auto& w : report.warnings) std::cerr << "warning: " << w << "\n";
+  write_output(o.out, [&] { cal::write_camera(o.out, c, &report); });
 }
 
 // ---- calibrate screen ----
@@ -188,6 +201,26 @@ struct ScreenOptions {
   double max_rms_mm = 5.0;
   DetectOptions detect;
 };
+
+// A printed board left in view is no reason to refuse the screen: its ids are never the
+// pattern's, so they are set aside (any other unknown id is still an error, in screen_pose).
+void ignore_board_tags(const cal::PatternLayout& layout,
+                       std::vector<std::vector<cal::TagDetection>>& views) {
+  std::set<int> ignored;
+  for (auto& view : views) {
+    const auto board = [&](const cal::TagDetection& det) {
+      return layout.find(det.id) == nullptr && cal::is_board_id(layout.family, det.id);
+    };
+    for (const auto& det : view)
+      if (board(det)) ignored.insert(det.id);
+    view.erase(std::remove_if(view.begin(), view.end(), board), view.end());
+  }
+  if (ignored.empty()) return;
+  std::cerr << "ignored tags";
+  for (int id : ignored) std::cerr << " " << id;
+  std::cerr << ": ids from " << cal::kBoardFirstId
+            << " on are a printed board's, not the pattern's\n";
+}
 
 void run_screen(const ScreenOptions& o) {
   require_one_source(!o.images.empty(), !o.device.empty());
@@ -219,6 +252,7 @@ void run_screen(const ScreenOptions& o) {
     views.push_back(detector.detect(images[i]));
     if (views.back().empty()) std::cerr << names[i] << ": no tags found\n";
   }
+  ignore_board_tags(layout, views);
   cal::ScreenPose pose;
   try {
     pose = cal::estimate_screen_pose(camera, layout, views);
@@ -420,6 +454,8 @@ void add_calibrate_command(CLI::App& app) {
   camera
       ->add_option("--max-view-rms-px", c->max_view_rms_px, "Drop views over max(this, 3x median)")
       ->capture_default_str();
+  camera->add_flag("--k3", c->fit_k3,
+                   "Also fit k3 (default: fixed at 0; needs many views reaching the corners)");
   camera->add_option("--out", c->out, "CAMERA_JSON to write")->required();
   add_detect_options(camera, c->detect);
   camera->callback([c] { run_camera(*c); });

@@ -3,12 +3,14 @@
 find_package(glfw3 3.3 REQUIRED)
 find_package(OpenGL REQUIRED COMPONENTS OpenGL GLX)
 find_package(PNG REQUIRED)
+find_package(ZLIB REQUIRED)
 
 add_library(chaserig_stimulus
   schedule.cpp
   headless_presenter.cpp
   colour.cpp
   png_file.cpp
+  pdf_file.cpp
   tag_pattern.cpp
   gl_window.cpp
   gl_draw.cpp
@@ -21,5 +23,5 @@ add_library(chaserig_stimulus
 target_include_directories(chaserig_stimulus PUBLIC ${CHASERIG_SOURCE_ROOT})
 target_link_libraries(chaserig_stimulus PUBLIC chaserig_calibration chaserig_acquisition chaserig_model
   nlohmann_json::nlohmann_json
-  PRIVATE glfw OpenGL::GL OpenGL::GLX PNG::PNG apriltag::apriltag apriltag::apriltag-utils
+  PRIVATE glfw OpenGL::GL OpenGL::GLX PNG::PNG ZLIB::ZLIB apriltag::apriltag apriltag::apriltag-utils
   chaserig_warnings)

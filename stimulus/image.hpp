@@ -29,8 +29,10 @@ struct RgbImage {
 };
 
 // Throws std::runtime_error naming the file when it cannot be written or read; read_grey_png
-// accepts any PNG and converts it to 8-bit grey.
-void write_grey_png(const std::filesystem::path& path, const GreyImage& image);
+// accepts any PNG and converts it to 8-bit grey. A positive pixels_per_metre is recorded in the
+// file (pHYs), so a viewer or printer knows the image's physical size.
+void write_grey_png(const std::filesystem::path& path, const GreyImage& image,
+                    double pixels_per_metre = 0.0);
 GreyImage read_grey_png(const std::filesystem::path& path);
 
 }  // namespace chaserig::stimulus

@@ -6,6 +6,7 @@ chaserig_test(calibration
           synthetic_camera.cpp
   LIBS chaserig_calibration)
 
+find_package(PNG REQUIRED)  # the board test reads the PNG's pHYs back through libpng
 chaserig_test(calibrate_command
   SOURCES calibrate_command_test.cpp synthetic_camera.cpp
-  LIBS chaserig_experiments chaserig_calibration)
+  LIBS chaserig_experiments chaserig_calibration PNG::PNG)

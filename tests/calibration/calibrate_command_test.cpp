@@ -1,17 +1,24 @@
-// The board and calibrate commands end to end, in-process: files in, files out, exit codes and
-// errors as the operator sees them.
+// The board and calibrate commands end to end, in-process: files in (PNG, PDF, JSON), files out,
+// exit codes and errors as the operator sees them.
 #include <gtest/gtest.h>
+#include <png.h>
 
 #include <CLI/CLI.hpp>
 #include <Eigen/Dense>
+#include <csetjmp>
+#include <cstdio>
 #include <filesystem>
 #include <fstream>
+#include <iomanip>
+#include <nlohmann/json.hpp>
 #include <opencv2/imgcodecs.hpp>
+#include <sstream>
 
 #include "calibration/calibration_file.hpp"
 #include "calibration/camera_model.hpp"
 #include "calibration/layout_json.hpp"
 #include "experiments/commands.hpp"
+#include "experiments/paper_fit.hpp"
 #include "synthetic_camera.hpp"
 
 namespace chaserig::calibration {
@@ -39,18 +46,192 @@ int run(const std::string& line) {
   return experiments::kExitOk;
 }
 
+// Pixels per metre from the PNG's pHYs chunk, read back through libpng; 0 when absent.
+png_uint_32 png_pixels_per_metre(const fs::path& path) {
+  FILE* file = std::fopen(path.c_str(), "rb");
+  if (file == nullptr) return 0;
+  png_structp png = png_create_read_struct(PNG_LIBPNG_VER_STRING, nullptr, nullptr, nullptr);
+  png_infop info = png_create_info_struct(png);
+  png_uint_32 x = 0, y = 0;
+  int unit = -1;
+  if (setjmp(png_jmpbuf(png)) == 0) {
+    png_init_io(png, file);
+    png_read_info(png, info);
+    png_get_pHYs(png, info, &x, &y, &unit);
+  }
+  png_destroy_read_struct(&png, &info, nullptr);
+  std::fclose(file);
+  return x == y && unit == PNG_RESOLUTION_METER ? x : 0;
+}
+
+std::string read_text(const fs::path& path) {
+  std::ifstream in(path, std::ios::binary);
+  return {std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
+}
+
 TEST(BoardCommand, WritesAPrintableBoardAndItsLayout) {
   const fs::path png = work_dir() / "board.png";
+  testing::internal::CaptureStdout();
   ASSERT_EQ(run("board --rows 3 --cols 4 --tag-mm 40 --dpi 100 --out " + png.string()), 0);
+  const std::string out = testing::internal::GetCapturedStdout();
   const cv::Mat image = cv::imread(png.string(), cv::IMREAD_GRAYSCALE);
   const PatternLayout layout = read_layout((work_dir() / "board.json").string());
   ASSERT_EQ(layout.tags.size(), 12u);
+  EXPECT_EQ(layout.tags[0].id, 300);  // above the on-screen pattern's ids
   EXPECT_EQ(image.cols, layout.display.width_px);
   const auto& c = layout.tags[0].corners_m;
   EXPECT_NEAR(c[1][0] - c[0][0], 0.040, 1e-12);  // tags are exactly tag-mm in board metres
   EXPECT_NEAR(c[3][1] - c[0][1], 0.040, 1e-12);
+  // 100 dpi rounds to 20 px modules: 160 px per 40 mm tag, 4000 px per metre (101.6 dpi).
+  EXPECT_EQ(png_pixels_per_metre(png), 4000u);
+  EXPECT_NE(out.find("at 101.6 dpi"), std::string::npos) << out;
+  EXPECT_NE(out.find("paper: fits A4 (210 x 297 mm) landscape; fits Letter"), std::string::npos)
+      << out;
+
+  // The PDF's page is the sheet's physical size in points, so 100 % prints true size.
+  const std::string pdf = read_text(work_dir() / "board.pdf");
+  ASSERT_EQ(pdf.rfind("%PDF-1.4", 0), 0u);
+  std::ostringstream media_box;
+  media_box << std::fixed << std::setprecision(4) << "/MediaBox [0 0 "
+            << layout.display.width_m / 0.0254 * 72 << " " << layout.display.height_m / 0.0254 * 72
+            << "]";
+  EXPECT_NE(pdf.find(media_box.str()), std::string::npos) << media_box.str();
+  EXPECT_NE(pdf.find("/Width " + std::to_string(image.cols) + " "), std::string::npos);
+  EXPECT_EQ(pdf.substr(pdf.size() - 6), "%%EOF\n");
+
+  // The label is drawn under the grid (dark pixels below the last tag row), none among the tags.
+  const double last_row_bottom_px = layout.tags.back().corners_px[0][1];
+  cv::Mat below = image.rowRange(static_cast<int>(last_row_bottom_px) + 30, image.rows);
+  EXPECT_LT(cv::countNonZero(below > 128), below.total());
+
   EXPECT_EQ(run("board --rows 0 --cols 4 --tag-mm 40 --out " + png.string()),
             experiments::kExitUsage);
+}
+
+TEST(BoardCommand, SaysWhenTheSheetFitsNeitherA4NorLetter) {
+  testing::internal::CaptureStdout();
+  ASSERT_EQ(run("board --rows 2 --cols 2 --tag-mm 120 --dpi 30 --out " +
+                (work_dir() / "big.png").string()),
+            0);
+  const std::string out = testing::internal::GetCapturedStdout();
+  EXPECT_NE(out.find("does not fit A4 (210 x 297 mm) in either orientation; does not fit Letter "
+                     "(215.9 x 279.4 mm) in either orientation"),
+            std::string::npos)
+      << out;
+  EXPECT_EQ(experiments::paper_fit(250, 200),
+            "fits A4 (210 x 297 mm) landscape; fits Letter "
+            "(215.9 x 279.4 mm) landscape");
+  EXPECT_EQ(experiments::paper_fit(213, 285),
+            "does not fit A4 (210 x 297 mm) in either "
+            "orientation; does not fit Letter (215.9 x 279.4 "
+            "mm) in either orientation");
+  EXPECT_EQ(experiments::paper_fit(200, 290),
+            "fits A4 (210 x 297 mm) portrait; does not fit "
+            "Letter (215.9 x 279.4 mm) in either orientation");
+}
+
+TEST(BoardCommand, RefusesIdsThePatternUses) {
+  const std::string png = (work_dir() / "low.png").string();
+  fs::remove(png);
+  testing::internal::CaptureStderr();
+  EXPECT_EQ(run("board --rows 3 --cols 4 --tag-mm 40 --first-id 290 --out " + png),
+            experiments::kExitUsage);
+  const std::string err = testing::internal::GetCapturedStderr();
+  EXPECT_NE(err.find("board ids 290-301 overlap the on-screen pattern's tag36h11 ids 0-299"),
+            std::string::npos)
+      << err;
+  EXPECT_FALSE(fs::exists(png));
+  // Another family cannot be confused with the pattern, and the range above it is free.
+  EXPECT_EQ(
+      run("board --rows 3 --cols 4 --tag-mm 40 --gap-mm 12 --family tag25h9 --first-id 0 --out " +
+          png),
+      0);
+  EXPECT_EQ(run("board --rows 3 --cols 4 --tag-mm 40 --first-id 575 --out " + png), 0);
+}
+
+// Issue #12's new user, end to end: board photos in, a CAMERA_JSON out with k3 held at 0, every
+// parameter's standard deviation, the coverage of the image and the warnings.
+TEST(CalibrateCamera, WritesStandardDeviationsCoverageAndWarnings) {
+  const fs::path dir = work_dir() / "camera_views";
+  fs::remove_all(dir);
+  fs::create_directories(dir);
+  const fs::path png = work_dir() / "cam_board.png";
+  ASSERT_EQ(run("board --rows 4 --cols 5 --tag-mm 30 --dpi 150 --out " + png.string()), 0);
+  const std::string board = (work_dir() / "cam_board.json").string();
+  const PatternLayout layout = read_layout(board);
+  const cv::Mat texture = cv::imread(png.string(), cv::IMREAD_GRAYSCALE);  // label and all
+  CameraModel truth;
+  truth.width = 640;
+  truth.height = 480;
+  truth.K = cv::Matx33d(540, 0, 319.5, 0, 540, 239.5, 0, 0, 1);
+  const synthetic::RayGrid grid(truth, 2);
+  const Eigen::Vector3d centre(layout.display.width_m / 2, layout.display.height_m / 2, 0.0);
+  const Eigen::Vector3d offsets[] = {{0, 0, 0.45},    {0.12, 0, 0.42},     {-0.12, 0.02, 0.42},
+                                     {0, 0.12, 0.42}, {0.02, -0.12, 0.42}, {0.1, 0.1, 0.44}};
+  unsigned seed = 1;
+  for (const auto& offset : offsets) {
+    synthetic::RenderOptions render;
+    render.seed = seed;
+    const cv::Mat view = synthetic::render_view(
+        grid, layout, texture, synthetic::look_at(centre + offset, centre).inverse(), render);
+    cv::imwrite((dir / ("view" + std::to_string(seed++) + ".png")).string(), view);
+  }
+  const std::string camera_json = (work_dir() / "cam.json").string();
+  testing::internal::CaptureStderr();
+  ASSERT_EQ(run("calibrate camera --board " + board + " --images " + dir.string() + " --out " +
+                camera_json),
+            0);
+  const std::string err = testing::internal::GetCapturedStderr();
+  const nlohmann::json j = nlohmann::json::parse(read_text(camera_json));
+  EXPECT_EQ(j["dist"][4], 0.0);
+  EXPECT_EQ(j["k3_fixed"], true);
+  for (const char* name : {"fx", "fy", "cx", "cy", "k1", "k2", "p1", "p2"}) {
+    EXPECT_GT(j["std"][name].get<double>(), 0.0) << name;
+  }
+  EXPECT_EQ(j["std"]["k3"], 0.0);
+  EXPECT_EQ(j["coverage"]["grid"], nlohmann::json({3, 3}));
+  EXPECT_EQ(j["coverage"]["corners"].size(), 3u);
+  ASSERT_TRUE(j["warnings"].is_array());
+  for (const auto& w : j["warnings"]) {
+    EXPECT_NE(err.find("warning: " + w.get<std::string>()), std::string::npos) << err;
+  }
+  const CameraModel fitted = read_camera(camera_json);
+  EXPECT_NEAR(fitted.K(0, 0), 540, 5.4);
+
+  const std::string free_json = (work_dir() / "cam_k3.json").string();
+  ASSERT_EQ(run("calibrate camera --k3 --board " + board + " --images " + dir.string() + " --out " +
+                free_json),
+            0);
+  const nlohmann::json free_k3 = nlohmann::json::parse(read_text(free_json));
+  EXPECT_EQ(free_k3["k3_fixed"], false);
+  EXPECT_GT(free_k3["std"]["k3"].get<double>(), 0.0);
+
+  // What each file does to the screen pose: the on-screen pattern seen from 0.9 m.
+  const DisplayGeometry display{1920, 1080, 0.8856, 0.4982};
+  const TagFamily family("tag36h11");
+  const PatternLayout screen = layout_grid(display, family, fill_grid(display, family, 5, 8, 40));
+  write_layout((work_dir() / "cam_layout.json").string(), screen);
+  const Eigen::Vector3d middle(0.44, 0.25, 0.0);
+  cv::imwrite(
+      (work_dir() / "cam_screen.png").string(),
+      synthetic::render_view(
+          grid, screen, render_layout(screen),
+          synthetic::look_at(middle + Eigen::Vector3d(0.1, 0.05, 0.9), middle).inverse(), {}));
+  const std::string truth_json = (work_dir() / "cam_truth.json").string();
+  write_camera(truth_json, truth);
+  double rms_mm[3] = {0, 0, 0};
+  const std::string files[3] = {camera_json, free_json, truth_json};
+  for (int i = 0; i < 3; ++i) {
+    const std::string calib = (work_dir() / "cam_calib.json").string();
+    ASSERT_EQ(run("calibrate screen --camera " + files[i] + " --layout " +
+                  (work_dir() / "cam_layout.json").string() + " --images " +
+                  (work_dir() / "cam_screen.png").string() + " --max-rms-mm 100 --out " + calib),
+              0);
+    rms_mm[i] = read_calibration(calib).rms_mm;
+  }
+  std::printf("screen pose rms: k3 fixed %.3f mm, k3 free %.3f mm, true camera %.3f mm\n",
+              rms_mm[0], rms_mm[1], rms_mm[2]);
+  EXPECT_LT(rms_mm[0], rms_mm[1]);
 }
 
 struct ScreenScene {
@@ -102,6 +283,31 @@ TEST(CalibrateScreen, WritesAPoseWithinAMillimetreAndChecksIt) {
   EXPECT_EQ(file.residuals_mm.size(), 4 * scene.layout.tags.size());
   EXPECT_EQ(run("calibrate check " + calib), 0);
   EXPECT_EQ(run("calibrate check " + calib + " --max-rms-mm 0.001"), experiments::kExitFailure);
+}
+
+// A printed board (ids from 300) in view beside the screen is set aside with a note; the pose is
+// the screen's alone.
+TEST(CalibrateScreen, IgnoresABoardsTagsInView) {
+  const fs::path dir = work_dir();
+  const ScreenScene& scene = write_screen_scene(dir);
+  PatternLayout board = scene.layout;
+  for (auto& tag : board.tags) tag.id += 300;
+  const synthetic::RayGrid grid(scene.camera, 2);
+  cv::imwrite((dir / "board_in_view.png").string(),
+              synthetic::render_view(grid, board, render_layout(board),
+                                     scene.T_screen_from_camera.inverse(), {}));
+  const std::string calib = (dir / "board_calib.json").string();
+  testing::internal::CaptureStderr();
+  ASSERT_EQ(run("calibrate screen --camera " + (dir / "camera.json").string() + " --layout " +
+                (dir / "layout.json").string() + " --images " + (dir / "screen.png").string() +
+                " " + (dir / "board_in_view.png").string() + " --out " + calib),
+            0);
+  const std::string err = testing::internal::GetCapturedStderr();
+  EXPECT_NE(err.find("ignored tags 300 301"), std::string::npos) << err;
+  EXPECT_NE(err.find("are a printed board's"), std::string::npos) << err;
+  const CalibrationFile file = read_calibration(calib);
+  EXPECT_EQ(file.residuals_mm.size(), 4 * scene.layout.tags.size());
+  EXPECT_LT(file.rms_mm, 1.0);
 }
 
 TEST(CalibrateScreen, RefusesALayoutThatDoesNotMatchTheScreen) {
