@@ -20,6 +20,7 @@ add_library(chaserig_experiments
   command_character.cpp
   command_version.cpp
   command_board.cpp
+  paper_fit.cpp
   command_calibrate.cpp
   command_calibrate_stereo.cpp
 )
