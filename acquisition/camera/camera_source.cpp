@@ -9,6 +9,7 @@
 #include "acquisition/dataset/recorded_stimulus.hpp"
 #include "fitting/core/errors.hpp"
 #include "fitting/core/json_file.hpp"
+#include "fitting/core/statistics.hpp"
 
 namespace chaserig::acquisition {
 namespace camera {
@@ -50,6 +51,8 @@ CameraSource::CameraSource(std::unique_ptr<FrameTransport> transport, CameraConf
                 transport_->name() + ")";
   info_.live = transport_->live();
   info_.channels.arrival_time = info_.live;
+  // A tag gives its orientation too (a blob has none).
+  info_.channels.orientation = config_.tracker.detector == "apriltag";
   info_.position_frame = PositionFrame::Capture;
 }
 
@@ -109,6 +112,11 @@ nlohmann::json CameraSource::session_facts() const {
                           {"Camera", config_.camera_file},
                           {"PlaneHeight_m", config_.plane_m}};
   if (raw_) facts["RawVideo"] = raw_->video().filename().string();
+  if (!grab_to_sample_ms_.empty()) {
+    facts["GrabToSample_ms"] = {{"Median", median(grab_to_sample_ms_)},
+                                {"P99", percentile(grab_to_sample_ms_, 99)},
+                                {"Max", percentile(grab_to_sample_ms_, 100)}};
+  }
   return facts;
 }
 
@@ -153,7 +161,15 @@ ReadStatus CameraSource::read(Sample& out, TimeNs timeout_ns) {
     if (const auto p = projector_.camera_point(hit->centre_px)) {
       out.position_m = *p;
       out.valid = true;
+      if (info_.channels.orientation) {
+        const auto& tag = static_cast<TagMarkerDetector&>(tracker_.detector());
+        out.orientation = tag_orientation(tag.last_corners(), config_.camera);
+      }
     }
+  }
+  // Capped at 4.6 h of 60 fps, so a long session's memory stays bounded.
+  if (!clock_->is_manual() && grab_to_sample_ms_.size() < 1'000'000) {
+    grab_to_sample_ms_.push_back(seconds_from_ns(clock_->now() - frame_.grab_ns) * 1e3);
   }
   return ReadStatus::Ok;
 }

@@ -72,6 +72,8 @@ class CameraSource final : public Source {
   std::optional<TimeNs> start_ns_;
   bool open_ = false;
   Frame frame_;
+  // Live: from a frame's arrival to its sample (tracking, projection), ms; the session's facts.
+  std::vector<double> grab_to_sample_ms_;
   std::string error_;
 };
 

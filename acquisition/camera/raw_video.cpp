@@ -3,7 +3,6 @@
 #include "acquisition/camera/raw_video.hpp"
 
 #include <charconv>
-#include <fstream>
 #include <opencv2/imgproc.hpp>
 
 #include "fitting/core/errors.hpp"
@@ -91,37 +90,52 @@ bool is_raw_video(const fs::path& path) {
   }
 }
 
-RawVideo read_raw_video(const fs::path& video) {
-  RawVideo raw;
-  raw.video = video;
-  raw.sidecar = read_json_file(sidecar_of(video));
-  const fs::path table = frame_table_of(video);
-  std::ifstream in(table);
-  if (!in) throw InputError(table.string() + ": cannot read the frame table");
-  std::string line;
-  for (int n = 1; std::getline(in, line); ++n) {
+FrameTable parse_frame_table(std::string_view text, const std::string& where) {
+  FrameTable table;
+  std::size_t at = 0;
+  for (int n = 1; at < text.size(); ++n) {
+    const std::size_t nl = text.find('\n', at);
     // A killed run's last row may be torn: a row is whole once its newline is written.
-    if (in.eof()) break;
+    if (nl == std::string_view::npos) break;
+    const std::string_view line = text.substr(at, nl - at);
+    at = nl + 1;
     if (n == 1 || line.empty()) continue;  // the header
     const auto tab = line.find('\t');
     std::uint64_t number = 0;
     TimeNs t = 0;
     const char* end = line.data() + line.size();
     const bool ok =
-        tab != std::string::npos &&
+        tab != std::string_view::npos &&
         std::from_chars(line.data(), line.data() + tab, number).ptr == line.data() + tab &&
         std::from_chars(line.data() + tab + 1, end, t).ptr == end;
     if (!ok) {
-      throw InputError(table.string() + ":" + std::to_string(n) +
-                       ": expected 'FRAME<TAB>TIME_NS', got '" + line + "'");
+      std::string msg = where;
+      msg += ":";
+      msg += std::to_string(n);
+      msg += ": expected 'FRAME<TAB>TIME_NS', got '";
+      msg += line.substr(0, 80);
+      msg += "'";
+      throw InputError(msg);
     }
-    if (!raw.table.times_ns.empty() &&
-        (t < raw.table.times_ns.back() || number <= raw.table.numbers.back())) {
-      throw InputError(table.string() + ":" + std::to_string(n) + ": frames out of order");
+    if (!table.times_ns.empty() && (t < table.times_ns.back() || number <= table.numbers.back())) {
+      throw InputError(where + ":" + std::to_string(n) + ": frames out of order");
     }
-    raw.table.numbers.push_back(number);
-    raw.table.times_ns.push_back(t);
+    table.numbers.push_back(number);
+    table.times_ns.push_back(t);
   }
+  return table;
+}
+
+RawVideo read_raw_video(const fs::path& video) {
+  RawVideo raw;
+  raw.video = video;
+  raw.sidecar = read_json_file(sidecar_of(video));
+  const fs::path table = frame_table_of(video);
+  if (!fs::is_regular_file(table)) {
+    throw InputError(table.string() + ": the frame table of " + video.filename().string() +
+                     " is missing");
+  }
+  raw.table = parse_frame_table(read_text_file(table), table.string());
   return raw;
 }
 

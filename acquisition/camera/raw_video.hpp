@@ -7,6 +7,7 @@
 #include <memory>
 #include <nlohmann/json.hpp>
 #include <opencv2/videoio.hpp>
+#include <string_view>
 
 #include "acquisition/camera/frame_transport.hpp"
 #include "acquisition/dataset/append_file.hpp"
@@ -44,6 +45,10 @@ struct RawVideo {
   FrameTable table;
   nlohmann::json sidecar;
 };
+
+// A frame table's text ("frame<TAB>time_ns" header, one row a frame); `where` names it in
+// messages. A last row without its newline (a killed run's) is dropped. Throws InputError.
+FrameTable parse_frame_table(std::string_view text, const std::string& where);
 
 // True for a video with a ChaseRig camera sidecar beside it.
 bool is_raw_video(const std::filesystem::path& path);

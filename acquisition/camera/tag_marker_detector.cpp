@@ -2,6 +2,7 @@
 #include "acquisition/camera/tag_marker_detector.hpp"
 
 #include <cmath>
+#include <opencv2/calib3d.hpp>
 #include <opencv2/imgproc.hpp>
 
 namespace chaserig::acquisition::camera {
@@ -47,6 +48,42 @@ std::optional<MarkerHit> TagMarkerDetector::find(const cv::Mat& frame, const cv:
     corners_[k] = {r.x + best->corners_px[k].x, r.y + best->corners_px[k].y};
   hit.size_px = side_of(best->corners_px);
   return hit;
+}
+
+std::optional<std::array<double, 4>> tag_orientation(const std::array<cv::Point2d, 4>& c,
+                                                     const calibration::CameraModel& camera) {
+  // IPPE_SQUARE wants the corners top-left, top-right, bottom-right, bottom-left of a square
+  // centred at the origin; libapriltag gives bottom-left, bottom-right, top-right, top-left.
+  const std::vector<cv::Point3d> object{
+      {-0.5, 0.5, 0}, {0.5, 0.5, 0}, {0.5, -0.5, 0}, {-0.5, -0.5, 0}};
+  const std::vector<cv::Point2d> image{c[3], c[2], c[1], c[0]};
+  cv::Vec3d rvec, tvec;
+  if (!cv::solvePnP(object, image, camera.K, camera.dist, rvec, tvec, false,
+                    cv::SOLVEPNP_IPPE_SQUARE)) {
+    return std::nullopt;
+  }
+  cv::Matx33d R;
+  cv::Rodrigues(rvec, R);
+  // Rotation matrix to quaternion (Shepperd's method: the largest of the four first).
+  const double tr = R(0, 0) + R(1, 1) + R(2, 2);
+  std::array<double, 4> q{};
+  if (tr > 0) {
+    const double s = 2 * std::sqrt(1 + tr);
+    q = {s / 4, (R(2, 1) - R(1, 2)) / s, (R(0, 2) - R(2, 0)) / s, (R(1, 0) - R(0, 1)) / s};
+  } else if (R(0, 0) > R(1, 1) && R(0, 0) > R(2, 2)) {
+    const double s = 2 * std::sqrt(1 + R(0, 0) - R(1, 1) - R(2, 2));
+    q = {(R(2, 1) - R(1, 2)) / s, s / 4, (R(0, 1) + R(1, 0)) / s, (R(0, 2) + R(2, 0)) / s};
+  } else if (R(1, 1) > R(2, 2)) {
+    const double s = 2 * std::sqrt(1 + R(1, 1) - R(0, 0) - R(2, 2));
+    q = {(R(0, 2) - R(2, 0)) / s, (R(0, 1) + R(1, 0)) / s, s / 4, (R(1, 2) + R(2, 1)) / s};
+  } else {
+    const double s = 2 * std::sqrt(1 + R(2, 2) - R(0, 0) - R(1, 1));
+    q = {(R(1, 0) - R(0, 1)) / s, (R(0, 2) + R(2, 0)) / s, (R(1, 2) + R(2, 1)) / s, s / 4};
+  }
+  if (q[0] < 0) {
+    for (auto& v : q) v = -v;
+  }
+  return q;
 }
 
 }  // namespace chaserig::acquisition::camera

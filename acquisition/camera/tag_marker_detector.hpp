@@ -5,6 +5,7 @@
 #include <memory>
 
 #include "acquisition/camera/marker_detector.hpp"
+#include "calibration/camera_model.hpp"
 #include "calibration/tag_detector.hpp"
 
 namespace chaserig::acquisition::camera {
@@ -28,5 +29,11 @@ class TagMarkerDetector final : public MarkerDetector {
   cv::Mat grey_;
   std::array<cv::Point2d, 4> corners_{};
 };
+
+// The tag's orientation in the camera frame as a unit quaternion (w, x, y, z), from its corners
+// (libapriltag's order) by planar PnP for squares (IPPE); the tag frame has x to the right of
+// the upright tag, y up and z out of its face. Its size does not matter for the rotation.
+std::optional<std::array<double, 4>> tag_orientation(const std::array<cv::Point2d, 4>& corners,
+                                                     const calibration::CameraModel& camera);
 
 }  // namespace chaserig::acquisition::camera

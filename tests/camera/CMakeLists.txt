@@ -14,6 +14,9 @@ target_link_libraries(chaserig_rendered_session PUBLIC chaserig_camera_scene cha
 chaserig_test(camera_session
   SOURCES camera_session_test.cpp
   LIBS chaserig_rendered_session chaserig_device_camera)
+add_dependencies(test_camera_session chaserig)
+target_compile_definitions(test_camera_session PRIVATE CHASERIG_EXE="$<TARGET_FILE:chaserig>"
+  CHASERIG_TOOLS="$ENV{CHASERIG_TOOLS}")
 chaserig_test(stereo
   SOURCES stereo_test.cpp
   LIBS chaserig_camera_scene chaserig_experiments chaserig_device_stereo)

@@ -134,6 +134,15 @@ TEST(TagMarkerDetector, FindsTheFingertipTagsCentre) {
   EXPECT_NEAR(hit->size_px, 40.0, 0.2);
   options.id = 11;
   EXPECT_FALSE(TagMarkerDetector(options).find(grey, {0, 0, 640, 480}, {}));
+  // Drawn flat in the image, the tag faces the camera upright: its x is the camera's x, its y
+  // the camera's -y (image v runs down), a half turn about x: q = (0, 1, 0, 0).
+  calibration::CameraModel camera;
+  camera.width = 640;
+  camera.height = 480;
+  camera.K = cv::Matx33d(600, 0, 319.5, 0, 600, 239.5, 0, 0, 1);
+  const auto q = tag_orientation(tags.last_corners(), camera);
+  ASSERT_TRUE(q);
+  EXPECT_NEAR(std::abs((*q)[1]), 1.0, 1e-3);
 }
 
 TEST(PlaneProjector, PutsAPixelBackWhereTheRendererSawThePoint) {

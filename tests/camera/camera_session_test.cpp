@@ -16,6 +16,7 @@
 #include "fitting/core/errors.hpp"
 #include "fitting/core/json_file.hpp"
 #include "rendered_session.hpp"
+#include "tests/experiments/test_support.hpp"
 
 namespace chaserig::acquisition {
 namespace {
@@ -101,6 +102,31 @@ TEST(CameraSession, KeepsTheVideoAndItsReplayGivesTheSameFiles) {
   retrack.device_uri = "camera:" + raw.string() + "?window=off";
   const auto third = experiments::run_session(retrack);
   EXPECT_EQ(read_motion(third.paths.motion_tsv()).finger_m.size(), rendered().truth.size());
+}
+
+// `chaserig retrack`: a session's raw video through other options, into a new session beside it
+// with the session's own targets and calibration; a session without a video to re-track is named.
+TEST(CameraSession, RetrackWritesANewSessionFromTheRawVideo) {
+  const auto& r = rendered();
+  const auto live = experiments::run_session(camera_run("toretrack"));
+  const std::string exe = CHASERIG_EXE;
+  auto out = testing_support::run_command(exe + " retrack " + live.paths.session_dir().string() +
+                                          " --set threshold=120 --set window=off");
+  ASSERT_EQ(out.exit_code, 0) << out.output;
+  const auto again = live.paths.dataset / "sub-01" / "ses-toretrackretrack1";
+  ASSERT_TRUE(fs::exists(again)) << out.output;
+  SessionPaths p = live.paths;
+  p.session = "toretrackretrack1";
+  EXPECT_EQ(read_motion(p.motion_tsv()).finger_m.size(), r.truth.size());
+  EXPECT_EQ(read_text_file(live.paths.events_tsv()), read_text_file(p.events_tsv()));
+  const auto device = read_json_file(p.events_json())["ChaseRig"]["Device"];
+  EXPECT_NE(device["URI"].get<std::string>().find("threshold=120"), std::string::npos);
+  const auto calib = read_json_file(p.events_json())["ChaseRig"]["Calibration"];
+  EXPECT_EQ(calib["Kind"], "screen");
+  out = testing_support::run_command(exe + " retrack " +
+                                     (r.dir / "sim" / "sub-01" / "ses-01").string());
+  EXPECT_EQ(out.exit_code, 3) << out.output;
+  EXPECT_NE(out.output.find("no raw capture to re-track"), std::string::npos) << out.output;
 }
 
 TEST(CameraSession, RefusesACameraFileOfAnotherSize) {
