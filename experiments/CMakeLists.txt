@@ -23,9 +23,13 @@ add_library(chaserig_experiments
   paper_fit.cpp
   command_calibrate.cpp
   command_calibrate_stereo.cpp
+  camera_latency.cpp
+  camera_latency_file.cpp
+  window_flash_display.cpp
+  command_camera_latency.cpp
 )
 target_include_directories(chaserig_experiments PUBLIC ${CHASERIG_SOURCE_ROOT})
-target_link_libraries(chaserig_experiments PUBLIC CLI11::CLI11 chaserig_stimulus chaserig_devices chaserig_usb chaserig_acquisition
+target_link_libraries(chaserig_experiments PUBLIC CLI11::CLI11 chaserig_stimulus chaserig_devices chaserig_device_camera chaserig_usb chaserig_acquisition
   chaserig_calibration chaserig_fitting
   PRIVATE chaserig_warnings)
 

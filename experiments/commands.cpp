@@ -16,6 +16,7 @@ void add_board_command(CLI::App& app);
 void add_calibrate_command(CLI::App& app);
 void add_pattern_command(CLI::App& app);
 void add_character_command(CLI::App& app);
+void add_camera_latency_command(CLI::App& app);
 
 const std::vector<AddCommand>& all_commands() {
   static const std::vector<AddCommand> commands = {
@@ -32,6 +33,7 @@ const std::vector<AddCommand>& all_commands() {
       add_calibrate_command,
       add_pattern_command,
       add_character_command,
+      add_camera_latency_command,
       add_version_command,
       // clang-format on
   };
