@@ -1,52 +1,82 @@
-// The camera tracker's accuracy against the simulated fingertip it was rendered from: for each
-// seed, 10 s of the subject seen by a 640x480 camera with distortion, blur 0.7 px and noise of
-// 2 grey levels, re-tracked by `camera:` through the whole runner. Prints the in-plane RMS and
-// worst error and the frames with a sample, per seed and the worst over seeds.
-//   bench_camera_accuracy [SEEDS=10] [FIRST=1]
+// The camera trackers' accuracy against the simulated fingertip they were rendered from: per
+// seed, the subject seen by 640x480 cameras with distortion, blur 0.7 px and noise of 2 grey
+// levels (MJPEG), re-tracked through the whole runner. mono: one camera, 10 s, the in-plane
+// (2-D) error at the known plane; stereo: two cameras 0.2 m apart at 0.6 m, 6 s, the 3-D error
+// with the fingertip moving 20 +- 30 mm before the screen. Prints RMS, worst and the frames with
+// a sample per seed, then the worst over seeds.
+//   bench_camera_accuracy [SEEDS=10] [FIRST=1] [mono|stereo]
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
+#include <string>
 
 #include "acquisition/dataset/session_reader.hpp"
 #include "experiments/session_runner.hpp"
 #include "rendered_session.hpp"
 
+namespace {
+
+using namespace chaserig;
+
+struct Errors {
+  double rms = 0, max = 0, found = 0;
+};
+
+// `dims` 2: in-plane distance; 3: full 3-D.
+Errors errors_of(const experiments::RunResult& result,
+                 const std::vector<std::array<double, 3>>& truth, int dims) {
+  const auto rec = acquisition::read_motion(result.paths.motion_tsv());
+  double sum2 = 0, max = 0;
+  std::size_t valid = 0;
+  for (std::size_t k = 0; k < rec.finger_m.size() && k < truth.size(); ++k) {
+    if (!rec.valid[k]) continue;
+    double e2 = 0;
+    for (int i = 0; i < dims; ++i) e2 += std::pow(rec.finger_m[k][i] - truth[k][i], 2);
+    sum2 += e2;
+    max = std::max(max, std::sqrt(e2));
+    ++valid;
+  }
+  return {std::sqrt(sum2 / static_cast<double>(std::max<std::size_t>(valid, 1))), max,
+          static_cast<double>(valid) / static_cast<double>(truth.size())};
+}
+
+}  // namespace
+
 int main(int argc, char** argv) {
-  using namespace chaserig;
   const int seeds = argc > 1 ? std::atoi(argv[1]) : 10;
   const int first = argc > 2 ? std::atoi(argv[2]) : 1;
+  const bool stereo = argc > 3 && std::string(argv[3]) == "stereo";
   const auto dir = std::filesystem::temp_directory_path() / "chaserig_camera_accuracy";
-  double worst_rms = 0, worst_max = 0, worst_found = 1;
-  std::printf("seed  rms_mm  max_mm  frames_with_sample\n");
+  Errors worst{0, 0, 1};
+  std::printf("%s: seed  rms_mm  max_mm  frames_with_sample\n", stereo ? "stereo" : "mono");
   for (int seed = first; seed < first + seeds; ++seed) {
-    const auto r = camera_test::render_session(dir, camera_test::default_scene(),
-                                               static_cast<std::uint64_t>(seed), 10.0,
-                                               [](std::size_t) { return false; });
     experiments::RunRequest req;
-    req.device_uri = "camera:" + r.video.string() + "?camera=" + r.camera.string();
     req.dataset = dir / "runs";
-    req.display_file = r.display;
-    req.calibration_file = r.calibration;
-    const auto rec = acquisition::read_motion(experiments::run_session(req).paths.motion_tsv());
-    double sum2 = 0, max = 0;
-    std::size_t valid = 0;
-    for (std::size_t k = 0; k < rec.finger_m.size() && k < r.truth.size(); ++k) {
-      if (!rec.valid[k]) continue;
-      const double e =
-          std::hypot(rec.finger_m[k][0] - r.truth[k][0], rec.finger_m[k][1] - r.truth[k][1]);
-      sum2 += e * e;
-      max = std::max(max, e);
-      ++valid;
+    Errors e;
+    if (stereo) {
+      const auto r = camera_test::render_stereo_session(dir, camera_test::camera_at(0.15, -8, -0.2),
+                                                        camera_test::camera_at(0.35, 8, -0.15),
+                                                        static_cast<std::uint64_t>(seed), 6.0);
+      req.device_uri = "stereo:?left=" + r.left_video.string() +
+                       "&right=" + r.right_video.string() + "&stereo=" + r.stereo.string();
+      req.display_file = r.display;
+      req.calibration_file = r.calibration;
+      e = errors_of(experiments::run_session(req), r.truth, 3);
+    } else {
+      const auto r = camera_test::render_session(dir, camera_test::default_scene(),
+                                                 static_cast<std::uint64_t>(seed), 10.0,
+                                                 [](std::size_t) { return false; });
+      req.device_uri = "camera:" + r.video.string() + "?camera=" + r.camera.string();
+      req.display_file = r.display;
+      req.calibration_file = r.calibration;
+      e = errors_of(experiments::run_session(req), r.truth, 2);
     }
-    const double rms = std::sqrt(sum2 / static_cast<double>(std::max<std::size_t>(valid, 1)));
-    const double found = static_cast<double>(valid) / static_cast<double>(r.truth.size());
-    std::printf("%4d  %6.3f  %6.3f  %.4f\n", seed, rms * 1e3, max * 1e3, found);
-    worst_rms = std::max(worst_rms, rms);
-    worst_max = std::max(worst_max, max);
-    worst_found = std::min(worst_found, found);
+    std::printf("%4d  %6.3f  %6.3f  %.4f\n", seed, e.rms * 1e3, e.max * 1e3, e.found);
+    worst = {std::max(worst.rms, e.rms), std::max(worst.max, e.max),
+             std::min(worst.found, e.found)};
   }
-  std::printf("worst %6.3f  %6.3f  %.4f\n", worst_rms * 1e3, worst_max * 1e3, worst_found);
+  std::printf("worst %6.3f  %6.3f  %.4f\n", worst.rms * 1e3, worst.max * 1e3, worst.found);
   std::filesystem::remove_all(dir);
   return 0;
 }

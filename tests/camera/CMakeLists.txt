@@ -19,4 +19,4 @@ target_compile_definitions(test_camera_session PRIVATE CHASERIG_EXE="$<TARGET_FI
   CHASERIG_TOOLS="$ENV{CHASERIG_TOOLS}")
 chaserig_test(stereo
   SOURCES stereo_test.cpp
-  LIBS chaserig_camera_scene chaserig_experiments chaserig_device_stereo)
+  LIBS chaserig_rendered_session chaserig_device_stereo)

@@ -30,6 +30,17 @@ SceneOptions default_scene() {
   return o;
 }
 
+SceneOptions camera_at(double x_m, double turn_deg, double k1) {
+  SceneOptions o = default_scene();
+  o.camera.dist[0] = k1;
+  Eigen::Matrix3d flip;
+  flip << 1, 0, 0, 0, -1, 0, 0, 0, -1;
+  o.T_screen_from_camera.topLeftCorner<3, 3>() =
+      Eigen::AngleAxisd(turn_deg * M_PI / 180, Eigen::Vector3d::UnitY()).toRotationMatrix() * flip;
+  o.T_screen_from_camera.topRightCorner<3, 1>() = Eigen::Vector3d(x_m, 0.15, 0.62);
+  return o;
+}
+
 SceneRenderer::SceneRenderer(SceneOptions options)
     : options_(std::move(options)), rng_(options_.seed) {
   const auto& cam = options_.camera;

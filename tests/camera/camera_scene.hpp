@@ -37,6 +37,9 @@ struct SceneOptions {
 // A 640x480 camera with barrel distortion, 0.6 m before the screen, looking at it (tilted a
 // little), and the matching models.
 SceneOptions default_scene();
+// The same camera at screen x = `x_m`, turned `turn_deg` about the screen's y axis, with its own
+// k1: one of a stereo pair (0.15 m and 0.35 m, turned in 8 degrees, in the tests).
+SceneOptions camera_at(double x_m, double turn_deg, double k1);
 
 class SceneRenderer {
  public:

@@ -24,4 +24,14 @@ RenderedSession render_session(const std::filesystem::path& dir, const SceneOpti
                                std::uint64_t seed, double seconds,
                                const std::function<bool(std::size_t)>& hidden);
 
+struct RenderedStereo {
+  std::filesystem::path dir, display, stereo, calibration, left_video, right_video;
+  std::vector<std::array<double, 3>> truth;  // per frame, screen frame: full 3-D
+};
+
+// The same subject seen by the pair `left`, `right`, the fingertip also moving toward and away
+// from the screen (20 +- 30 mm); STEREO_JSON from their true poses, CALIB_JSON the left's.
+RenderedStereo render_stereo_session(const std::filesystem::path& dir, const SceneOptions& left,
+                                     const SceneOptions& right, std::uint64_t seed, double seconds);
+
 }  // namespace chaserig::camera_test

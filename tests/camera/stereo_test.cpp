@@ -11,28 +11,17 @@
 #include "acquisition/stereo/stereo_source.hpp"
 #include "calibration/calibration_file.hpp"
 #include "calibration/stereo_extrinsics.hpp"
-#include "camera_scene.hpp"
 #include "experiments/session_runner.hpp"
 #include "fitting/core/errors.hpp"
 #include "fitting/core/json_file.hpp"
+#include "rendered_session.hpp"
 
 namespace chaserig::acquisition::stereo {
 namespace {
 
 namespace fs = std::filesystem;
-using camera_test::Disc;
 
-// Two cameras 0.2 m apart, 0.62 m before a 0.5 m x 0.3 m display, turned in 8 degrees.
-camera_test::SceneOptions camera_at(double x, double turn_deg, double k1) {
-  auto o = camera_test::default_scene();
-  o.camera.dist[0] = k1;
-  Eigen::Matrix3d flip;
-  flip << 1, 0, 0, 0, -1, 0, 0, 0, -1;
-  o.T_screen_from_camera.topLeftCorner<3, 3>() =
-      Eigen::AngleAxisd(turn_deg * M_PI / 180, Eigen::Vector3d::UnitY()).toRotationMatrix() * flip;
-  o.T_screen_from_camera.topRightCorner<3, 1>() = Eigen::Vector3d(x, 0.15, 0.62);
-  return o;
-}
+using camera_test::camera_at;
 
 StereoRig rig_of(const camera_test::SceneOptions& l, const camera_test::SceneOptions& r) {
   StereoRig rig;
@@ -195,72 +184,34 @@ TEST(StereoSource, PairsFramesByTimeAndRefusesClocksThatDisagree) {
 }
 
 TEST(StereoSession, TriangulatesTheRenderedFingertipWithinTwoMillimetres) {
-  const fs::path dir = fs::temp_directory_path() / "chaserig_stereo_session";
-  fs::remove_all(dir);
-  fs::create_directories(dir);
-  const fs::path display = dir / "display.json";
-  write_json_atomically(
-      display, {{"width_px", 1000}, {"height_px", 600}, {"width_m", 0.5}, {"height_m", 0.3}});
-  experiments::RunRequest sim;
-  sim.device_uri = "sim:?rate=60&noise_mm=0&hover_mm=20";
-  sim.dataset = dir / "sim";
-  sim.duration_s = 6.0;
-  sim.seed = 8;
-  sim.display_file = display;
-  const auto truth = read_motion(experiments::run_session(sim).paths.motion_tsv());
-
-  const auto lo = camera_at(0.15, -8, -0.2), ro = camera_at(0.35, 8, -0.15);
-  camera_test::SceneRenderer left(lo), right(ro);
-  std::vector<cv::Mat> lf, rf;
-  std::vector<Eigen::Vector3d> path;
-  for (std::size_t k = 0; k < truth.finger_m.size(); ++k) {
-    // Full 3-D: the fingertip also moves toward and away from the screen.
-    const double z = 0.02 + 0.03 * std::sin(2 * M_PI * static_cast<double>(k) / 180.0);
-    const auto& p = truth.finger_m[k];
-    path.emplace_back(p[0], p[1], z);
-    lf.push_back(left.render(Disc{{p[0], p[1]}, 0.010, {235, 235, 235}, z}));
-    rf.push_back(right.render(Disc{{p[0], p[1]}, 0.010, {235, 235, 235}, z}));
-  }
-  camera_test::write_video(dir / "left.avi", lf, 60);
-  camera_test::write_video(dir / "right.avi", rf, 60);
-  StereoRig rig = rig_of(lo, ro);
-  const fs::path left_camera = dir / "left_camera.json", right_camera = dir / "right_camera.json";
-  calibration::write_camera(left_camera.string(), lo.camera);
-  calibration::write_camera(right_camera.string(), ro.camera);
-  rig.left_json = read_json_file(left_camera);
-  rig.right_json = read_json_file(right_camera);
-  write_stereo((dir / "stereo.json").string(), rig);
-  calibration::CalibrationFile calib;
-  calib.kind = "screen";
-  calib.T_screen_from_capture = lo.T_screen_from_camera;
-  calib.created = calibration::utc_now_iso8601();
-  calibration::write_calibration((dir / "calib.json").string(), calib);
-
+  const auto r = camera_test::render_stereo_session(
+      fs::temp_directory_path() / "chaserig_stereo_session", camera_at(0.15, -8, -0.2),
+      camera_at(0.35, 8, -0.15), 8, 6.0);
   experiments::RunRequest req;
-  req.device_uri = "stereo:?left=" + (dir / "left.avi").string() +
-                   "&right=" + (dir / "right.avi").string() +
-                   "&stereo=" + (dir / "stereo.json").string();
-  req.dataset = dir / "runs";
-  req.display_file = display;
-  req.calibration_file = dir / "calib.json";
+  req.device_uri = "stereo:?left=" + r.left_video.string() + "&right=" + r.right_video.string() +
+                   "&stereo=" + r.stereo.string();
+  req.dataset = r.dir / "runs";
+  req.display_file = r.display;
+  req.calibration_file = r.calibration;
   const auto result = experiments::run_session(req);
   EXPECT_EQ(result.exit_code, 0) << result.stop_reason;
   const auto rec = read_motion(result.paths.motion_tsv());
-  ASSERT_EQ(rec.finger_m.size(), path.size());
+  ASSERT_EQ(rec.finger_m.size(), r.truth.size());
   double sum2 = 0.0;
   std::size_t valid = 0;
-  for (std::size_t k = 0; k < path.size(); ++k) {
+  for (std::size_t k = 0; k < r.truth.size(); ++k) {
     if (!rec.valid[k]) continue;
     ++valid;
-    const Eigen::Vector3d got(rec.finger_m[k][0], rec.finger_m[k][1], rec.finger_m[k][2]);
-    sum2 += (got - path[k]).squaredNorm();
+    for (int i = 0; i < 3; ++i) {
+      sum2 += (rec.finger_m[k][i] - r.truth[k][i]) * (rec.finger_m[k][i] - r.truth[k][i]);
+    }
   }
-  EXPECT_GE(valid, path.size() * 99 / 100);
+  EXPECT_GE(valid, r.truth.size() * 99 / 100);
   EXPECT_LE(std::sqrt(sum2 / static_cast<double>(valid)), 2e-3);
   ASSERT_TRUE(rec.extra.count("finger_quality"));
   EXPECT_TRUE(fs::exists(result.paths.raw_capture("left.avi")));
   EXPECT_TRUE(fs::exists(result.paths.raw_capture("right.avi")));
-  fs::remove_all(dir);
+  fs::remove_all(r.dir);
 }
 
 }  // namespace
