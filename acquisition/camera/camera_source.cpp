@@ -143,15 +143,6 @@ ReadStatus CameraSource::read(Sample& out, TimeNs timeout_ns) {
     return st;
   }
   const TimeNs since_start = frame_.time_ns - *start_ns_;
-  if (raw_) {
-    try {
-      raw_->write(frame_, since_start);
-    } catch (const std::exception& e) {
-      // The samples matter more than their raw copy: the session goes on without it.
-      std::cerr << "chaserig: warning: raw video stopped: " << e.what() << "\n";
-      raw_.reset();
-    }
-  }
   out = Sample{};
   out.host_time_ns = frame_.time_ns;
   out.sequence = frame_.number;
@@ -170,6 +161,16 @@ ReadStatus CameraSource::read(Sample& out, TimeNs timeout_ns) {
   // Capped at 4.6 h of 60 fps, so a long session's memory stays bounded.
   if (!clock_->is_manual() && grab_to_sample_ms_.size() < 1'000'000) {
     grab_to_sample_ms_.push_back(seconds_from_ns(clock_->now() - frame_.grab_ns) * 1e3);
+  }
+  // Encoded after the sample is made, so the raw copy never delays it.
+  if (raw_) {
+    try {
+      raw_->write(frame_, since_start);
+    } catch (const std::exception& e) {
+      // The samples matter more than their raw copy: the session goes on without it.
+      std::cerr << "chaserig: warning: raw video stopped: " << e.what() << "\n";
+      raw_.reset();
+    }
   }
   return ReadStatus::Ok;
 }

@@ -13,7 +13,8 @@ namespace fs = std::filesystem;
 
 namespace {
 constexpr const char* kSidecarKey = "ChaseRigCameraRaw";
-}
+constexpr std::size_t kQueueFrames = 120;  // two seconds at 60 fps
+}  // namespace
 
 fs::path frame_table_of(const fs::path& video) { return fs::path(video).replace_extension(".tsv"); }
 fs::path sidecar_of(const fs::path& video) { return fs::path(video).replace_extension(".json"); }
@@ -41,6 +42,7 @@ RawVideoWriter::RawVideoWriter(const fs::path& video, nlohmann::json sidecar, cv
                            {"FrameTable", frame_table_of(video).filename().string()},
                            {"Encoding", copied_ ? "the re-tracked file, copied" : "MJPEG (AVI)"}};
   write_json_atomically(sidecar_of(video), sidecar_);
+  thread_ = std::thread([this] { drain(); });
 }
 
 RawVideoWriter::~RawVideoWriter() {
@@ -52,6 +54,35 @@ RawVideoWriter::~RawVideoWriter() {
 }
 
 void RawVideoWriter::write(const Frame& frame, TimeNs since_start_ns) {
+  std::lock_guard lock(mutex_);
+  if (!failed_.empty()) throw OutputError(failed_);
+  if (queue_.size() >= kQueueFrames) {
+    ++skipped_;
+    return;
+  }
+  queue_.emplace_back(frame, since_start_ns);
+  wake_.notify_one();
+}
+
+void RawVideoWriter::drain() {
+  for (;;) {
+    std::unique_lock lock(mutex_);
+    wake_.wait(lock, [&] { return closing_ || !queue_.empty(); });
+    if (queue_.empty()) return;  // closing, and everything written
+    auto [frame, t] = std::move(queue_.front());
+    queue_.pop_front();
+    if (!failed_.empty()) continue;
+    lock.unlock();
+    try {
+      store(frame, t);
+    } catch (const std::exception& e) {
+      lock.lock();
+      failed_ = e.what();
+    }
+  }
+}
+
+void RawVideoWriter::store(const Frame& frame, TimeNs since_start_ns) {
   if (!copied_) {
     if (frame.image.channels() == 3) {
       writer_.write(frame.image);
@@ -72,11 +103,19 @@ void RawVideoWriter::write(const Frame& frame, TimeNs since_start_ns) {
 
 void RawVideoWriter::close(const nlohmann::json& facts) {
   if (!table_) return;
+  {
+    std::lock_guard lock(mutex_);
+    closing_ = true;
+    wake_.notify_one();
+  }
+  if (thread_.joinable()) thread_.join();
   writer_.release();
   table_->close();
   table_.reset();
   for (const auto& [k, v] : facts.items()) sidecar_[kSidecarKey][k] = v;
+  sidecar_[kSidecarKey]["FramesNotKept"] = skipped_;
   write_json_atomically(sidecar_of(video_), sidecar_);
+  if (!failed_.empty()) throw OutputError(video_.string() + ": " + failed_);
 }
 
 bool is_raw_video(const fs::path& path) {

@@ -45,7 +45,11 @@ class VideoFileTransport final : public FrameTransport {
       error_ = path_ + ": read before open";
       return ReadStatus::Error;
     }
-    if (!capture_.read(out.image) || out.image.empty()) return ReadStatus::EndOfStream;
+    // A new image every frame (never decoded into the last one's): the raw writer may still
+    // hold the last.
+    cv::Mat image;
+    if (!capture_.read(image) || image.empty()) return ReadStatus::EndOfStream;
+    out.image = image;
     if (table_ && next_ >= table_->times_ns.size()) {
       error_ = path_ + ": the video has more frames than its frame table (" +
                std::to_string(table_->times_ns.size()) + ")";

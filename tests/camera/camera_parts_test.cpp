@@ -2,6 +2,7 @@
 // the colour mode, the tracker's window and its refusal to invent a marker, the AprilTag marker,
 // the plane projector against the renderer's geometry, and the raw video's table and sidecar.
 #include <gtest/gtest.h>
+#include <unistd.h>
 
 #include <Eigen/Dense>
 #include <cmath>
@@ -162,7 +163,8 @@ TEST(PlaneProjector, PutsAPixelBackWhereTheRendererSawThePoint) {
 }
 
 TEST(RawVideo, KeepsItsTableAndSidecarAndRefusesAMalformedRow) {
-  const auto dir = std::filesystem::temp_directory_path() / "chaserig_raw_video_test";
+  const auto dir = std::filesystem::temp_directory_path() /
+                   ("chaserig_raw_video_test_" + std::to_string(::getpid()));
   std::filesystem::remove_all(dir);
   const auto video = dir / "x_raw.avi";
   {

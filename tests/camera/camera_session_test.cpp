@@ -3,6 +3,7 @@
 // lost, occlusions as n/a, a distractor that never takes the track; the raw capture and its
 // replay; and bad input (wrong camera size, unreadable video, no calibration).
 #include <gtest/gtest.h>
+#include <unistd.h>
 
 #include <Eigen/Dense>
 #include <cmath>
@@ -28,14 +29,21 @@ constexpr double kFps = 60.0;
 
 bool hidden(std::size_t frame) { return (frame >= 200 && frame < 230) || frame == 400; }
 
-const camera_test::RenderedSession& rendered() {
-  static const camera_test::RenderedSession r = [] {
+// Rendered once per test process (ctest runs each test in one), in a folder of its own that
+// goes when the process ends.
+struct Fixture {
+  testing_support::TempDir dir{"camera_session"};
+  camera_test::RenderedSession session;
+  Fixture() {
     auto scene = camera_test::default_scene();
     scene.fixed.push_back(Disc{{0.03, 0.27}, 0.028});  // a bright thing in a corner
-    return camera_test::render_session(fs::temp_directory_path() / "chaserig_camera_session", scene,
-                                       5, 10.0, hidden);
-  }();
-  return r;
+    session = camera_test::render_session(dir.path(), scene, 5, 10.0, hidden);
+  }
+};
+
+const camera_test::RenderedSession& rendered() {
+  static const Fixture fixture;
+  return fixture.session;
 }
 
 experiments::RunRequest camera_run(const std::string& session) {

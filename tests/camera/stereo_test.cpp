@@ -2,6 +2,7 @@
 // corners two cameras see, frames paired by time (a pair whose clocks disagree is an error), and
 // a whole `stereo:` session on two rendered videos: 3-D RMS at most 2 mm at 0.6 m.
 #include <gtest/gtest.h>
+#include <unistd.h>
 
 #include <Eigen/Dense>
 #include <cmath>
@@ -185,8 +186,8 @@ TEST(StereoSource, PairsFramesByTimeAndRefusesClocksThatDisagree) {
 
 TEST(StereoSession, TriangulatesTheRenderedFingertipWithinTwoMillimetres) {
   const auto r = camera_test::render_stereo_session(
-      fs::temp_directory_path() / "chaserig_stereo_session", camera_at(0.15, -8, -0.2),
-      camera_at(0.35, 8, -0.15), 8, 6.0);
+      fs::temp_directory_path() / ("chaserig_stereo_session_" + std::to_string(::getpid())),
+      camera_at(0.15, -8, -0.2), camera_at(0.35, 8, -0.15), 8, 6.0);
   experiments::RunRequest req;
   req.device_uri = "stereo:?left=" + r.left_video.string() + "&right=" + r.right_video.string() +
                    "&stereo=" + r.stereo.string();
