@@ -8,7 +8,8 @@ target_link_libraries(chaserig_camera_scene PUBLIC chaserig_calibration Eigen3::
 chaserig_test(camera
   SOURCES camera_parts_test.cpp
   LIBS chaserig_camera_scene chaserig_device_camera)
-add_library(chaserig_rendered_session STATIC rendered_session.cpp)
+add_library(chaserig_rendered_session STATIC rendered_session.cpp user_calibration.cpp
+  ../calibration/synthetic_camera.cpp)
 target_link_libraries(chaserig_rendered_session PUBLIC chaserig_camera_scene chaserig_experiments
   PRIVATE chaserig_warnings)
 chaserig_test(camera_session

@@ -18,6 +18,7 @@
 #include "fitting/core/json_file.hpp"
 #include "rendered_session.hpp"
 #include "tests/experiments/test_support.hpp"
+#include "user_calibration.hpp"
 
 namespace chaserig::acquisition {
 namespace {
@@ -87,6 +88,30 @@ TEST(CameraSession, RecoversTheRenderedFingertipWithinAMillimetre) {
   const auto facts = read_json_file(result.paths.events_json())["ChaseRig"]["Device"];
   EXPECT_EQ(facts["FrameTimes"], "file (the video's own frame times)");
   EXPECT_EQ(facts["Frames"], r.truth.size());
+}
+
+// The whole chain a lab goes through: the camera calibrated from its own views of a printed
+// board, its pose from the on-screen pattern, then the fingertip: still within a millimetre.
+TEST(CameraSession, ThroughAUsersOwnCalibrationStaysWithinAMillimetre) {
+  const auto& r = rendered();
+  const auto user =
+      camera_test::calibrate_from_views(r.dir / "user", camera_test::default_scene(), 3);
+  EXPECT_LT(user.screen_rms_mm, 0.5);
+  auto req = camera_run("usercalib");
+  req.device_uri = "camera:" + r.video.string() + "?camera=" + user.camera.string();
+  req.calibration_file = user.calibration;
+  const auto result = experiments::run_session(req);
+  const auto rec = read_motion(result.paths.motion_tsv());
+  ASSERT_EQ(rec.finger_m.size(), r.truth.size());
+  double sum2 = 0.0;
+  std::size_t valid = 0;
+  for (std::size_t k = 0; k < r.truth.size(); ++k) {
+    if (!rec.valid[k]) continue;
+    ++valid;
+    sum2 += std::pow(rec.finger_m[k][0] - r.truth[k][0], 2) +
+            std::pow(rec.finger_m[k][1] - r.truth[k][1], 2);
+  }
+  EXPECT_LE(std::sqrt(sum2 / static_cast<double>(valid)), 1e-3);
 }
 
 TEST(CameraSession, KeepsTheVideoAndItsReplayGivesTheSameFiles) {
