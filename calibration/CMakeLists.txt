@@ -1,6 +1,6 @@
 # calibration: AprilTag detection and rendering, pattern layouts, camera intrinsics, screen pose,
 # capture-to-screen point registration and the calibration file. Depends on fitting (Vec3).
-find_package(OpenCV 4 REQUIRED COMPONENTS core imgproc imgcodecs calib3d videoio)
+find_package(OpenCV 4 REQUIRED COMPONENTS core imgproc imgcodecs calib3d)
 
 add_library(chaserig_calibration
   tag_family.cpp
@@ -21,7 +21,6 @@ add_library(chaserig_calibration
   point_targets.cpp
   still_window.cpp
   calibration_file.cpp
-  frame_grabber.cpp
 )
 target_include_directories(chaserig_calibration PUBLIC ${CHASERIG_SOURCE_ROOT})
 target_link_libraries(chaserig_calibration

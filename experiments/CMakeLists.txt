@@ -23,6 +23,7 @@ add_library(chaserig_experiments
   paper_fit.cpp
   command_calibrate.cpp
   command_calibrate_stereo.cpp
+  live_camera_frames.cpp
   camera_latency.cpp
   camera_latency_file.cpp
   window_flash_display.cpp

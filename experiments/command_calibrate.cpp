@@ -21,7 +21,6 @@
 #include "calibration/calibration_file.hpp"
 #include "calibration/camera_intrinsics.hpp"
 #include "calibration/camera_model.hpp"
-#include "calibration/frame_grabber.hpp"
 #include "calibration/layout_json.hpp"
 #include "calibration/point_registration.hpp"
 #include "calibration/point_table.hpp"
@@ -30,6 +29,7 @@
 #include "calibration/tag_detector.hpp"
 #include "calibration/tag_id_ranges.hpp"
 #include "experiments/commands.hpp"
+#include "experiments/live_camera_frames.hpp"
 #include "experiments/point_capture.hpp"
 #include "experiments/presenter_choice.hpp"
 #include "experiments/run_seed.hpp"
@@ -133,7 +133,7 @@ void run_camera(const CameraOptions& o) {
     }
   } else {
     // Live: keep a frame showing enough board tags every interval_s while the operator moves it.
-    cal::FrameGrabber grabber(o.device);
+    LiveCameraFrames grabber(o.device);
     auto last = std::chrono::steady_clock::now() - std::chrono::hours(1);
     for (int frames = 0; static_cast<int>(views.size()) < o.views; ++frames) {
       if (frames > 100 * o.views) {
@@ -235,7 +235,7 @@ void run_screen(const ScreenOptions& o) {
       names.push_back(path);
     }
   } else {
-    cal::FrameGrabber grabber(o.device);
+    LiveCameraFrames grabber(o.device);
     for (int i = 0; i < o.frames; ++i) {
       images.push_back(grabber.grab_gray());
       names.push_back(o.device + " frame " + std::to_string(i + 1));
