@@ -6,6 +6,7 @@
 #include <algorithm>
 #include <filesystem>
 #include <fstream>
+#include <stdexcept>
 #include <system_error>
 
 namespace chaserig::acquisition::camera {
@@ -48,6 +49,20 @@ std::vector<FoundDevice> discover_cameras() {
     found.push_back(d);
   }
   return found;
+}
+
+std::pair<std::uint16_t, std::uint16_t> usb_ids_of(int index) {
+  // device/ is the USB interface; its parent, the USB device, has the ids.
+  const fs::path usb =
+      fs::path("/sys/class/video4linux/video" + std::to_string(index)) / "device" / "..";
+  const auto hex = [](const std::string& s) -> std::uint16_t {
+    try {
+      return static_cast<std::uint16_t>(std::stoul(s, nullptr, 16));
+    } catch (const std::exception&) {
+      return 0;
+    }
+  };
+  return {hex(first_line(usb / "idVendor")), hex(first_line(usb / "idProduct"))};
 }
 
 std::string processes_holding(const std::string& node) {

@@ -2,7 +2,9 @@
 // `chaserig devices` and for the message when a camera is busy.
 #pragma once
 
+#include <cstdint>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "acquisition/device_scheme.hpp"
@@ -10,6 +12,8 @@
 namespace chaserig::acquisition::camera {
 
 std::vector<FoundDevice> discover_cameras();
+// The USB vid:pid of /dev/videoN from sysfs, or 0:0 for a camera not on USB.
+std::pair<std::uint16_t, std::uint16_t> usb_ids_of(int index);
 // "PID (name), PID (name)" of every process with `node` open, as /proc shows it (empty if none
 // or if /proc does not say).
 std::string processes_holding(const std::string& node);

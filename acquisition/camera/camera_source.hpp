@@ -49,6 +49,9 @@ class CameraSource final : public Source {
   ReadStatus read(Sample& out, TimeNs timeout_ns) override;
   void stop() override;
   std::string error() const override { return error_; }
+  DeviceReturn await_return(TimeNs timeout_ns) override {
+    return transport_->await_return(timeout_ns);
+  }
   nlohmann::json session_facts() const override;
   const RecordedStimulus* recorded_stimulus() const override {
     return stimulus_ ? &*stimulus_ : nullptr;

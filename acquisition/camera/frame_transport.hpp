@@ -11,6 +11,7 @@
 
 #include "acquisition/clock.hpp"
 #include "acquisition/sample.hpp"
+#include "acquisition/source.hpp"
 
 namespace chaserig::acquisition::camera {
 
@@ -51,6 +52,9 @@ class FrameTransport {
   virtual double nominal_fps() const = 0;  // 0 when unknown
   virtual TransportStats stats() const = 0;
   virtual std::string name() const = 0;  // "/dev/video0", a file path
+  // After a read error: waits up to `timeout_ns` for an unplugged camera to be back (see
+  // Source::await_return); a file never leaves.
+  virtual DeviceReturn await_return(TimeNs /*timeout_ns*/) { return DeviceReturn::NotExpected; }
 };
 
 // A raw capture's frame table: each stored frame's number (counting the frames the camera

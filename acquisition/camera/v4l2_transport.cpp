@@ -1,5 +1,5 @@
 // A V4L2 camera through OpenCV's VideoCapture: a grab thread stamps each frame (the driver's
-// buffer timestamp where it is on our clock, else the grab time), counts drops from the stamps,
+// buffer timestamp where it is on our clock, else the grab time: FrameStamper), counts drops,
 // and feeds a bounded queue that the acquisition thread reads.
 #include <unistd.h>
 
@@ -12,14 +12,15 @@
 #include <thread>
 
 #include "acquisition/camera/camera_devices.hpp"
+#include "acquisition/camera/frame_stamper.hpp"
 #include "acquisition/camera/frame_transport.hpp"
+#include "acquisition/usb/usb_presence.hpp"
 #include "fitting/core/errors.hpp"
 
 namespace chaserig::acquisition::camera {
 namespace {
 
 constexpr std::size_t kQueueFrames = 16;  // a quarter second at 60 fps
-constexpr TimeNs kPlausibleStamp = kNsPerSecond;
 
 class V4l2Transport final : public FrameTransport {
  public:
@@ -113,10 +114,19 @@ class V4l2Transport final : public FrameTransport {
     return stats_;
   }
   std::string name() const override { return node_; }
+  DeviceReturn await_return(TimeNs timeout_ns) override {
+    if (!presence_) {
+      // A USB camera's vid:pid makes libusb's hotplug events prompt; the look is the node.
+      const auto [vid, pid] = usb_ids_of(index_);
+      presence_ = std::make_unique<usb::UsbPresence>(
+          vid, pid, [node = node_] { return ::access(node.c_str(), R_OK | W_OK) == 0; });
+    }
+    return presence_->await(timeout_ns) ? DeviceReturn::Back : DeviceReturn::Absent;
+  }
 
  private:
   void grab_loop() {
-    std::optional<TimeNs> previous;
+    FrameStamper stamper(fps_);
     cv::Mat image;
     for (;;) {
       {
@@ -131,24 +141,12 @@ class V4l2Transport final : public FrameTransport {
       }
       Frame f;
       f.grab_ns = clock_.now();
-      const double ms = capture_.get(cv::CAP_PROP_POS_MSEC);
-      const TimeNs driver = ns_from_seconds(ms * 1e-3);
+      const auto stamped = stamper.stamp(capture_.get(cv::CAP_PROP_POS_MSEC), f.grab_ns);
+      f.time_ns = stamped.time_ns;
+      f.number = stamped.number;
       std::lock_guard lock(mutex_);
-      if (!previous) {
-        // Decided once: the buffer timestamp counts only if it is on our (monotonic) clock.
-        stamp_ = ms > 0 && std::llabs(f.grab_ns - driver) < kPlausibleStamp ? FrameStamp::Driver
-                                                                            : FrameStamp::Grab;
-      }
-      f.time_ns = stamp_ == FrameStamp::Driver ? driver : f.grab_ns;
-      if (previous && fps_ > 0) {
-        // A gap of more than half a period beyond one frame is a frame the camera dropped.
-        const double periods = seconds_from_ns(f.time_ns - *previous) * fps_;
-        const auto missed = static_cast<std::uint64_t>(std::max(0.0, std::round(periods) - 1.0));
-        stats_.camera_dropped += missed;
-        number_ += missed;
-      }
-      previous = f.time_ns;
-      f.number = number_++;
+      stamp_ = stamper.source();
+      stats_.camera_dropped += stamped.missed;
       if (queue_.size() >= kQueueFrames) {
         ++stats_.queue_dropped;
         continue;
@@ -174,9 +172,9 @@ class V4l2Transport final : public FrameTransport {
   bool stop_ = false;
   std::string failed_;
   FrameStamp stamp_ = FrameStamp::Grab;
-  std::uint64_t number_ = 0;
   TransportStats stats_;
   std::string error_;
+  std::unique_ptr<usb::UsbPresence> presence_;
 };
 
 }  // namespace

@@ -11,6 +11,7 @@
 #include <opencv2/imgproc.hpp>
 
 #include "acquisition/camera/blob_detector.hpp"
+#include "acquisition/camera/frame_stamper.hpp"
 #include "acquisition/camera/marker_tracker.hpp"
 #include "acquisition/camera/plane_projector.hpp"
 #include "acquisition/camera/raw_video.hpp"
@@ -160,6 +161,29 @@ TEST(PlaneProjector, PutsAPixelBackWhereTheRendererSawThePoint) {
     EXPECT_NEAR(s.z(), o.plane_m, 1e-9);
   }
   EXPECT_NEAR(projector.pixels_for(0.01), 560 * 0.01 / 0.6, 0.5);
+}
+
+TEST(FrameStamper, TakesTheDriversClockWhenItIsOursAndCountsTheFramesItDropped) {
+  // Buffer stamps (ms, monotonic) 2 ms before each grab, at 60 fps, with frames 3 and 4 lost.
+  FrameStamper driver(60.0);
+  std::vector<std::uint64_t> numbers;
+  std::uint64_t missed = 0;
+  for (const int k : {0, 1, 2, 5, 6}) {
+    const TimeNs exposure = 5 * kNsPerSecond + k * 16'666'667;
+    const auto s = driver.stamp(static_cast<double>(exposure) * 1e-6, exposure + 2'000'000);
+    EXPECT_EQ(s.time_ns, exposure);
+    numbers.push_back(s.number);
+    missed += s.missed;
+  }
+  EXPECT_EQ(driver.source(), FrameStamp::Driver);
+  EXPECT_EQ(numbers, (std::vector<std::uint64_t>{0, 1, 2, 5, 6}));
+  EXPECT_EQ(missed, 2u);
+  // No stamp, or one on another clock (an hour away): the grab time.
+  for (const double ms : {0.0, 3.6e6 + 5000.0}) {
+    FrameStamper grab(30.0);
+    EXPECT_EQ(grab.stamp(ms, 5 * kNsPerSecond).time_ns, 5 * kNsPerSecond);
+    EXPECT_EQ(grab.source(), FrameStamp::Grab);
+  }
 }
 
 TEST(RawVideo, KeepsItsTableAndSidecarAndRefusesAMalformedRow) {
