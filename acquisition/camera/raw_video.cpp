@@ -118,15 +118,24 @@ void RawVideoWriter::close(const nlohmann::json& facts) {
   if (!failed_.empty()) throw OutputError(video_.string() + ": " + failed_);
 }
 
-bool is_raw_video(const fs::path& path) {
+std::optional<nlohmann::json> raw_sidecar(const fs::path& path) {
   std::error_code ec;
-  if (!fs::is_regular_file(path, ec) || !fs::is_regular_file(sidecar_of(path), ec)) return false;
-  if (path.extension() == ".json" || path.extension() == ".tsv") return false;
-  try {
-    return read_json_file(sidecar_of(path)).contains(kSidecarKey);
-  } catch (const std::exception&) {
-    return false;
+  if (!fs::is_regular_file(path, ec) || !fs::is_regular_file(sidecar_of(path), ec)) {
+    return std::nullopt;
   }
+  if (path.extension() == ".json" || path.extension() == ".tsv") return std::nullopt;
+  try {
+    auto sidecar = read_json_file(sidecar_of(path));
+    if (sidecar.is_object() && sidecar.contains(kSidecarKey)) return sidecar;
+  } catch (const std::exception&) {
+    // Not a sidecar of ours: not a raw capture.
+  }
+  return std::nullopt;
+}
+
+bool is_raw_video(const fs::path& path) {
+  const auto sidecar = raw_sidecar(path);
+  return sidecar && !sidecar->contains("Stereo");
 }
 
 FrameTable parse_frame_table(std::string_view text, const std::string& where) {

@@ -67,7 +67,9 @@ struct RawVideo {
 // messages. A last row without its newline (a killed run's) is dropped. Throws InputError.
 FrameTable parse_frame_table(std::string_view text, const std::string& where);
 
-// True for a video with a ChaseRig camera sidecar beside it.
+// The sidecar of a video with a ChaseRig camera sidecar beside it, else nullopt.
+std::optional<nlohmann::json> raw_sidecar(const std::filesystem::path& path);
+// A one-camera raw capture (a stereo pair's halves have a "Stereo" rig in their sidecar).
 bool is_raw_video(const std::filesystem::path& path);
 // Throws InputError naming the file and line of a table or sidecar that is malformed.
 RawVideo read_raw_video(const std::filesystem::path& video);

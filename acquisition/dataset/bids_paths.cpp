@@ -86,7 +86,7 @@ SessionPaths paths_from_motion_tsv(const fs::path& motion_tsv) {
 
 std::optional<SessionPaths> session_of_raw_capture(const fs::path& raw) {
   static const std::regex pattern(
-      R"(sub-([A-Za-z0-9]+)_ses-([A-Za-z0-9]+)_task-[A-Za-z0-9]+_tracksys-([A-Za-z0-9]+)_raw\.[A-Za-z0-9]+)");
+      R"(sub-([A-Za-z0-9]+)_ses-([A-Za-z0-9]+)_task-[A-Za-z0-9]+_tracksys-([A-Za-z0-9]+)_raw(\.[A-Za-z0-9]+)+)");
   std::smatch m;
   const std::string name = raw.filename().string();
   if (!std::regex_match(name, m, pattern)) return std::nullopt;

@@ -27,7 +27,8 @@ struct SessionPaths {
   std::filesystem::path events_json() const;
   std::filesystem::path sim_truth_json() const;
   // A live session's raw device stream, in the field's own format (pcap, hid-recorder, video):
-  // DATASET/sourcedata/sub-ID/ses-ID/motion/sub-ID_ses-ID_task-chase_tracksys-T_raw.EXT
+  // DATASET/sourcedata/sub-ID/ses-ID/motion/sub-ID_ses-ID_task-chase_tracksys-T_raw.EXT (EXT may
+  // have parts: a stereo pair's halves are left.avi and right.avi)
   std::filesystem::path raw_capture(const std::string& extension) const;
 };
 

@@ -3,9 +3,11 @@
 #include "acquisition/stereo/stereo_source.hpp"
 
 #include <cmath>
+#include <cstring>
 #include <iostream>
 
 #include "acquisition/dataset/bids_paths.hpp"
+#include "acquisition/dataset/recorded_stimulus.hpp"
 #include "fitting/core/errors.hpp"
 #include "fitting/core/json_file.hpp"
 
@@ -24,13 +26,14 @@ const char* const kNames[2] = {"left", "right"};
 StereoSource::StereoSource(std::unique_ptr<camera::FrameTransport> left,
                            std::unique_ptr<camera::FrameTransport> right, StereoRig rig,
                            nlohmann::json rig_json, camera::TrackerConfig tracker, std::string uri,
-                           const SourceContext& ctx,
-                           std::array<std::optional<std::filesystem::path>, 2> copies)
+                           const SourceContext& ctx, StereoFiles files)
     : rig_(std::move(rig)),
       rig_json_(std::move(rig_json)),
       uri_(std::move(uri)),
       clock_(ctx.clock),
-      output_(ctx.output) {
+      output_(ctx.output),
+      keep_raw_(files.keep_raw),
+      stimulus_(std::move(files.stimulus)) {
   if (!clock_) throw std::invalid_argument("stereo: needs a rig clock");
   // The expected marker size at 0.6 m, the working distance the rigs use.
   const auto expected = [&](const calibration::CameraModel& m) -> std::optional<double> {
@@ -38,9 +41,9 @@ StereoSource::StereoSource(std::unique_ptr<camera::FrameTransport> left,
     return *tracker.marker_m * m.K(0, 0) / 0.6;
   };
   sides_.push_back(Side{std::move(left), camera::make_tracker(tracker, expected(rig_.left)),
-                        &rig_.left, std::nullopt, nullptr, copies[0]});
+                        &rig_.left, std::nullopt, nullptr, files.copies[0]});
   sides_.push_back(Side{std::move(right), camera::make_tracker(tracker, expected(rig_.right)),
-                        &rig_.right, std::nullopt, nullptr, copies[1]});
+                        &rig_.right, std::nullopt, nullptr, files.copies[1]});
   info_.uri = uri_;
   info_.scheme = "stereo";
   info_.tracking_system = "stereo";
@@ -76,7 +79,7 @@ void StereoSource::start(TimeNs origin_ns) {
                        " but the stereo calibration has it at " + std::to_string(s.model->width) +
                        "x" + std::to_string(s.model->height));
     }
-    if (!s.raw && output_ && output_->keep_raw) {
+    if (!s.raw && keep_raw_ && output_ && output_->keep_raw) {
       const SessionPaths paths{output_->dataset, output_->subject, output_->session, "stereo"};
       const std::string ext = s.copy_of ? s.copy_of->extension().string() : std::string(".avi");
       nlohmann::json sidecar = {{"URI", uri_},
@@ -220,7 +223,7 @@ std::unique_ptr<camera::FrameTransport> transport_of(const std::string& which, c
   }
   copy = *given;
   std::optional<camera::FrameTable> table;
-  if (camera::is_raw_video(*given)) table = camera::read_raw_video(*given).table;
+  if (camera::raw_sidecar(*given)) table = camera::read_raw_video(*given).table;
   return camera::video_file_transport(*given, clock, std::move(table));
 }
 
@@ -244,20 +247,62 @@ DeviceScheme stereo_scheme() {
     }
     const nlohmann::json rig_json = read_json_file(*file);
     stereo::StereoRig rig = stereo::stereo_from_json(rig_json, *file);
-    std::array<std::optional<std::filesystem::path>, 2> copies;
-    auto left = transport_of("left", uri, o, *ctx.clock, copies[0]);
-    auto right = transport_of("right", uri, o, *ctx.clock, copies[1]);
+    stereo::StereoFiles files;
+    auto left = transport_of("left", uri, o, *ctx.clock, files.copies[0]);
+    auto right = transport_of("right", uri, o, *ctx.clock, files.copies[1]);
     if (left->live() != right->live()) {
       throw std::invalid_argument(uri.text() +
                                   ": give two cameras or two video files, not one of each");
     }
     return std::make_unique<stereo::StereoSource>(std::move(left), std::move(right), std::move(rig),
                                                   rig_json, camera::tracker_config(uri, o),
-                                                  uri.text(), ctx, copies);
+                                                  uri.text(), ctx, std::move(files));
   };
-  s.paced_by_world = [](const DeviceUri& uri, const DeviceOptions& o) {
+  s.paced_by_world = [](const DeviceUri&, const DeviceOptions& o) {
     const auto left = o.given_text("left");
-    return left && camera::device_index(*left).has_value() && !uri.text().empty();
+    return left && camera::device_index(*left).has_value();
+  };
+  s.reads_raw = [](const std::filesystem::path& p) {
+    const auto sidecar = camera::raw_sidecar(p);
+    return sidecar && sidecar->contains("Stereo");
+  };
+  s.open_raw = [](const std::filesystem::path& p, const DeviceOptions&,
+                  const SourceContext& ctx) -> std::unique_ptr<Source> {
+    if (!ctx.clock) throw std::invalid_argument("replay: needs a rig clock");
+    // Either half names the pair: ..._raw.left.EXT and ..._raw.right.EXT.
+    std::array<std::filesystem::path, 2> halves;
+    const std::string name = p.filename().string();
+    for (int i = 0; i < 2; ++i) {
+      std::string other = name;
+      for (const char* side : {".left.", ".right."}) {
+        if (const auto at = other.rfind(side); at != std::string::npos) {
+          other.replace(at, std::strlen(side), i == 0 ? ".left." : ".right.");
+          break;
+        }
+      }
+      halves[i] = p.parent_path() / other;
+      if (!camera::raw_sidecar(halves[i])) {
+        throw InputError(p.string() + ": the other half of the stereo pair (" + other +
+                         ") is missing");
+      }
+    }
+    const auto left = camera::read_raw_video(halves[0]);
+    const auto right = camera::read_raw_video(halves[1]);
+    const std::string where = camera::sidecar_of(halves[0]).string();
+    const nlohmann::json rig_json = left.sidecar["Stereo"];
+    const DeviceUri recorded = DeviceUri::parse(chaserig::json::string(
+        chaserig::json::member(left.sidecar, "URI", where), where + ": URI"));
+    const DeviceOptions options(recorded, stereo_options());
+    stereo::StereoFiles files;
+    files.keep_raw = false;
+    if (const auto session = session_of_raw_capture(halves[0])) {
+      files.stimulus = recorded_stimulus_of(*session);
+    }
+    return std::make_unique<stereo::StereoSource>(
+        camera::video_file_transport(halves[0].string(), *ctx.clock, left.table),
+        camera::video_file_transport(halves[1].string(), *ctx.clock, right.table),
+        stereo::stereo_from_json(rig_json, where + ": Stereo"), rig_json,
+        camera::tracker_config(recorded, options), "replay:" + p.string(), ctx, std::move(files));
   };
   return s;
 }

@@ -18,14 +18,20 @@ DeviceScheme stereo_scheme();
 
 namespace stereo {
 
+// Where a stereo run's frames come from beyond the transports, and what it keeps of them.
+struct StereoFiles {
+  // Per camera, the video file whose copy is its raw capture (else frames are encoded).
+  std::array<std::optional<std::filesystem::path>, 2> copies;
+  bool keep_raw = true;                      // false: a replay of a raw capture
+  std::optional<RecordedStimulus> stimulus;  // a replayed session's own targets
+};
+
 class StereoSource final : public Source {
  public:
-  // `copies`: per camera, the video file whose copy is its raw capture (else frames are encoded).
   StereoSource(std::unique_ptr<camera::FrameTransport> left,
                std::unique_ptr<camera::FrameTransport> right, StereoRig rig,
                nlohmann::json rig_json, camera::TrackerConfig tracker, std::string uri,
-               const SourceContext& ctx,
-               std::array<std::optional<std::filesystem::path>, 2> copies);
+               const SourceContext& ctx, StereoFiles files);
   ~StereoSource() override;
 
   const SourceInfo& info() const override { return info_; }
@@ -35,6 +41,9 @@ class StereoSource final : public Source {
   void stop() override;
   std::string error() const override { return error_; }
   nlohmann::json session_facts() const override;
+  const RecordedStimulus* recorded_stimulus() const override {
+    return stimulus_ ? &*stimulus_ : nullptr;
+  }
 
  private:
   struct Side {
@@ -53,6 +62,8 @@ class StereoSource final : public Source {
   std::string uri_;
   Clock* clock_;
   std::optional<SessionOutput> output_;
+  bool keep_raw_;
+  std::optional<RecordedStimulus> stimulus_;
   std::vector<Side> sides_;  // left, right
   SourceInfo info_;
   std::optional<TimeNs> start_ns_;

@@ -8,6 +8,7 @@
 #include <cmath>
 #include <opencv2/calib3d.hpp>
 
+#include "acquisition/dataset/file_io.hpp"
 #include "acquisition/dataset/session_reader.hpp"
 #include "acquisition/stereo/stereo_source.hpp"
 #include "calibration/calibration_file.hpp"
@@ -210,8 +211,18 @@ TEST(StereoSession, TriangulatesTheRenderedFingertipWithinTwoMillimetres) {
   EXPECT_GE(valid, r.truth.size() * 99 / 100);
   EXPECT_LE(std::sqrt(sum2 / static_cast<double>(valid)), 2e-3);
   ASSERT_TRUE(rec.extra.count("finger_quality"));
-  EXPECT_TRUE(fs::exists(result.paths.raw_capture("left.avi")));
-  EXPECT_TRUE(fs::exists(result.paths.raw_capture("right.avi")));
+  ASSERT_TRUE(fs::exists(result.paths.raw_capture("left.avi")));
+  ASSERT_TRUE(fs::exists(result.paths.raw_capture("right.avi")));
+  // replay: of either half re-runs the pair through the same tracker: the same files.
+  experiments::RunRequest replay;
+  replay.device_uri = "replay:" + result.paths.raw_capture("right.avi").string();
+  replay.dataset = r.dir / "runs";
+  replay.session = "replayed";
+  replay.calibration_file = r.calibration;
+  const auto again = experiments::run_session(replay);
+  EXPECT_FALSE(fs::exists(again.paths.raw_capture("left.avi")));
+  EXPECT_EQ(read_text_file(result.paths.motion_tsv()), read_text_file(again.paths.motion_tsv()));
+  EXPECT_EQ(read_text_file(result.paths.events_tsv()), read_text_file(again.paths.events_tsv()));
   fs::remove_all(r.dir);
 }
 
