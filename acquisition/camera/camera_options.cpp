@@ -13,8 +13,8 @@ std::vector<DeviceOption> tracker_options() {
       choice_option("detector", {"blob", "apriltag"},
                     "blob: a bright or coloured marker; apriltag: a small tag on the fingertip"),
       number_option("marker_mm", 10, 0, 200, "mm",
-                    "the marker's diameter (or tag's side) at the plane: a blob of less than half "
-                    "or more than twice its size never starts a track; 0: any size"),
+                    "the marker's diameter (or tag's side) at the plane: the blob nearest this "
+                    "size starts the track, one over 3 times off it never does; 0: any size"),
       choice_option("window", {"on", "off"},
                     "search a window around the predicted position first (off: every frame whole)"),
       number_option("threshold", 160, 1, 255, "",

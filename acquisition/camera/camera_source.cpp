@@ -15,14 +15,15 @@ namespace chaserig::acquisition {
 namespace camera {
 namespace {
 
-FrameMapping need_calibration(const SourceContext& ctx, const std::string& uri) {
-  if (!ctx.to_screen) {
+FrameMapping need_calibration(const std::optional<FrameMapping>& to_screen,
+                              const std::string& uri) {
+  if (!to_screen) {
     throw std::invalid_argument(
         uri +
         ": a camera places the fingertip on a plane before the screen, so it needs the "
         "run's --calibration CALIB_JSON (chaserig calibrate screen, with this camera)");
   }
-  return *ctx.to_screen;
+  return *to_screen;
 }
 
 }  // namespace
@@ -37,11 +38,7 @@ CameraSource::CameraSource(std::unique_ptr<FrameTransport> transport, CameraConf
       stimulus_(std::move(stimulus)),
       copy_of_(std::move(copy_of)),
       keep_raw_(keep_raw),
-      projector_(config_.camera, need_calibration(ctx, config_.uri), config_.plane_m),
-      tracker_(make_tracker(config_.tracker,
-                            config_.tracker.marker_m
-                                ? std::optional(projector_.pixels_for(*config_.tracker.marker_m))
-                                : std::nullopt)) {
+      to_screen_(ctx.to_screen) {
   if (!clock_) throw std::invalid_argument("camera: needs a rig clock");
   info_.uri = config_.uri;
   info_.scheme = "camera";
@@ -77,6 +74,12 @@ void CameraSource::start(TimeNs origin_ns) {
                      std::to_string(cam.height) +
                      " (calibrate the camera at this size, or set width= and height=)");
   }
+  if (!projector_) {
+    projector_.emplace(config_.camera, need_calibration(to_screen_, config_.uri), config_.plane_m);
+    const auto& marker = config_.tracker.marker_m;
+    tracker_.emplace(make_tracker(
+        config_.tracker, marker ? std::optional(projector_->pixels_for(*marker)) : std::nullopt));
+  }
   if (!raw_) open_raw();
 }
 
@@ -100,7 +103,7 @@ void CameraSource::open_raw() {
 
 nlohmann::json CameraSource::session_facts() const {
   const TransportStats t = transport_->stats();
-  const TrackerStats& k = tracker_.stats();
+  const TrackerStats k = tracker_stats();
   nlohmann::json facts = {{"URI", config_.uri},
                           {"Detector", config_.tracker.detector},
                           {"FrameTimes", to_string(transport_->stamp())},
@@ -147,13 +150,13 @@ ReadStatus CameraSource::read(Sample& out, TimeNs timeout_ns) {
   out.host_time_ns = frame_.time_ns;
   out.sequence = frame_.number;
   if (info_.live) out.arrival_time_ns = frame_.grab_ns;
-  const auto hit = tracker_.track(frame_.image, seconds_from_ns(since_start));
+  const auto hit = tracker_->track(frame_.image, seconds_from_ns(since_start));
   if (hit) {
-    if (const auto p = projector_.camera_point(hit->centre_px)) {
+    if (const auto p = projector_->camera_point(hit->centre_px)) {
       out.position_m = *p;
       out.valid = true;
       if (info_.channels.orientation) {
-        const auto& tag = static_cast<TagMarkerDetector&>(tracker_.detector());
+        const auto& tag = static_cast<TagMarkerDetector&>(tracker_->detector());
         out.orientation = tag_orientation(tag.last_corners(), config_.camera);
       }
     }

@@ -37,14 +37,14 @@ struct CameraConfig {
 class CameraSource final : public Source {
  public:
   // `copy_of`: a video file whose copy is the raw capture (else live frames are encoded).
-  // Throws std::invalid_argument when the run has no calibration to place the marker with.
   CameraSource(std::unique_ptr<FrameTransport> transport, CameraConfig config,
                const SourceContext& ctx, std::optional<RecordedStimulus> stimulus,
                std::optional<std::filesystem::path> copy_of, bool keep_raw);
   ~CameraSource() override;
 
   const SourceInfo& info() const override { return info_; }
-  // Throws InputError when the frames' size is not the camera file's.
+  // Throws InputError when the frames' size is not the camera file's, std::invalid_argument when
+  // the run has no calibration to place the marker with.
   void start(TimeNs origin_ns) override;
   ReadStatus read(Sample& out, TimeNs timeout_ns) override;
   void stop() override;
@@ -56,7 +56,7 @@ class CameraSource final : public Source {
   const RecordedStimulus* recorded_stimulus() const override {
     return stimulus_ ? &*stimulus_ : nullptr;
   }
-  const TrackerStats& tracker_stats() const { return tracker_.stats(); }
+  TrackerStats tracker_stats() const { return tracker_ ? tracker_->stats() : TrackerStats{}; }
 
  private:
   void open_raw();
@@ -68,8 +68,10 @@ class CameraSource final : public Source {
   std::optional<RecordedStimulus> stimulus_;
   std::optional<std::filesystem::path> copy_of_;
   bool keep_raw_;
-  PlaneProjector projector_;
-  MarkerTracker tracker_;
+  std::optional<FrameMapping> to_screen_;  // the run's calibration
+  // Made at the first start, once the frames are known to be the camera model's.
+  std::optional<PlaneProjector> projector_;
+  std::optional<MarkerTracker> tracker_;
   SourceInfo info_;
   std::unique_ptr<RawVideoWriter> raw_;
   std::optional<TimeNs> start_ns_;

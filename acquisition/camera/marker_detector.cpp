@@ -7,7 +7,8 @@ namespace chaserig::acquisition::camera {
 
 std::optional<double> candidate_score(const SearchHint& hint, cv::Point2d centre_px,
                                       double size_px) {
-  if (hint.size_px && (size_px < 0.5 * *hint.size_px || size_px > 2.0 * *hint.size_px)) {
+  if (hint.size_px && (size_px * hint.size_tolerance < *hint.size_px ||
+                       size_px > hint.size_tolerance * *hint.size_px)) {
     return std::nullopt;
   }
   if (hint.near) return -std::hypot(centre_px.x - hint.near->x, centre_px.y - hint.near->y);

@@ -12,15 +12,17 @@ struct MarkerHit {
   double size_px = 0.0;   // the marker's diameter (blob) or side (tag) in pixels
 };
 
-// What the tracker expects: candidates far from `size_px` (beyond half or twice it) are not the
-// marker, and of the rest the one nearest `near` (full-frame pixels) wins.
+// What the tracker expects: candidates whose size is more than `size_tolerance` times off
+// `size_px` (either way) are not the marker, and of the rest the one nearest `near` (full-frame
+// pixels) wins, else the one nearest the expected size, else the largest.
 struct SearchHint {
   std::optional<cv::Point2d> near;
   std::optional<double> size_px;
+  double size_tolerance = 2.0;
 };
 
-// Whether a candidate of `size_px` can be the marker, and how well it fits (higher is better):
-// nearest the expected place, else nearest the expected size, else the largest.
+// Whether a candidate of `size_px` at `centre_px` can be the marker, and how well it fits
+// (higher is better).
 std::optional<double> candidate_score(const SearchHint& hint, cv::Point2d centre_px,
                                       double size_px);
 

@@ -4,6 +4,9 @@
 #include <cmath>
 
 namespace chaserig::acquisition::camera {
+namespace {
+constexpr double kFirstSightingTolerance = 3.0;
+}
 
 MarkerTracker::MarkerTracker(std::unique_ptr<MarkerDetector> detector, bool use_window,
                              std::optional<double> expected_size_px)
@@ -37,7 +40,9 @@ std::optional<MarkerHit> MarkerTracker::track(const cv::Mat& frame, double time_
   if (!hit) {
     ++stats_.full_frame_searches;
     // Lost: a blob of the marker's size anywhere, the nearest to where it was last seen.
-    SearchHint hint{std::nullopt, expected_size_px_};
+    // Before the first sighting the expected size is only a guess (the user's marker_mm at the
+    // plane's distance): it ranks candidates and rules out only the far-off ones.
+    SearchHint hint{std::nullopt, expected_size_px_, kFirstSightingTolerance};
     if (last_known_) hint = {last_known_->px, last_known_->size_px};
     hit = detector_->find(frame, whole, hint);
   }

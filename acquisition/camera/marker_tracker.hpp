@@ -20,8 +20,9 @@ struct TrackerStats {
 class MarkerTracker {
  public:
   // `use_window` false searches every frame whole (for benchmarks and comparisons).
-  // `expected_size_px`, when known (the marker's size at the working distance), keeps blobs of
-  // another size from starting the track; once tracking, the marker's own last size does.
+  // `expected_size_px`, when known (the marker's size at the working distance), ranks what may
+  // start the track and rules out blobs over 3 times off it; once tracking, the marker's own
+  // last size gates (within 2 times).
   explicit MarkerTracker(std::unique_ptr<MarkerDetector> detector, bool use_window = true,
                          std::optional<double> expected_size_px = std::nullopt);
 
