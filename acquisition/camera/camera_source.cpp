@@ -127,6 +127,13 @@ void CameraSource::stop() {
   if (!open_) return;
   open_ = false;
   transport_->close();
+  // A tracker that rarely saw the marker is most often set up wrong: say what to look at.
+  const TrackerStats k = tracker_stats();
+  if (k.frames >= 30 && k.found * 2 < k.frames) {
+    std::cerr << "chaserig: warning: " << config_.uri << ": the marker was seen in only "
+              << (100 * k.found / k.frames) << " % of " << k.frames
+              << " frames (check threshold= or hue=, marker_mm=, the lighting and the view)\n";
+  }
   if (raw_) {
     const TransportStats t = transport_->stats();
     raw_->close({{"FramesWritten", t.frames},
