@@ -15,8 +15,8 @@ namespace chaserig::acquisition {
 
 const std::vector<DeviceScheme>& builtin_schemes() {
   static const std::vector<DeviceScheme> schemes = {
-      sim_scheme(), replay_scheme(), fault_scheme(), hid_scheme(), natnet_scheme(), camera_scheme(),
-      stereo_scheme(),
+      sim_scheme(),    replay_scheme(), fault_scheme(),  hid_scheme(),
+      natnet_scheme(), camera_scheme(), stereo_scheme(),
   };
   return schemes;
 }
