@@ -5,6 +5,8 @@
 #include <opencv2/calib3d.hpp>
 #include <opencv2/imgproc.hpp>
 
+#include "acquisition/frame_mapping.hpp"
+
 namespace chaserig::acquisition::camera {
 namespace {
 
@@ -64,22 +66,14 @@ std::optional<std::array<double, 4>> tag_orientation(const std::array<cv::Point2
   }
   cv::Matx33d R;
   cv::Rodrigues(rvec, R);
-  // Rotation matrix to quaternion (Shepperd's method: the largest of the four first).
-  const double tr = R(0, 0) + R(1, 1) + R(2, 2);
-  std::array<double, 4> q{};
-  if (tr > 0) {
-    const double s = 2 * std::sqrt(1 + tr);
-    q = {s / 4, (R(2, 1) - R(1, 2)) / s, (R(0, 2) - R(2, 0)) / s, (R(1, 0) - R(0, 1)) / s};
-  } else if (R(0, 0) > R(1, 1) && R(0, 0) > R(2, 2)) {
-    const double s = 2 * std::sqrt(1 + R(0, 0) - R(1, 1) - R(2, 2));
-    q = {(R(2, 1) - R(1, 2)) / s, s / 4, (R(0, 1) + R(1, 0)) / s, (R(0, 2) + R(2, 0)) / s};
-  } else if (R(1, 1) > R(2, 2)) {
-    const double s = 2 * std::sqrt(1 + R(1, 1) - R(0, 0) - R(2, 2));
-    q = {(R(0, 2) - R(2, 0)) / s, (R(0, 1) + R(1, 0)) / s, s / 4, (R(1, 2) + R(2, 1)) / s};
-  } else {
-    const double s = 2 * std::sqrt(1 + R(2, 2) - R(0, 0) - R(1, 1));
-    q = {(R(1, 0) - R(0, 1)) / s, (R(0, 2) + R(2, 0)) / s, (R(1, 2) + R(2, 1)) / s, s / 4};
+  // The rotation as a quaternion, by the one conversion the project has: a frame mapping's,
+  // applied to the identity.
+  FrameMapping rotation;
+  for (int r = 0; r < 3; ++r) {
+    for (int k = 0; k < 3; ++k) rotation.m[r][k] = R(r, k);
+    rotation.m[r][3] = 0.0;
   }
+  auto q = rotation.orientation({1.0, 0.0, 0.0, 0.0});
   if (q[0] < 0) {
     for (auto& v : q) v = -v;
   }
