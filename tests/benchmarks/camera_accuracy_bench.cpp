@@ -29,19 +29,9 @@ struct Errors {
 // `dims` 2: in-plane distance; 3: full 3-D.
 Errors errors_of(const experiments::RunResult& result,
                  const std::vector<std::array<double, 3>>& truth, int dims) {
-  const auto rec = acquisition::read_motion(result.paths.motion_tsv());
-  double sum2 = 0, max = 0;
-  std::size_t valid = 0;
-  for (std::size_t k = 0; k < rec.finger_m.size() && k < truth.size(); ++k) {
-    if (!rec.valid[k]) continue;
-    double e2 = 0;
-    for (int i = 0; i < dims; ++i) e2 += std::pow(rec.finger_m[k][i] - truth[k][i], 2);
-    sum2 += e2;
-    max = std::max(max, std::sqrt(e2));
-    ++valid;
-  }
-  return {std::sqrt(sum2 / static_cast<double>(std::max<std::size_t>(valid, 1))), max,
-          static_cast<double>(valid) / static_cast<double>(truth.size())};
+  const auto e =
+      camera_test::track_errors(acquisition::read_motion(result.paths.motion_tsv()), truth, dims);
+  return {e.rms_m, e.max_m, static_cast<double>(e.valid) / static_cast<double>(truth.size())};
 }
 
 }  // namespace

@@ -42,26 +42,10 @@ SceneOptions camera_at(double x_m, double turn_deg, double k1) {
 }
 
 SceneRenderer::SceneRenderer(SceneOptions options)
-    : options_(std::move(options)), rng_(options_.seed) {
+    : options_(std::move(options)),
+      rays_(options_.camera, options_.supersample),
+      rng_(options_.seed) {
   const auto& cam = options_.camera;
-  const int s = options_.supersample;
-  const int w = cam.width * s, h = cam.height * s;
-  std::vector<cv::Point2d> pixels;
-  pixels.reserve(static_cast<size_t>(w) * static_cast<size_t>(h));
-  for (int y = 0; y < h; ++y) {
-    for (int x = 0; x < w; ++x) pixels.emplace_back((x + 0.5) / s - 0.5, (y + 0.5) / s - 0.5);
-  }
-  std::vector<cv::Point2d> rays;
-  cv::undistortPoints(pixels, rays, cam.K, cam.dist, cv::noArray(), cv::noArray(),
-                      cv::TermCriteria(cv::TermCriteria::COUNT, 20, 0.0));
-  rays_ = cv::Mat(h, w, CV_64FC2);
-  for (int y = 0; y < h; ++y) {
-    for (int x = 0; x < w; ++x) {
-      const auto& r =
-          rays[static_cast<size_t>(y) * static_cast<size_t>(w) + static_cast<size_t>(x)];
-      rays_.at<cv::Vec2d>(y, x) = {r.x, r.y};
-    }
-  }
   base_ = cv::Mat(cam.height, cam.width, CV_32FC3, options_.background);
   for (const auto& d : options_.fixed) draw(base_, d);
 }
@@ -92,7 +76,7 @@ void SceneRenderer::draw(cv::Mat& image, const Disc& disc) const {
       for (int j = 0; j < s; ++j) {
         for (int i = 0; i < s; ++i) {
           // Where this sub-pixel's ray meets the disc's plane.
-          const cv::Vec2d ray = rays_.at<cv::Vec2d>(y * s + j, x * s + i);
+          const cv::Vec2d ray = rays_.rays().at<cv::Vec2d>(y * s + j, x * s + i);
           const Eigen::Vector3d d = R * Eigen::Vector3d(ray[0], ray[1], 1.0);
           const double t = (z - c.z()) / d.z();
           if (t <= 0) continue;

@@ -11,6 +11,7 @@
 #include <vector>
 
 #include "calibration/camera_model.hpp"
+#include "tests/calibration/synthetic_camera.hpp"
 
 namespace chaserig::camera_test {
 
@@ -52,8 +53,8 @@ class SceneRenderer {
   void draw(cv::Mat& image, const Disc& disc) const;
 
   SceneOptions options_;
-  cv::Mat rays_;  // CV_64FC2: each supersampled pixel's undistorted normalised ray
-  cv::Mat base_;  // CV_32FC3: the background with the fixed discs
+  calibration::synthetic::RayGrid rays_;  // each supersampled pixel's undistorted ray
+  cv::Mat base_;                          // CV_32FC3: the background with the fixed discs
   cv::RNG rng_;
 };
 

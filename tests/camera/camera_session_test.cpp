@@ -65,26 +65,19 @@ TEST(CameraSession, RecoversTheRenderedFingertipWithinAMillimetre) {
   const auto rec = read_motion(result.paths.motion_tsv());
   ASSERT_EQ(rec.finger_m.size(), r.truth.size()) << "every frame gives one sample";
   EXPECT_EQ(result.totals.dropped, 0u);
-  double sum2 = 0.0, worst = 0.0;
-  std::size_t valid = 0;
   for (std::size_t k = 0; k < r.truth.size(); ++k) {
     EXPECT_NEAR(rec.latency_s[k], static_cast<double>(k) / kFps, 1e-6);
     if (hidden(k)) {
       EXPECT_FALSE(rec.valid[k]) << "frame " << k << " is occluded: no sample may be made up";
-      continue;
+    } else if (rec.valid[k]) {
+      EXPECT_NEAR(rec.finger_m[k][2], 0.02, 1e-9);
     }
-    if (!rec.valid[k]) continue;
-    ++valid;
-    const double e =
-        std::hypot(rec.finger_m[k][0] - r.truth[k][0], rec.finger_m[k][1] - r.truth[k][1]);
-    sum2 += e * e;
-    worst = std::max(worst, e);
-    EXPECT_NEAR(rec.finger_m[k][2], 0.02, 1e-9);
   }
+  const auto errors = camera_test::track_errors(rec, r.truth, 2);
   const std::size_t visible = r.truth.size() - 31;
-  EXPECT_GE(static_cast<double>(valid), 0.99 * static_cast<double>(visible));
-  EXPECT_LE(std::sqrt(sum2 / static_cast<double>(valid)), 1e-3);
-  EXPECT_LT(worst, 3e-3) << "the distractor took the track";
+  EXPECT_GE(static_cast<double>(errors.valid), 0.99 * static_cast<double>(visible));
+  EXPECT_LE(errors.rms_m, 1e-3);
+  EXPECT_LT(errors.max_m, 3e-3) << "the distractor took the track";
   const auto facts = read_json_file(result.paths.events_json())["ChaseRig"]["Device"];
   EXPECT_EQ(facts["FrameTimes"], "file (the video's own frame times)");
   EXPECT_EQ(facts["Frames"], r.truth.size());
@@ -103,15 +96,7 @@ TEST(CameraSession, ThroughAUsersOwnCalibrationStaysWithinAMillimetre) {
   const auto result = experiments::run_session(req);
   const auto rec = read_motion(result.paths.motion_tsv());
   ASSERT_EQ(rec.finger_m.size(), r.truth.size());
-  double sum2 = 0.0;
-  std::size_t valid = 0;
-  for (std::size_t k = 0; k < r.truth.size(); ++k) {
-    if (!rec.valid[k]) continue;
-    ++valid;
-    sum2 += std::pow(rec.finger_m[k][0] - r.truth[k][0], 2) +
-            std::pow(rec.finger_m[k][1] - r.truth[k][1], 2);
-  }
-  EXPECT_LE(std::sqrt(sum2 / static_cast<double>(valid)), 1e-3);
+  EXPECT_LE(camera_test::track_errors(rec, r.truth, 2).rms_m, 1e-3);
 }
 
 TEST(CameraSession, KeepsTheVideoAndItsReplayGivesTheSameFiles) {

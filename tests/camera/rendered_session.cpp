@@ -106,4 +106,20 @@ RenderedStereo render_stereo_session(const fs::path& dir, const SceneOptions& le
   return out;
 }
 
+TrackErrors track_errors(const acquisition::MotionRecording& recorded,
+                         const std::vector<std::array<double, 3>>& truth, int dims) {
+  TrackErrors e;
+  double sum2 = 0.0;
+  for (std::size_t k = 0; k < recorded.finger_m.size() && k < truth.size(); ++k) {
+    if (!recorded.valid[k]) continue;
+    double e2 = 0.0;
+    for (int i = 0; i < dims; ++i) e2 += std::pow(recorded.finger_m[k][i] - truth[k][i], 2);
+    sum2 += e2;
+    e.max_m = std::max(e.max_m, std::sqrt(e2));
+    ++e.valid;
+  }
+  e.rms_m = std::sqrt(sum2 / static_cast<double>(std::max<std::size_t>(e.valid, 1)));
+  return e;
+}
+
 }  // namespace chaserig::camera_test

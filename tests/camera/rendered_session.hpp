@@ -9,6 +9,7 @@
 #include <functional>
 #include <vector>
 
+#include "acquisition/dataset/session_reader.hpp"
 #include "camera_scene.hpp"
 
 namespace chaserig::camera_test {
@@ -33,5 +34,14 @@ struct RenderedStereo {
 // from the screen (20 +- 30 mm); STEREO_JSON from their true poses, CALIB_JSON the left's.
 RenderedStereo render_stereo_session(const std::filesystem::path& dir, const SceneOptions& left,
                                      const SceneOptions& right, std::uint64_t seed, double seconds);
+
+// How far the recorded fingertip is from the rendered one, over the valid samples (frame k
+// against truth k): the first `dims` axes (2: in the plane, 3: in full).
+struct TrackErrors {
+  double rms_m = 0.0, max_m = 0.0;
+  std::size_t valid = 0;
+};
+TrackErrors track_errors(const acquisition::MotionRecording& recorded,
+                         const std::vector<std::array<double, 3>>& truth, int dims);
 
 }  // namespace chaserig::camera_test

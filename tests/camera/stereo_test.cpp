@@ -199,17 +199,9 @@ TEST(StereoSession, TriangulatesTheRenderedFingertipWithinTwoMillimetres) {
   EXPECT_EQ(result.exit_code, 0) << result.stop_reason;
   const auto rec = read_motion(result.paths.motion_tsv());
   ASSERT_EQ(rec.finger_m.size(), r.truth.size());
-  double sum2 = 0.0;
-  std::size_t valid = 0;
-  for (std::size_t k = 0; k < r.truth.size(); ++k) {
-    if (!rec.valid[k]) continue;
-    ++valid;
-    for (int i = 0; i < 3; ++i) {
-      sum2 += (rec.finger_m[k][i] - r.truth[k][i]) * (rec.finger_m[k][i] - r.truth[k][i]);
-    }
-  }
-  EXPECT_GE(valid, r.truth.size() * 99 / 100);
-  EXPECT_LE(std::sqrt(sum2 / static_cast<double>(valid)), 2e-3);
+  const auto errors = camera_test::track_errors(rec, r.truth, 3);
+  EXPECT_GE(errors.valid, r.truth.size() * 99 / 100);
+  EXPECT_LE(errors.rms_m, 2e-3);
   ASSERT_TRUE(rec.extra.count("finger_quality"));
   ASSERT_TRUE(fs::exists(result.paths.raw_capture("left.avi")));
   ASSERT_TRUE(fs::exists(result.paths.raw_capture("right.avi")));
