@@ -1,5 +1,5 @@
 // Writing and reading a camera raw capture: MJPEG frames (a few ms a VGA frame on one core, where
-// lossless FFV1 took 24 ms), the frame table, the sidecar.
+// lossless FFV1 takes eight times as long: bench_camera), the frame table, the sidecar.
 #include "acquisition/camera/raw_video.hpp"
 
 #include <charconv>

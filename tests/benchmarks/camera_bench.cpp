@@ -1,9 +1,13 @@
 // The camera driver's speed: the blob tracker on 640x480 with and without its predicted window
 // (one core), the AprilTag fingertip on 1280x720 (two detector threads), on rendered frames of a
-// moving marker; frames per second are the items processed per second of wall time.
+// moving marker; frames per second are the items processed per second of wall time. Also the
+// raw video's encoding cost, MJPEG against FFV1.
 #include <benchmark/benchmark.h>
 
+#include <filesystem>
 #include <opencv2/imgproc.hpp>
+#include <opencv2/videoio.hpp>
+#include <string>
 
 #include "acquisition/camera/blob_detector.hpp"
 #include "acquisition/camera/marker_tracker.hpp"
@@ -85,6 +89,35 @@ void BM_AprilTag1280(benchmark::State& state) {
   run(state, frames, tracker);
 }
 BENCHMARK(BM_AprilTag1280)->Arg(1)->Arg(0)->ArgName("window")->UseRealTime();
+
+// The raw video's encoding of 640x480 frames (one core): MJPEG, which the camera driver writes,
+// against lossless FFV1; `psnr` is the decoded frames' fidelity to the rendered ones (dB).
+void BM_EncodeRawVideo(benchmark::State& state) {
+  const auto& frames = blob_frames();
+  const bool ffv1 = state.range(0) == 1;
+  const auto path = std::filesystem::temp_directory_path() /
+                    (std::string("chaserig_bench_encode") + (ffv1 ? ".mkv" : ".avi"));
+  const int fourcc = ffv1 ? cv::VideoWriter::fourcc('F', 'F', 'V', '1')
+                          : cv::VideoWriter::fourcc('M', 'J', 'P', 'G');
+  cv::VideoWriter writer(path.string(), cv::CAP_FFMPEG, fourcc, 60.0, frames[0].size(), true);
+  if (!writer.isOpened()) {
+    state.SkipWithError("FFmpeg cannot write this codec");
+    return;
+  }
+  int i = 0;
+  for (auto _ : state) writer.write(frames[static_cast<std::size_t>(i++ % kFrames)]);
+  writer.release();
+  cv::VideoCapture reader(path.string(), cv::CAP_FFMPEG);
+  cv::Mat decoded;
+  double psnr = 0.0;
+  int n = 0;
+  for (; n < kFrames && reader.read(decoded); ++n)
+    psnr += cv::PSNR(decoded, frames[static_cast<std::size_t>(n)]);
+  state.counters["psnr"] = n > 0 ? psnr / n : 0.0;
+  state.SetItemsProcessed(state.iterations());
+  std::filesystem::remove(path);
+}
+BENCHMARK(BM_EncodeRawVideo)->Arg(0)->Arg(1)->ArgName("ffv1");
 
 }  // namespace
 
