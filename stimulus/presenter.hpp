@@ -6,6 +6,7 @@
 #include <cstdint>
 #include <nlohmann/json.hpp>
 #include <optional>
+#include <string>
 #include <vector>
 
 #include "acquisition/target_feed.hpp"
@@ -24,8 +25,19 @@ struct Onset {
   double px_x = 0.0, px_y = 0.0;
 };
 
+// A key the subject or operator pressed on a message screen.
+enum class MessageKey { none, advance /* Space or Enter */, quit /* Esc */ };
+
 class Presenter : public acquisition::TargetFeed {
  public:
+  // The instruction text run_intro() shows (a protocol sets it per block).
+  virtual void set_instructions(const std::string& /*text*/) {}
+  // Whether there is a screen the subject sees and can press keys in (a window).
+  virtual bool has_screen() const { return false; }
+  // A message screen between blocks (a break, the end): shows `text` centred, pumps the window's
+  // events and returns the key pressed since the last call. Called every few tens of
+  // milliseconds while the message is up; without a screen it shows nothing.
+  virtual MessageKey show_message(const std::string& /*text*/) { return MessageKey::none; }
   // Before the session clock starts: an instruction screen and countdown where there is a
   // screen. False when the operator ended the session there.
   virtual bool run_intro() { return true; }
