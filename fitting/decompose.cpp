@@ -29,6 +29,8 @@ struct SegmentFit {
   // Pulses whose middle lies outside the recording: they explain its first or last samples (and
   // count in the error) but their size is unknown, so they are not reported.
   std::vector<FitPulse> truncated;
+  int oversized_dropped = 0;  // pulses dropped for being larger than the movement around them
+  int oversized_kept = 0;     // windows that cannot be fitted to the threshold without one
 };
 
 std::string fmt(double v) {
@@ -41,6 +43,8 @@ std::string fmt(double v) {
 constexpr double kMaxSeedDuration_s = 0.6;
 // A pulse overlapping one this many times its amplitude may be a patch over a local minimum.
 constexpr double kNestedRatio = 2.0;
+// Rounds of dropping a pulse larger than the movement around it and refitting the rest.
+constexpr int kMaxOversizedDrops = 4;
 
 double bell(double t_s, double onset_s, double duration_s) {
   return min_jerk_velocity_shape((t_s - onset_s) / duration_s) / duration_s;
@@ -49,13 +53,14 @@ double bell(double t_s, double onset_s, double duration_s) {
 class SegmentDecomposer {
  public:
   SegmentDecomposer(const Segment& seg, const DecomposeOptions& o, double peak_speed,
-                    double min_gain)
+                    double min_gain, double sigma)
       : seg_(seg),
         o_(o),
         vector_(o.method == Method::Vector),
         channels_(vector_ ? 3 : 1),
         peak2_(peak_speed * peak_speed),
-        min_gain_(min_gain) {}
+        min_gain_(min_gain),
+        sigma_(sigma) {}
 
   SegmentFit run() {
     const std::size_t n = seg_.size();
@@ -77,6 +82,8 @@ class SegmentDecomposer {
     std::stable_sort(out_.pulses.begin(), out_.pulses.end(),
                      [](const FitPulse& a, const FitPulse& b) { return a.onset_s < b.onset_s; });
     out_.error = total_error(out_.pulses, out_.truncated);
+    out_.oversized_dropped = oversized_dropped_;
+    out_.oversized_kept = oversized_kept_;
     return out_;
   }
 
@@ -185,27 +192,97 @@ class SegmentDecomposer {
     return true;
   }
 
+  std::size_t sample_index(double t_s) const {
+    const double x =
+        std::clamp((t_s - seg_.t0_s) / seg_.dt_s, 0.0, static_cast<double>(seg_.size() - 1));
+    return static_cast<std::size_t>(x);
+  }
+
+  // Whether a pulse is larger than the whole movement around it: the diameter of the low-passed
+  // positions over [onset - max_duration, end + max_duration] (every pulse overlapping this one
+  // runs inside it) plus three noise sigmas. Such a pulse is cancelled by others, a pair trading
+  // amplitude that the data cannot tell from a smaller fit. (Its extent along its own direction
+  // would be too strict: a reach reversed before it ends never shows its whole amplitude.)
+  bool larger_than_movement(const Pulse& p) const {
+    const double bound = std::hypot(p.coef[0], p.coef[1], p.coef[2]) - 3.0 * sigma_;
+    if (bound <= 0.0) return false;
+    const std::size_t on = sample_index(p.onset_s), off = sample_index(p.onset_s + p.duration_s);
+    const auto& x = seg_.filtered_position_m;
+    if (norm(x[off] - x[on]) >= bound) return false;  // the usual case, cheaply
+    const std::size_t from = sample_index(p.onset_s - o_.max_duration_s);
+    const std::size_t to = sample_index(p.onset_s + p.duration_s + o_.max_duration_s);
+    // The spread along the axes and diagonals bounds the diameter from below (within 8 %) ...
+    static constexpr double r2 = 0.70710678118654752, r3 = 0.57735026918962576;
+    static constexpr double dirs[13][3] = {
+        {1, 0, 0},     {0, 1, 0},     {0, 0, 1},     {r2, r2, 0},  {r2, -r2, 0},
+        {r2, 0, r2},   {r2, 0, -r2},  {0, r2, r2},   {0, r2, -r2}, {r3, r3, r3},
+        {r3, r3, -r3}, {r3, -r3, r3}, {r3, -r3, -r3}};
+    for (const auto& u : dirs) {
+      double lo = 1e300, hi = -1e300;
+      for (std::size_t i = from; i <= to; ++i) {
+        const double v = u[0] * x[i][0] + u[1] * x[i][1] + u[2] * x[i][2];
+        lo = std::min(lo, v);
+        hi = std::max(hi, v);
+      }
+      if (hi - lo >= bound) return false;
+    }
+    // ... and the pairs of every fourth sample (a few ms apart) give it where that is not enough.
+    const double bound2 = bound * bound;
+    for (std::size_t i = from; i <= to; i += 4) {
+      for (std::size_t j = i + 4; j <= to; j += 4) {
+        const Vec3 d = x[j] - x[i];
+        if (d[0] * d[0] + d[1] * d[1] + d[2] * d[2] >= bound2) return false;
+      }
+    }
+    return true;
+  }
+
+  // The largest pulse larger than the movement around it, or pulses.size() if none is. A pulse
+  // whose middle lies outside the window is not judged: only one flank of it is seen, so its
+  // size is not known yet (the next window fits it whole, or it is cut off by the recording).
+  std::size_t oversized(const std::vector<Pulse>& pulses) const {
+    std::size_t worst = pulses.size();
+    double worst_amplitude = 0.0;
+    for (std::size_t k = 0; k < pulses.size(); ++k) {
+      const double middle = pulses[k].onset_s + 0.5 * pulses[k].duration_s;
+      if (middle < window_from_s_ || middle > window_to_s_) continue;
+      const double amplitude = std::hypot(pulses[k].coef[0], pulses[k].coef[1], pulses[k].coef[2]);
+      if (amplitude > worst_amplitude && larger_than_movement(pulses[k])) {
+        worst_amplitude = amplitude;
+        worst = k;
+      }
+    }
+    return worst;
+  }
+
+  // Drops pulses larger than the movement around them, largest first, refitting the rest.
+  double drop_oversized(PulseFit& fit, std::vector<Pulse>& pulses, double sse,
+                        double free_from_s = -1e300, double free_to_s = 1e300, bool count = true) {
+    if (!vector_) return sse;
+    for (int round = 0; round < kMaxOversizedDrops; ++round) {
+      const std::size_t k = oversized(pulses);
+      if (k == pulses.size()) break;
+      pulses.erase(pulses.begin() + static_cast<std::ptrdiff_t>(k));
+      sse = fit.refine(pulses, free_from_s, free_to_s);
+      if (count) ++oversized_dropped_;
+    }
+    return sse;
+  }
+
   double objective(const PulseFit& fit, double sse) const {
     return vector_ ? sse + o_.cancellation_weight * fit.cancellation() : sse;
   }
 
-  void fit_window(std::size_t i0, std::size_t i1, bool first, bool last,
-                  std::vector<Pulse>& carry) {
-    const double t0 = seg_.time_at(i0), t1 = seg_.time_at(i1 - 1);
-    const double onset_min = first ? t0 - 0.5 * o_.max_duration_s : t0 - 0.1;
-    const double onset_max = t1 - 0.05;
-    PulseFit fit(t0, seg_.dt_s, velocity_data(i0, i1),
-                 config(PulseBasis::Velocity, channels_, false));
-    std::vector<Pulse> pulses = carry;
-    for (Pulse& p : pulses) {
-      p.onset_min_s = onset_min;
-      p.onset_max_s = onset_max;
-    }
-    double sse = fit.refine(pulses);
+  // The greedy search: pulses added one at a time where the residual is largest while each pays
+  // its noise penalty. `bounded`: a candidate needing a pulse larger than the movement around it
+  // loses that pulse (so it does not grow, and counts as a miss). Returns the number added.
+  int grow(PulseFit& fit, std::vector<Pulse>& pulses, double& sse, std::size_t n, double onset_min,
+           double onset_max, bool bounded) {
+    const double t0 = fit.time_at(0);
     double obj = objective(fit, sse);
     // E_normalized of this window: sum of squares * dt / (length * peak^2).
-    const double scale = static_cast<double>(i1 - i0) * peak2_;
-    std::vector<bool> excluded(i1 - i0, false);
+    const double scale = static_cast<double>(n) * peak2_;
+    std::vector<bool> excluded(n, false);
     int rejected = 0, added = 0;
     while (added < o_.max_pulses_per_window) {
       const double e_normalized = sse / scale;
@@ -223,6 +300,7 @@ class SegmentDecomposer {
       const double to = s.onset_s + s.duration_s + o_.local_refine_s;
       double cand_sse = fit.refine(cand, from, to);
       if (!vector_) cand_sse = drop_negative(fit, cand, cand_sse, from, to);
+      if (bounded) cand_sse = drop_oversized(fit, cand, cand_sse, from, to, false);
       const double cand_obj = objective(fit, cand_sse);
       if (obj - cand_obj < min_gain_ || cand.size() <= pulses.size()) {
         // Not worth a pulse here: look elsewhere once more, then stop.
@@ -241,10 +319,51 @@ class SegmentDecomposer {
       rejected = 0;
       ++added;
     }
+    return added;
+  }
+
+  // After the greedy steps: speed bells that turned negative go, nested patches are simplified.
+  double finish(PulseFit& fit, std::vector<Pulse>& pulses, double sse) const {
+    if (!vector_) return drop_negative(fit, pulses, sse, -1e300, 1e300);
+    return simplify(fit, pulses, sse);
+  }
+
+  void fit_window(std::size_t i0, std::size_t i1, bool first, bool last,
+                  std::vector<Pulse>& carry) {
+    const double t0 = seg_.time_at(i0), t1 = seg_.time_at(i1 - 1);
+    window_from_s_ = t0;
+    window_to_s_ = t1;
+    const double onset_min = first ? t0 - 0.5 * o_.max_duration_s : t0 - 0.1;
+    const double onset_max = t1 - 0.05;
+    PulseFit fit(t0, seg_.dt_s, velocity_data(i0, i1),
+                 config(PulseBasis::Velocity, channels_, false));
+    std::vector<Pulse> pulses = carry;
+    for (Pulse& p : pulses) {
+      p.onset_min_s = onset_min;
+      p.onset_max_s = onset_max;
+    }
+    double sse = fit.refine(pulses);
+    int added = grow(fit, pulses, sse, i1 - i0, onset_min, onset_max, false);
     if (added > 0) {  // the greedy steps moved neighbourhoods; now everything together
-      sse = fit.refine(pulses);
-      if (!vector_) drop_negative(fit, pulses, sse, -1e300, 1e300);
-      if (vector_) sse = simplify(fit, pulses, sse);
+      sse = finish(fit, pulses, fit.refine(pulses));
+      // A fit that needed a cancelling pair grows again from what is left, refusing such pairs;
+      // if that cannot fit the window to the session's threshold, the pair stays (counted).
+      if (vector_ && oversized(pulses) < pulses.size()) {
+        std::vector<Pulse> bounded = pulses;
+        const int dropped = oversized_dropped_;
+        double bounded_sse = drop_oversized(fit, bounded, sse);
+        if (grow(fit, bounded, bounded_sse, i1 - i0, onset_min, onset_max, true) > 0) {
+          bounded_sse = drop_oversized(fit, bounded, finish(fit, bounded, fit.refine(bounded)));
+        }
+        if (bounded_sse / (static_cast<double>(i1 - i0) * peak2_) <= o_.threshold) {
+          pulses = std::move(bounded);
+          sse = bounded_sse;
+        } else {
+          oversized_dropped_ = dropped;
+          ++oversized_kept_;
+          sse = fit.solve(pulses);
+        }
+      }
     }
 
     std::vector<double> area(pulses.size());
@@ -252,7 +371,15 @@ class SegmentDecomposer {
     if (!pulses.empty()) {
       PulseFit pos(t0, seg_.dt_s, position_data(i0, i1), config(PulseBasis::Position, 3, true));
       if (vector_ && o_.refine_positions) {
+        // The positions' drift and offsets can pull the timings into a cancelling pair again;
+        // then the velocity fit's timings stand and only the displacements come from positions.
+        const std::vector<Pulse> velocity_fit = pulses;
         pos.refine(pulses);
+        if (oversized(pulses) < pulses.size()) {
+          pulses = velocity_fit;
+          pos.solve(pulses);
+          if (oversized(pulses) < pulses.size()) pulses = velocity_fit;
+        }
       } else if (!vector_) {
         pos.solve(pulses);  // eq. 8-9: displacements for the speed fit's timings
       }
@@ -376,6 +503,10 @@ class SegmentDecomposer {
   int channels_;
   double peak2_;
   double min_gain_;
+  double sigma_;
+  int oversized_dropped_ = 0;
+  int oversized_kept_ = 0;  // windows whose fit needs a pulse larger than the movement
+  double window_from_s_ = 0.0, window_to_s_ = 0.0;  // the window being fitted
   SegmentFit out_;
 };
 
@@ -432,7 +563,7 @@ Decomposition decompose_pass(const RawTrajectory& raw, const DecomposeOptions& o
   }
   double error = 0.0, length = 0.0, noise2 = 0.0;
   std::size_t moving = 0;
-  int truncated = 0;
+  int truncated = 0, oversized = 0, oversized_kept = 0;
   for (const Segment& s : pre.segments) {
     const double seg_peak = *std::max_element(s.speed_mps.begin(), s.speed_mps.end());
     const double sigma = std::max(estimate_position_noise_m(s), options.min_position_noise_m);
@@ -444,8 +575,10 @@ Decomposition decompose_pass(const RawTrajectory& raw, const DecomposeOptions& o
     }
     ++moving;
     const double min_gain = options.noise_gain_factor * params * sigma * sigma * gain * correlation;
-    SegmentFit fit = SegmentDecomposer(s, options, peak, min_gain).run();
+    SegmentFit fit = SegmentDecomposer(s, options, peak, min_gain, sigma).run();
     error += fit.error;
+    oversized += fit.oversized_dropped;
+    oversized_kept += fit.oversized_kept;
     truncated += static_cast<int>(fit.truncated.size());
     const std::size_t first = d.submovements.size();
     for (const FitPulse& p : fit.pulses) {
@@ -463,6 +596,15 @@ Decomposition decompose_pass(const RawTrajectory& raw, const DecomposeOptions& o
     d.warnings.push_back(
         std::to_string(truncated) +
         " submovements cut off by the start or end of a segment at their middle dropped");
+  }
+  if (oversized > 0) {
+    d.warnings.push_back(std::to_string(oversized) +
+                         " pulses larger than the movement around them (cancelling pairs) dropped");
+  }
+  if (oversized_kept > 0) {
+    d.warnings.push_back(std::to_string(oversized_kept) +
+                         " windows keep a pulse larger than the movement around them: without "
+                         "it their fit misses the threshold");
   }
   if (moving == 0) {
     throw std::runtime_error("decompose: no movement: the peak speed " + fmt(peak) +

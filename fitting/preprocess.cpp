@@ -3,6 +3,7 @@
 #include "fitting/preprocess.hpp"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <sstream>
 #include <stdexcept>
@@ -38,6 +39,32 @@ struct Sample {
   double t_s;
   Vec3 p;
 };
+
+// Drops samples farther than spike_m from the per-axis median of the 7 around them (a Hampel
+// filter with a fixed threshold); returns how many were dropped.
+std::size_t drop_spikes(std::vector<Sample>& samples, double spike_m) {
+  constexpr std::size_t kHalf = 3;
+  const std::size_t n = samples.size();
+  if (spike_m <= 0.0 || n < 2 * kHalf + 1) return 0;
+  std::vector<bool> spike(n, false);
+  std::array<double, 2 * kHalf + 1> w{};
+  for (std::size_t i = 0; i < n; ++i) {
+    const std::size_t lo = std::min(i >= kHalf ? i - kHalf : 0, n - w.size());
+    Vec3 dev{};
+    for (int k = 0; k < 3; ++k) {
+      for (std::size_t j = 0; j < w.size(); ++j) w[j] = samples[lo + j].p[k];
+      std::nth_element(w.begin(), w.begin() + kHalf, w.end());
+      dev[k] = samples[i].p[k] - w[kHalf];
+    }
+    spike[i] = norm(dev) > spike_m;
+  }
+  std::size_t kept = 0;
+  for (std::size_t i = 0; i < n; ++i) {
+    if (!spike[i]) samples[kept++] = samples[i];
+  }
+  samples.resize(kept);
+  return n - kept;
+}
 
 Segment make_segment(const std::vector<Sample>& run, double dt_s,
                      const std::vector<Biquad>& filter) {
@@ -135,6 +162,32 @@ Preprocessed preprocess(const RawTrajectory& raw, const PreprocessOptions& optio
       steps.push_back(samples[i].t_s - samples[i - 1].t_s);
     }
     rate = 1.0 / median(steps);
+  }
+  {  // before spikes are dropped, whose places would look like jitter
+    const double step = 1.0 / rate;
+    std::size_t jittered = 0, intervals = 0;
+    double sum2 = 0.0;
+    for (std::size_t i = 1; i < samples.size(); ++i) {
+      const double d = samples[i].t_s - samples[i - 1].t_s;
+      if (d > options.max_gap_s) continue;  // a gap, not jitter
+      ++intervals;
+      sum2 += (d - step) * (d - step);
+      if (std::abs(d - step) > options.jitter_fraction * step) ++jittered;
+    }
+    if (jittered > 0) {
+      out.warnings.push_back(
+          std::to_string(jittered) + " of " + std::to_string(intervals) +
+          " sample intervals off the median " + fmt(step) + " s by more than " +
+          fmt(100.0 * options.jitter_fraction) + " % (RMS deviation " +
+          fmt(std::sqrt(sum2 / static_cast<double>(std::max<std::size_t>(intervals, 1)))) +
+          " s): jitter in the sample times, resampled at the recorded times");
+    }
+  }
+  if (const std::size_t spikes = drop_spikes(samples, options.spike_m); spikes > 0) {
+    out.warnings.push_back(std::to_string(spikes) + " samples jumping more than " +
+                           fmt(options.spike_m) +
+                           " m from their neighbours (spikes or marker swaps) rejected");
+    if (samples.size() < 2) throw std::runtime_error("preprocess: every sample is a spike");
   }
   if (!std::isfinite(rate) || !(2.0 * options.cutoff_hz < rate)) {
     throw std::invalid_argument("preprocess: the low-pass cutoff " + fmt(options.cutoff_hz) +

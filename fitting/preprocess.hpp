@@ -23,6 +23,14 @@ struct PreprocessOptions {
   double cutoff_hz = 10.0;      // Butterworth low-pass -3 dB point (per pass)
   int filter_order = 4;
   double min_segment_s = 0.3;  // shorter pieces between gaps are dropped with a warning
+  // A sample farther than this from the per-axis median of it and its 3 neighbours on each side
+  // is a spike or a marker swap (a jump of centimetres and back, up to 3 samples long) and is
+  // dropped, then bridged like a gap. 1 cm: a hand at 3 m/s turning a corner at 250 Hz strays
+  // under 4 mm from that median, and tracker noise of 1 mm never reaches it. 0 disables.
+  double spike_m = 0.01;
+  // Sample intervals off the median by more than this fraction count as jitter (warned about,
+  // with their RMS; resampling onto the uniform grid interpolates at the true times).
+  double jitter_fraction = 0.1;
 };
 
 // One stretch of uniform samples without a long gap: sample i is at t0_s + i * dt_s.

@@ -2,6 +2,8 @@
 // irregular, noisy data must go through preprocessing and both methods with sane results.
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <cstdio>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
@@ -27,6 +29,63 @@ RawTrajectory read_li_square(const std::filesystem::path& path) {
     r.position_m.push_back({v[1] / 100.0, v[2] / 100.0, v[3] / 100.0});
   }
   return r;
+}
+
+// The movement's extent: the largest distance between two low-passed positions of a segment
+// (the README's "0.6 m movement").
+double extent_m(const Decomposition& d) {
+  double extent = 0.0;
+  for (const Segment& s : d.segments) {
+    for (std::size_t i = 0; i < s.size(); i += 4) {
+      for (std::size_t j = i + 4; j < s.size(); j += 4) {
+        extent = std::max(extent, norm(s.filtered_position_m[i] - s.filtered_position_m[j]));
+      }
+    }
+  }
+  return extent;
+}
+
+double path_m(const Decomposition& d) {
+  double path = 0.0;
+  for (const Segment& s : d.segments) {
+    for (std::size_t i = 1; i < s.size(); ++i) {
+      path += norm(s.filtered_position_m[i] - s.filtered_position_m[i - 1]);
+    }
+  }
+  return path;
+}
+
+// All 20 recordings: no submovement is larger than the whole movement, and pulses that cancel
+// each other add less than the path again.
+TEST(LiSquareAll, NoSubmovementLargerThanTheMovement) {
+  const auto folder = std::filesystem::path(CHASERIG_SHARED_DATA) / "real/li-square";
+  std::vector<std::filesystem::path> files;
+  for (const auto& e : std::filesystem::directory_iterator(folder)) {
+    if (e.path().extension() == ".csv") files.push_back(e.path());
+  }
+  std::sort(files.begin(), files.end());
+  ASSERT_EQ(files.size(), 20u);
+  int oversized = 0;
+  for (const auto& f : files) {
+    const Decomposition d = decompose(read_li_square(f));
+    const double extent = extent_m(d), path = path_m(d);
+    double largest = 0.0, sum = 0.0;
+    for (const Submovement& m : d.submovements) {
+      largest = std::max(largest, m.amplitude_m);
+      sum += m.amplitude_m;
+    }
+    oversized += largest > extent ? 1 : 0;
+    std::printf("%-28s n %2zu extent %.3f path %.3f largest %.3f sum/path %.2f E %.1e\n",
+                f.filename().c_str(), d.submovements.size(), extent, path, largest, sum / path,
+                d.e_normalized);
+    EXPECT_LE(largest, extent) << f.filename();
+    // Pulses that cancel add to the sum of amplitudes beyond the path; bounded each by the
+    // movement, they add at most 0.81 of the path on these files (3.34 before the bound).
+    EXPECT_LE(sum, 2.0 * path) << f.filename();
+    EXPECT_LE(d.e_normalized, 0.01) << f.filename();
+  }
+  std::printf("%d of %zu fits hold a submovement larger than the movement\n", oversized,
+              files.size());
 }
 
 class LiSquare : public ::testing::TestWithParam<std::string> {};

@@ -50,17 +50,23 @@ SyntheticSession simulate_session(const ModelParams& params, std::uint64_t seed,
 
 RawTrajectory sample_trajectory(const SyntheticSession& session, double duration_s,
                                 const Sampling& sampling) {
+  const auto n = static_cast<std::size_t>(duration_s * sampling.rate_hz);
+  std::vector<double> times(n);
+  for (std::size_t i = 0; i < n; ++i) times[i] = static_cast<double>(i) / sampling.rate_hz;
+  return sample_trajectory_at(session, times, sampling);
+}
+
+RawTrajectory sample_trajectory_at(const SyntheticSession& session,
+                                   const std::vector<double>& times_s, const Sampling& sampling) {
   Rng rng(sampling.seed);
   const auto& reaches = session.reaches;  // in onset order
   RawTrajectory raw;
-  const auto n = static_cast<std::size_t>(duration_s * sampling.rate_hz);
-  raw.t_s.reserve(n);
-  raw.position_m.reserve(n);
+  raw.t_s.reserve(times_s.size());
+  raw.position_m.reserve(times_s.size());
   // Reaches before `first` have all ended: their displacements are summed once into `settled`.
   Vec3 settled = session.initial_hand;
   std::size_t first = 0;
-  for (std::size_t i = 0; i < n; ++i) {
-    const double t = static_cast<double>(i) / sampling.rate_hz;
+  for (const double t : times_s) {
     while (first < reaches.size() && reaches[first].end_s() <= t) {
       settled = settled + reaches[first++].displacement;
     }

@@ -43,6 +43,10 @@ struct Sampling {
 // The session's hand from t = 0 to duration_s, as a tracker samples it.
 RawTrajectory sample_trajectory(const SyntheticSession& session, double duration_s,
                                 const Sampling& sampling = {});
+// The hand at the given (nondecreasing) times, e.g. a tracker's jittered ones; rate_hz unused.
+RawTrajectory sample_trajectory_at(const SyntheticSession& session,
+                                   const std::vector<double>& times_s,
+                                   const Sampling& sampling = {});
 
 struct Perturbation {
   double onset_sd_s = 0.01;
