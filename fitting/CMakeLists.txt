@@ -17,6 +17,7 @@ add_library(chaserig_fitting
   preprocess.cpp
   pulse_fit.cpp
   decompose.cpp
+  submovement_uncertainty.cpp
   stimulus_matching.cpp
   subject_features.cpp
   reach_law_fit.cpp

@@ -12,6 +12,7 @@
 
 #include "fitting/min_jerk.hpp"
 #include "fitting/pulse_fit.hpp"
+#include "fitting/submovement_uncertainty.hpp"
 
 namespace chaserig::fitting {
 namespace {
@@ -211,21 +212,20 @@ class SegmentDecomposer {
     if (norm(x[off] - x[on]) >= bound) return false;  // the usual case, cheaply
     const std::size_t from = sample_index(p.onset_s - o_.max_duration_s);
     const std::size_t to = sample_index(p.onset_s + p.duration_s + o_.max_duration_s);
-    // The spread along the axes and diagonals bounds the diameter from below (within 8 %) ...
-    static constexpr double r2 = 0.70710678118654752, r3 = 0.57735026918962576;
-    static constexpr double dirs[13][3] = {
-        {1, 0, 0},     {0, 1, 0},     {0, 0, 1},     {r2, r2, 0},  {r2, -r2, 0},
-        {r2, 0, r2},   {r2, 0, -r2},  {0, r2, r2},   {0, r2, -r2}, {r3, r3, r3},
-        {r3, r3, -r3}, {r3, -r3, r3}, {r3, -r3, -r3}};
-    for (const auto& u : dirs) {
-      double lo = 1e300, hi = -1e300;
+    // The farthest sample from the onset's, then the farthest from that one: a lower bound of
+    // the diameter that is nearly always it (two passes) ...
+    const auto farthest = [&](const Vec3& q) {
+      std::size_t best = from;
+      double best_d = -1.0;
       for (std::size_t i = from; i <= to; ++i) {
-        const double v = u[0] * x[i][0] + u[1] * x[i][1] + u[2] * x[i][2];
-        lo = std::min(lo, v);
-        hi = std::max(hi, v);
+        const Vec3 d = x[i] - q;
+        const double d2 = d[0] * d[0] + d[1] * d[1] + d[2] * d[2];
+        if (d2 > best_d) best_d = d2, best = i;
       }
-      if (hi - lo >= bound) return false;
-    }
+      return best;
+    };
+    const std::size_t far = farthest(x[on]);
+    if (norm(x[farthest(x[far])] - x[far]) >= bound) return false;
     // ... and the pairs of every fourth sample (a few ms apart) give it where that is not enough.
     const double bound2 = bound * bound;
     for (std::size_t i = from; i <= to; i += 4) {
@@ -237,15 +237,19 @@ class SegmentDecomposer {
     return true;
   }
 
-  // The largest pulse larger than the movement around it, or pulses.size() if none is. A pulse
-  // whose middle lies outside the window is not judged: only one flank of it is seen, so its
-  // size is not known yet (the next window fits it whole, or it is cut off by the recording).
+  // The largest pulse larger than the movement around it, or pulses.size() if none is. Only the
+  // pulses this window commits are judged, and of them not one whose middle lies outside the
+  // window: only one flank of it is seen, so its size is unknown (it is cut off by the
+  // recording); a pulse the next window refits is judged there.
   std::size_t oversized(const std::vector<Pulse>& pulses) const {
     std::size_t worst = pulses.size();
     double worst_amplitude = 0.0;
     for (std::size_t k = 0; k < pulses.size(); ++k) {
       const double middle = pulses[k].onset_s + 0.5 * pulses[k].duration_s;
-      if (middle < window_from_s_ || middle > window_to_s_) continue;
+      if (middle < window_from_s_ || middle > window_to_s_ ||
+          pulses[k].onset_s >= commit_before_s_) {
+        continue;
+      }
       const double amplitude = std::hypot(pulses[k].coef[0], pulses[k].coef[1], pulses[k].coef[2]);
       if (amplitude > worst_amplitude && larger_than_movement(pulses[k])) {
         worst_amplitude = amplitude;
@@ -333,6 +337,7 @@ class SegmentDecomposer {
     const double t0 = seg_.time_at(i0), t1 = seg_.time_at(i1 - 1);
     window_from_s_ = t0;
     window_to_s_ = t1;
+    commit_before_s_ = last ? std::numeric_limits<double>::infinity() : t0 + o_.commit_s;
     const double onset_min = first ? t0 - 0.5 * o_.max_duration_s : t0 - 0.1;
     const double onset_max = t1 - 0.05;
     PulseFit fit(t0, seg_.dt_s, velocity_data(i0, i1),
@@ -384,7 +389,7 @@ class SegmentDecomposer {
         pos.solve(pulses);  // eq. 8-9: displacements for the speed fit's timings
       }
     }
-    const double commit_before = last ? std::numeric_limits<double>::infinity() : t0 + o_.commit_s;
+    const double commit_before = commit_before_s_;
     carry.clear();
     for (std::size_t k = 0; k < pulses.size(); ++k) {
       const Pulse& p = pulses[k];
@@ -507,6 +512,7 @@ class SegmentDecomposer {
   int oversized_dropped_ = 0;
   int oversized_kept_ = 0;  // windows whose fit needs a pulse larger than the movement
   double window_from_s_ = 0.0, window_to_s_ = 0.0;  // the window being fitted
+  double commit_before_s_ = 0.0;                    // and the onsets it commits
   SegmentFit out_;
 };
 
@@ -591,6 +597,10 @@ Decomposition decompose_pass(const RawTrajectory& raw, const DecomposeOptions& o
       m.start_m = anchored_start(s, d.submovements, first, m.onset_s);
       d.submovements.push_back(m);
     }
+    const std::vector<Submovement> mine(d.submovements.begin() + static_cast<std::ptrdiff_t>(first),
+                                        d.submovements.end());
+    const std::vector<StandardErrors> se = standard_errors(s, mine, estimate_position_noise_m(s));
+    for (std::size_t k = 0; k < se.size(); ++k) d.submovements[first + k].se = se[k];
   }
   if (truncated > 0) {
     d.warnings.push_back(

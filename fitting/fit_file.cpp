@@ -3,6 +3,7 @@
 #include "fitting/fit_file.hpp"
 
 #include <cmath>
+#include <limits>
 #include <nlohmann/json.hpp>
 #include <stdexcept>
 
@@ -54,6 +55,14 @@ nlohmann::json submovements_to_json(const std::vector<Submovement>& submovements
          {"start", vec_json(s.start_m)},
          {"displacement", vec_json(s.displacement_m)},
          {"stimulus", s.stimulus ? nlohmann::json(*s.stimulus) : nlohmann::json(nullptr)}});
+    if (s.se) {  // an infinite error (no information) is written as null
+      const auto finite = [](double v) {
+        return std::isfinite(v) ? nlohmann::json(v) : nlohmann::json(nullptr);
+      };
+      out.back()["se"] = {{"onset", finite(s.se->onset_s)},
+                          {"duration", finite(s.se->duration_s)},
+                          {"amplitude", finite(s.se->amplitude_m)}};
+    }
   }
   return out;
 }
@@ -72,6 +81,17 @@ SessionInput session_from_fit_json(const nlohmann::json& fit, const std::string&
     s.displacement_m = vec(subs[i], "displacement", path);
     s.amplitude_m = norm(s.displacement_m);
     s.peak_speed_mps = 1.875 * s.amplitude_m / s.duration_s;
+    if (const auto se = subs[i].find("se"); se != subs[i].end()) {  // optional; null = unknown
+      const std::string se_path = path + ".se";
+      const auto error = [&](const char* key) {
+        const auto& v = json::member(*se, key, se_path);
+        if (v.is_null()) return std::numeric_limits<double>::infinity();
+        const double x = json::number(v, json::member_name(se_path, key));
+        if (!(x >= 0.0)) throw InputError(json::member_name(se_path, key) + ": must be >= 0");
+        return x;
+      };
+      s.se = StandardErrors{error("onset"), error("duration"), error("amplitude")};
+    }
     session.submovements.push_back(s);
   }
   const auto& stimuli =

@@ -5,6 +5,8 @@
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
+#include <cmath>
+#include <limits>
 #include <nlohmann/json.hpp>
 
 #include "synthetic_chasing.hpp"
@@ -37,6 +39,30 @@ TEST(FitFile, RoundTripFitsTheSameModel) {
   EXPECT_NEAR(reread.params.reach_a_s_per_m, direct.params.reach_a_s_per_m, 1e-6);
   EXPECT_NEAR(reread.params.eps_target_d_m, direct.params.eps_target_d_m, 1e-9);
   EXPECT_EQ(reread.n_submovements, direct.n_submovements);
+}
+
+TEST(FitFile, StandardErrorsRoundTripAndUnknownOnesAreNull) {
+  auto subs = synthetic::simulate_session(ModelParams{}, 3, {.duration_s = 10.0}).submovements;
+  ASSERT_GE(subs.size(), 2u);
+  subs[0].se = StandardErrors{0.002, 0.004, 0.0005};
+  subs[1].se = StandardErrors{0.002, std::numeric_limits<double>::infinity(), 0.0005};
+  nlohmann::json fit = {{"submovements", submovements_to_json(subs)},
+                        {"stimuli", nlohmann::json::array()}};
+  const auto& se = fit.at("submovements").at(0).at("se");
+  EXPECT_DOUBLE_EQ(se.at("onset").get<double>(), 0.002);
+  EXPECT_DOUBLE_EQ(se.at("duration").get<double>(), 0.004);
+  EXPECT_DOUBLE_EQ(se.at("amplitude").get<double>(), 0.0005);
+  EXPECT_TRUE(fit.at("submovements").at(1).at("se").at("duration").is_null());
+  EXPECT_FALSE(fit.at("submovements").at(2).contains("se"));
+  const SessionInput back = session_from_fit_json(fit, "fit.json");
+  ASSERT_TRUE(back.submovements[0].se && back.submovements[1].se);
+  EXPECT_DOUBLE_EQ(back.submovements[0].se->duration_s, 0.004);
+  EXPECT_TRUE(std::isinf(back.submovements[1].se->duration_s));
+  EXPECT_FALSE(back.submovements[2].se);
+  fit["submovements"][0]["se"]["amplitude"] = -1.0;
+  EXPECT_THAT([&] { session_from_fit_json(fit, "fit.json"); },
+              ::testing::ThrowsMessage<std::runtime_error>(
+                  ::testing::HasSubstr("submovements[0].se.amplitude")));
 }
 
 TEST(FitFile, MalformedFieldsNameTheirPath) {
