@@ -1,7 +1,10 @@
 # experiments: the chaserig program; ties every library together. Commands are split out into a
 # library so the tests can drive them in-process as well as through the executable.
 add_library(chaserig_experiments
+  program.cpp
   commands.cpp
+  file_commands.cpp
+  full_program.cpp
   exit_codes.cpp
   run_seed.cpp
   presenter_choice.cpp
@@ -9,6 +12,7 @@ add_library(chaserig_experiments
   point_capture.cpp
   session_runner.cpp
   session_fit.cpp
+  dataset_shard.cpp
   command_fit.cpp
   command_demo.cpp
   command_devices.cpp
@@ -34,5 +38,22 @@ target_link_libraries(chaserig_experiments PUBLIC CLI11::CLI11 chaserig_stimulus
   chaserig_calibration chaserig_fitting
   PRIVATE chaserig_warnings)
 
+# Two programs, so a command on files starts fast (README: Start-up and speed). chaserig runs
+# file_commands() itself: the linker takes only the objects they reach from the static libraries,
+# and --as-needed drops the shared libraries those never call (OpenCV, GLFW, the drivers'). Every
+# other command it execs chaserig-full, which links everything.
+include(GNUInstallDirs)
+add_executable(chaserig-full main_full.cpp)
+target_link_libraries(chaserig-full PRIVATE chaserig_experiments chaserig_warnings)
+
+set(CHASERIG_FULL_DIR ${CMAKE_INSTALL_LIBEXECDIR}/chaserig)
+file(RELATIVE_PATH CHASERIG_FULL_FROM_BIN ${CMAKE_INSTALL_PREFIX}/${CMAKE_INSTALL_BINDIR}
+  ${CMAKE_INSTALL_PREFIX}/${CHASERIG_FULL_DIR}/chaserig-full)
 add_executable(chaserig main.cpp)
 target_link_libraries(chaserig PRIVATE chaserig_experiments chaserig_warnings)
+target_link_options(chaserig PRIVATE LINKER:--as-needed)
+target_compile_definitions(chaserig PRIVATE CHASERIG_FULL_FROM_BIN="${CHASERIG_FULL_FROM_BIN}")
+add_dependencies(chaserig chaserig-full)
+
+install(TARGETS chaserig RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+install(TARGETS chaserig-full RUNTIME DESTINATION ${CHASERIG_FULL_DIR})

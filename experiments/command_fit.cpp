@@ -26,6 +26,7 @@ void add_fit_command(CLI::App& app) {
     std::string input, events, method = "vector", out;
     double threshold = -1;
     bool allow_capture_frame = false;
+    std::string shard;
   };
   auto a = std::make_shared<Args>();
   cmd->add_option("MOTION_TSV", a->input, "A session's _motion.tsv, or a dataset folder")
@@ -42,12 +43,27 @@ void add_fit_command(CLI::App& app) {
                   "derivatives/chaserig-fit/sub-ID/ses-ID/..._fit.json)");
   cmd->add_flag("--allow-capture-frame", a->allow_capture_frame,
                 "Fit positions in a device's capture frame anyway (warned), instead of refusing");
+  cmd->add_option("--shard", a->shard,
+                  "K/N: fit only the K-th of N disjoint slices of the dataset's sessions "
+                  "(1 <= K <= N; e.g. one Slurm array task each)")
+      ->check([](const std::string& text) {
+        if (parse_dataset_shard(text)) return std::string();
+        std::string why = "expected K/N with whole numbers 1 <= K <= N (e.g. 3/10), not '";
+        why += text;
+        why += "'";
+        return why;
+      });
   cmd->callback([a] {
     fitting::DecomposeOptions o;
     o.method = a->method == "paper" ? fitting::Method::Paper : fitting::Method::Vector;
     if (a->threshold >= 0) o.threshold = a->threshold;
     if (fs::is_directory(a->input)) {
-      const auto r = fit_dataset(a->input, o, a->allow_capture_frame);
+      const DatasetShard shard = a->shard.empty() ? DatasetShard{} : *parse_dataset_shard(a->shard);
+      const auto r = fit_dataset(a->input, o, a->allow_capture_frame, shard);
+      if (!a->shard.empty()) {
+        std::cout << "shard     " << a->shard << ": " << r.written.size() + r.failures.size()
+                  << " of the dataset's " << r.dataset_sessions << " sessions\n";
+      }
       for (const auto& w : r.written) std::cout << "fit       " << w.string() << "\n";
       for (const auto& w : r.warnings) std::cerr << "chaserig: warning: " << w << "\n";
       for (const auto& f : r.failures) std::cerr << "chaserig: error: " << f << "\n";
@@ -58,6 +74,11 @@ void add_fit_command(CLI::App& app) {
                             kExitInput);
       }
       return;
+    }
+    if (!a->shard.empty()) {
+      std::string why = "--shard slices a dataset's sessions: give a dataset folder, not ";
+      why += a->input;
+      throw CommandFailed(why, kExitUsage);
     }
     FitRequest req;
     req.motion_tsv = a->input;

@@ -1,4 +1,5 @@
-// The one explicit list of chaserig subcommands; adding a command is one file and one line here.
+// The one explicit list of chaserig subcommands; adding a command is one file and one line here
+// (and one in file_commands.cpp if it needs no device, camera or window, so it starts fast).
 #include "experiments/commands.hpp"
 
 namespace chaserig::experiments {

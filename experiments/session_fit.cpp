@@ -15,12 +15,15 @@ namespace acq = acquisition;
 
 namespace {
 
-fitting::RawTrajectory trajectory_of(const acq::MotionRecording& rec) {
+// Moves the samples out of `rec` (a FIT_JSON needs only its paths, warnings and frame after), so
+// an hour's session is held once, not twice.
+fitting::RawTrajectory take_trajectory(acq::MotionRecording& rec) {
   fitting::RawTrajectory raw;
-  raw.t_s = rec.latency_s;
+  raw.t_s = std::move(rec.latency_s);
   raw.position_m.reserve(rec.finger_m.size());
   for (const auto& p : rec.finger_m) raw.position_m.push_back({p[0], p[1], p[2]});
-  raw.valid = rec.valid;
+  std::vector<std::array<double, 3>>().swap(rec.finger_m);
+  raw.valid = std::move(rec.valid);
   return raw;
 }
 
@@ -69,15 +72,23 @@ std::optional<fs::path> default_events(const fs::path& motion_tsv) {
 fs::path fit_root(const fs::path& dataset) { return dataset / "derivatives" / "chaserig-fit"; }
 
 // The derivative folder's own dataset_description.json, which BIDS requires of a derivative.
+// Every run (every shard of one) writes the same bytes by an atomic rename, so shards running at
+// once never see a partial file, whichever renames last.
 void describe_fit_derivatives(const fs::path& dataset) {
   const fs::path root = fit_root(dataset);
   fs::create_directories(root);
   if (fs::exists(root / "dataset_description.json")) return;
+  const nlohmann::json generated_by = {
+      {"Name", "chaserig"},
+      {"Version", "0.1.0"},
+      {"Description",
+       "chaserig fit: minimum-jerk submovements, reach targets and stimulus "
+       "matches of each session (FIT_JSON)"}};
   write_json_atomically(root / "dataset_description.json",
                         {{"Name", "ChaseRig submovement fits"},
                          {"BIDSVersion", "1.9.0"},
                          {"DatasetType", "derivative"},
-                         {"GeneratedBy", {{{"Name", "chaserig fit"}, {"Version", "0.1.0"}}}}});
+                         {"GeneratedBy", nlohmann::json::array({generated_by})}});
 }
 
 }  // namespace
@@ -115,11 +126,11 @@ std::vector<std::string> position_frame_warnings(const acq::MotionRecording& rec
 }
 
 nlohmann::json fit_session(const FitRequest& req) {
-  const acq::MotionRecording rec = acq::read_motion(req.motion_tsv);
+  acq::MotionRecording rec = acq::read_motion(req.motion_tsv);
   const auto frame_warnings = position_frame_warnings(rec, req.motion_tsv, req.allow_capture_frame);
   const auto events = req.events_tsv ? req.events_tsv : default_events(req.motion_tsv);
   const auto stimuli = events ? stimuli_of(*events) : std::vector<fitting::Stimulus>{};
-  fitting::Decomposition d = fitting::decompose(trajectory_of(rec), req.options);
+  fitting::Decomposition d = fitting::decompose(take_trajectory(rec), req.options);
   return fit_json(d, stimuli, req.motion_tsv, rec, frame_warnings);
 }
 
@@ -138,7 +149,7 @@ fs::path write_fit_derivative(const fs::path& motion_tsv, const nlohmann::json& 
 }
 
 DatasetFitResult fit_dataset(const fs::path& dataset, const fitting::DecomposeOptions& options,
-                             bool allow_capture_frame) {
+                             bool allow_capture_frame, const DatasetShard& shard) {
   std::vector<fs::path> motions;
   for (const auto& e : fs::recursive_directory_iterator(dataset)) {
     const bool in_derivatives = e.path().string().find("/derivatives/") != std::string::npos;
@@ -150,6 +161,8 @@ DatasetFitResult fit_dataset(const fs::path& dataset, const fitting::DecomposeOp
   std::sort(motions.begin(), motions.end());
 
   DatasetFitResult result;
+  result.dataset_sessions = motions.size();
+  motions = sessions_of_shard(motions, shard);
   std::vector<fitting::RawTrajectory> raws;
   std::vector<acq::MotionRecording> recs;
   std::vector<std::vector<std::string>> frame_warnings;
@@ -158,7 +171,7 @@ DatasetFitResult fit_dataset(const fs::path& dataset, const fitting::DecomposeOp
     try {
       acq::MotionRecording rec = acq::read_motion(m);
       auto warnings = position_frame_warnings(rec, m, allow_capture_frame);
-      raws.push_back(trajectory_of(rec));
+      raws.push_back(take_trajectory(rec));
       recs.push_back(std::move(rec));
       frame_warnings.push_back(std::move(warnings));
       readable.push_back(m);

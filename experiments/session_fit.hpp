@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "acquisition/dataset/session_reader.hpp"
+#include "experiments/dataset_shard.hpp"
 #include "fitting/decompose.hpp"
 #include "fitting/model_fit.hpp"
 
@@ -35,14 +36,17 @@ std::vector<std::string> position_frame_warnings(const acquisition::MotionRecord
                                                  bool allow_capture_frame);
 
 struct DatasetFitResult {
+  std::size_t dataset_sessions = 0;  // in the whole dataset, whichever shard was fitted
   std::vector<std::filesystem::path> written;
   std::vector<std::string> failures;  // "MOTION_TSV: why"
   std::vector<std::string> warnings;  // "sub-ID/ses-ID: what", from each written FIT_JSON
 };
-// Every session of `dataset`, on all cores, into DATASET/derivatives/chaserig-fit/.
+// Every session of `dataset` (or of its `shard`), on all cores, into
+// DATASET/derivatives/chaserig-fit/. Shards write disjoint files, and the same
+// dataset_description.json (atomically), so N of them may run at once.
 DatasetFitResult fit_dataset(const std::filesystem::path& dataset,
                              const fitting::DecomposeOptions& options,
-                             bool allow_capture_frame = false);
+                             bool allow_capture_frame = false, const DatasetShard& shard = {});
 // DATASET/derivatives/chaserig-fit/sub-ID/ses-ID/..._fit.json, derived from the session's path.
 std::filesystem::path fit_json_path(const std::filesystem::path& motion_tsv);
 // Writes a session's FIT_JSON to fit_json_path (the derivative folder described as BIDS wants).

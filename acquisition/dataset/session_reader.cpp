@@ -120,42 +120,54 @@ MotionRecording read_motion(const fs::path& motion_tsv) {
     }
   }
 
-  const TextLines file = read_lines(motion_tsv);
-  for (std::size_t i = 0; i < file.lines.size(); ++i) {
-    const std::size_t line_no = i + 1;
-    const bool last = i + 1 == file.lines.size();
-    if (file.lines[i].empty()) continue;
-    const auto f = split_fields(file.lines[i], Delimiter::kTab);
+  // Streamed through one line buffer and one field list: an hour's file is never held whole, and
+  // a row costs no allocation beyond the columns' own growth.
+  LineReader file(motion_tsv);
+  std::vector<std::string_view> f;
+  std::vector<double> extras(extra_columns.size());
+  const auto bad = [&](std::string_view what, std::string_view value, const std::string& column) {
+    std::string why(what);
+    why += " '";
+    why += value;
+    why += "'";
+    if (!column.empty()) {
+      why += " in column ";
+      why += column;
+    }
+    fail(motion_tsv, file.line_number(), why);
+  };
+  for (std::string_view line; file.next(line);) {
+    if (line.empty()) continue;
+    split_fields(line, Delimiter::kTab, f);
     try {
       if (f.size() != names.size()) {
-        fail(motion_tsv, line_no,
+        fail(motion_tsv, file.line_number(),
              "expected " + std::to_string(names.size()) + " columns (as in channels.tsv), got " +
                  std::to_string(f.size()));
       }
       double t = 0.0;
-      if (!parse_finite_double(f[lat], t))
-        fail(motion_tsv, line_no, "bad latency '" + f[lat] + "'");
+      if (!parse_finite_double(f[lat], t)) bad("bad latency", f[lat], "");
       if (!rec.latency_s.empty() && t < rec.latency_s.back()) {
-        fail(motion_tsv, line_no,
-             "latency goes backwards (" + f[lat] + " after " +
-                 std::to_string(rec.latency_s.back()) + ")");
+        std::string why = "latency goes backwards (";
+        why += f[lat];
+        why += " after " + std::to_string(rec.latency_s.back()) + ")";
+        fail(motion_tsv, file.line_number(), why);
       }
       std::array<double, 3> p{};
       bool valid = true;
       for (std::size_t k = 0; k < 3; ++k) {
-        const std::string& s = f[pos[k]];
-        if (s == "n/a") {
+        const std::string_view v = f[pos[k]];
+        if (v == "n/a") {
           valid = false;
-        } else if (!parse_finite_double(s, p[k])) {
-          fail(motion_tsv, line_no, "bad value '" + s + "' in column " + names[pos[k]]);
+        } else if (!parse_finite_double(v, p[k])) {
+          bad("bad value", v, names[pos[k]]);
         }
       }
-      std::vector<double> extras(extra_columns.size(), std::nan(""));
       for (std::size_t k = 0; k < extra_columns.size(); ++k) {
-        const std::string& s = f[extra_columns[k].first];
-        if (s != "n/a" && !parse_finite_double(s, extras[k])) {
-          fail(motion_tsv, line_no,
-               "bad value '" + s + "' in column " + names[extra_columns[k].first]);
+        const std::string_view v = f[extra_columns[k].first];
+        extras[k] = std::nan("");
+        if (v != "n/a" && !parse_finite_double(v, extras[k])) {
+          bad("bad value", v, names[extra_columns[k].first]);
         }
       }
       for (std::size_t k = 0; k < extra_columns.size(); ++k) {
@@ -165,8 +177,8 @@ MotionRecording read_motion(const fs::path& motion_tsv) {
       rec.finger_m.push_back(valid ? p : std::array<double, 3>{});
       rec.valid.push_back(valid);
     } catch (const std::runtime_error& e) {
-      if (!(last && !file.last_complete)) throw;
-      rec.warnings.push_back(motion_tsv.string() + ":" + std::to_string(line_no) +
+      if (!file.torn()) throw;
+      rec.warnings.push_back(motion_tsv.string() + ":" + std::to_string(file.line_number()) +
                              ": truncated last row ignored (interrupted recording)");
     }
   }

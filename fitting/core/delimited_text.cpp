@@ -41,8 +41,27 @@ Delimiter detect_delimiter(std::string_view line) {
   return Delimiter::kWhitespace;
 }
 
+LineReader::LineReader(const std::filesystem::path& path) : in_(path, std::ios::binary) {
+  if (!in_) throw InputError(path.string() + ": cannot open for reading");
+}
+
+bool LineReader::next(std::string_view& line) {
+  if (!std::getline(in_, buffer_)) return false;
+  ++line_number_;
+  torn_ = in_.eof();
+  if (!buffer_.empty() && buffer_.back() == '\r' && !torn_) buffer_.pop_back();
+  line = buffer_;
+  return true;
+}
+
 std::vector<std::string> split_fields(std::string_view line, Delimiter delimiter) {
-  std::vector<std::string> out;
+  std::vector<std::string_view> views;
+  split_fields(line, delimiter, views);
+  return {views.begin(), views.end()};
+}
+
+void split_fields(std::string_view line, Delimiter delimiter, std::vector<std::string_view>& out) {
+  out.clear();
   if (delimiter == Delimiter::kWhitespace) {
     std::size_t i = 0;
     while (i < line.size()) {
@@ -53,7 +72,7 @@ std::vector<std::string> split_fields(std::string_view line, Delimiter delimiter
       out.emplace_back(line.substr(i, j - i));
       i = j;
     }
-    return out;
+    return;
   }
   const char d = delimiter == Delimiter::kTab ? '\t' : delimiter == Delimiter::kComma ? ',' : ';';
   const bool trim = delimiter != Delimiter::kTab;
@@ -71,7 +90,6 @@ std::vector<std::string> split_fields(std::string_view line, Delimiter delimiter
     if (end == std::string_view::npos) break;
     pos = end + 1;
   }
-  return out;
 }
 
 bool parse_finite_double(std::string_view text, double& out) {

@@ -4,6 +4,7 @@
 
 #include <cstddef>
 #include <filesystem>
+#include <fstream>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -22,6 +23,27 @@ TextLines split_lines(std::string_view text);
 // The same for a whole file; throws InputError "FILE: cannot open for reading".
 TextLines read_lines(const std::filesystem::path& path);
 
+// A file read line by line through one reused buffer, for files too long to hold as lines (an
+// hour's motion.tsv): no allocation per line once the buffer has grown to the longest.
+class LineReader {
+ public:
+  // Throws InputError "FILE: cannot open for reading".
+  explicit LineReader(const std::filesystem::path& path);
+  // The next line without its "\n" or "\r\n", valid until the next call; false at the end.
+  bool next(std::string_view& line);
+  // The number (from 1) of the line `next` gave last, for messages.
+  std::size_t line_number() const { return line_number_; }
+  // The line `next` gave last ended the file without a newline: for a file being appended to,
+  // perhaps an interrupted write.
+  bool torn() const { return torn_; }
+
+ private:
+  std::ifstream in_;
+  std::string buffer_;
+  std::size_t line_number_ = 0;
+  bool torn_ = false;
+};
+
 enum class Delimiter { kTab, kComma, kSemicolon, kWhitespace };
 
 // The first of tab, comma and semicolon that the line holds, else whitespace.
@@ -32,6 +54,10 @@ Delimiter detect_delimiter(std::string_view line);
 // trimmed of blanks and double quotes, as spreadsheets and other tools write them. kWhitespace:
 // runs of blanks and tabs separate, so there are no empty fields.
 std::vector<std::string> split_fields(std::string_view line, Delimiter delimiter);
+// The same into `fields` (cleared first), as views into `line`: no allocation per line once
+// `fields` has grown, for the long files.
+void split_fields(std::string_view line, Delimiter delimiter,
+                  std::vector<std::string_view>& fields);
 
 // A finite decimal number taking the whole text (an optional leading '+' allowed); false for
 // anything else, "nan" and "inf" included. The same in every locale (std::from_chars).

@@ -36,7 +36,13 @@ nlohmann::json read_json_file(const fs::path& path) {
 }
 
 void write_file_atomically(const fs::path& path, const std::string& content) {
-  const fs::path tmp = path.string() + ".tmp";
+  // The process's own temporary, so processes writing the same file at once (shards of one
+  // fit) never write into each other's: whichever renames last wins, each a whole file.
+  std::string tmp_name = path.string();
+  tmp_name += '.';
+  tmp_name += std::to_string(::getpid());
+  tmp_name += ".tmp";
+  const fs::path tmp = tmp_name;
   const auto fail = [&](const std::string& what) {
     throw OutputError(path.string() + ": " + what + " (" + std::strerror(errno) + ")");
   };

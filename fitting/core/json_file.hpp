@@ -18,7 +18,7 @@ std::string read_text_file(const std::filesystem::path& path);
 nlohmann::json read_json_file(const std::filesystem::path& path);
 
 // Replaces `path` so that a crash leaves either the old file or the new one, never half of one:
-// writes PATH.tmp in the same folder (a rename is atomic only within one file system), fsyncs
+// writes PATH.PID.tmp in the same folder (a rename is atomic only within one file system), fsyncs
 // it, then renames it over `path`. Throws OutputError naming the path.
 void write_file_atomically(const std::filesystem::path& path, const std::string& content);
 // The JSON pretty-printed (2 spaces) with a final newline, written as above.

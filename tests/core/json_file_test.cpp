@@ -8,6 +8,7 @@
 
 #include <filesystem>
 #include <fstream>
+#include <iterator>
 
 namespace chaserig {
 namespace {
@@ -47,7 +48,7 @@ TEST_F(JsonFile, WritesAtomicallyAndLeavesNoTemporary) {
   write_json_atomically(path, {{"a", 1}});
   write_json_atomically(path, {{"a", 2}});
   EXPECT_EQ(read_json_file(path)["a"], 2);
-  EXPECT_FALSE(fs::exists(path.string() + ".tmp"));
+  EXPECT_EQ(std::distance(fs::directory_iterator(dir_), fs::directory_iterator()), 1);
   const auto nowhere = dir_ / "no" / "such" / "folder.json";
   EXPECT_THAT(
       [&] {
