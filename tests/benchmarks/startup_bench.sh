@@ -13,23 +13,28 @@ exe="$build/experiments/chaserig"
 work="$(mktemp -d)"
 trap 'rm -rf "$work"' EXIT
 
-# Median over $runs of "user+sys ms, max RSS MiB" of the command in "$@", from the child's own
-# rusage (wait4: microseconds, where /usr/bin/time rounds to 10 ms).
+# Median over $runs of "user+sys ms, max RSS MiB" of the command in "$@". CPU from the child's
+# own rusage (wait4: microseconds, where /usr/bin/time rounds to 10 ms); peak RSS from
+# /usr/bin/time in a run of its own, since a child forked from Python starts at Python's RSS.
 measure() {
-  python3 - "$runs" "$@" <<'PY'
+  python3 - "$runs" "$work/rss" "$@" <<'PY'
 import os, statistics, sys
-runs, argv = int(sys.argv[1]), sys.argv[2:]
-cpu, rss = [], []
-for _ in range(runs):
+runs, rss_file, argv = int(sys.argv[1]), sys.argv[2], sys.argv[3:]
+def run(command):
     null = os.open(os.devnull, os.O_WRONLY)
-    pid = os.posix_spawn(argv[0], argv, os.environ,
+    pid = os.posix_spawn(command[0], command, os.environ,
                          file_actions=[(os.POSIX_SPAWN_DUP2, null, 1), (os.POSIX_SPAWN_DUP2, null, 2)])
     os.close(null)
     _, status, usage = os.wait4(pid, 0)
     if os.waitstatus_to_exitcode(status) != 0:
-        sys.exit(" ".join(argv) + ": failed")
+        sys.exit(" ".join(command) + ": failed")
+    return usage
+cpu, rss = [], []
+for _ in range(runs):
+    usage = run(argv)
     cpu.append((usage.ru_utime + usage.ru_stime) * 1000)
-    rss.append(usage.ru_maxrss / 1024)
+    run(["/usr/bin/time", "-f", "%M", "-o", rss_file] + argv)
+    rss.append(int(open(rss_file).read().split()[-1]) / 1024)
 print("%.1f %.1f" % (statistics.median(cpu), statistics.median(rss)))
 PY
 }
