@@ -9,6 +9,13 @@ add_library(chaserig_experiments
   point_capture.cpp
   session_runner.cpp
   session_fit.cpp
+  progress.cpp
+  session_analysis.cpp
+  gnuplot.cpp
+  report_figures.cpp
+  report_html.cpp
+  report.cpp
+  command_report.cpp
   command_fit.cpp
   command_demo.cpp
   command_devices.cpp

@@ -47,7 +47,8 @@ void add_fit_command(CLI::App& app) {
     o.method = a->method == "paper" ? fitting::Method::Paper : fitting::Method::Vector;
     if (a->threshold >= 0) o.threshold = a->threshold;
     if (fs::is_directory(a->input)) {
-      const auto r = fit_dataset(a->input, o, a->allow_capture_frame);
+      auto progress = Progress::on_stderr("fit", "sessions");
+      const auto r = fit_dataset(a->input, o, a->allow_capture_frame, &progress);
       for (const auto& w : r.written) std::cout << "fit       " << w.string() << "\n";
       for (const auto& w : r.warnings) std::cerr << "chaserig: warning: " << w << "\n";
       for (const auto& f : r.failures) std::cerr << "chaserig: error: " << f << "\n";

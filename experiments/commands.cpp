@@ -17,6 +17,7 @@ void add_calibrate_command(CLI::App& app);
 void add_pattern_command(CLI::App& app);
 void add_character_command(CLI::App& app);
 void add_camera_latency_command(CLI::App& app);
+void add_report_command(CLI::App& app);
 
 const std::vector<AddCommand>& all_commands() {
   static const std::vector<AddCommand> commands = {
@@ -34,6 +35,7 @@ const std::vector<AddCommand>& all_commands() {
       add_pattern_command,
       add_character_command,
       add_camera_latency_command,
+      add_report_command,
       add_version_command,
       // clang-format on
   };

@@ -2,6 +2,8 @@
 // The fitting library knows nothing of files; this is where BIDS sessions meet it.
 #include "experiments/session_fit.hpp"
 
+#include <algorithm>
+
 #include "acquisition/dataset/bids_paths.hpp"
 #include "acquisition/dataset/session_reader.hpp"
 #include "fitting/core/errors.hpp"
@@ -137,17 +139,22 @@ fs::path write_fit_derivative(const fs::path& motion_tsv, const nlohmann::json& 
   return out;
 }
 
-DatasetFitResult fit_dataset(const fs::path& dataset, const fitting::DecomposeOptions& options,
-                             bool allow_capture_frame) {
+std::vector<fs::path> dataset_motion_files(const fs::path& dataset) {
   std::vector<fs::path> motions;
   for (const auto& e : fs::recursive_directory_iterator(dataset)) {
-    const bool in_derivatives = e.path().string().find("/derivatives/") != std::string::npos;
-    if (!in_derivatives && acq::is_motion_tsv(e.path())) {
-      motions.push_back(e.path());
-    }
+    const fs::path rel = fs::relative(e.path(), dataset);
+    const std::string top = rel.begin() == rel.end() ? "" : rel.begin()->string();
+    if (top == "derivatives" || top == "sourcedata") continue;
+    if (e.is_regular_file() && acq::is_motion_tsv(e.path())) motions.push_back(e.path());
   }
-  if (motions.empty()) throw InputError(dataset.string() + ": no sessions to fit");
   std::sort(motions.begin(), motions.end());
+  return motions;
+}
+
+DatasetFitResult fit_dataset(const fs::path& dataset, const fitting::DecomposeOptions& options,
+                             bool allow_capture_frame, Progress* progress) {
+  const std::vector<fs::path> motions = dataset_motion_files(dataset);
+  if (motions.empty()) throw InputError(dataset.string() + ": no sessions to fit");
 
   DatasetFitResult result;
   std::vector<fitting::RawTrajectory> raws;
@@ -166,7 +173,11 @@ DatasetFitResult fit_dataset(const fs::path& dataset, const fitting::DecomposeOp
       result.failures.push_back(e.what());
     }
   }
-  auto fits = fitting::decompose_batch(raws, options);
+  if (progress) progress->start(raws.size());
+  auto fits = fitting::decompose_batch(raws, options, 0, [progress] {
+    if (progress) progress->advance();
+  });
+  if (progress) progress->finish();
   describe_fit_derivatives(dataset);
   for (std::size_t i = 0; i < fits.size(); ++i) {
     if (!fits[i].error.empty()) {

@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "acquisition/dataset/session_reader.hpp"
+#include "experiments/progress.hpp"
 #include "fitting/decompose.hpp"
 #include "fitting/model_fit.hpp"
 
@@ -39,10 +40,14 @@ struct DatasetFitResult {
   std::vector<std::string> failures;  // "MOTION_TSV: why"
   std::vector<std::string> warnings;  // "sub-ID/ses-ID: what", from each written FIT_JSON
 };
-// Every session of `dataset`, on all cores, into DATASET/derivatives/chaserig-fit/.
+// Every session's _motion.tsv in a dataset (derivatives and sourcedata left out), sorted.
+std::vector<std::filesystem::path> dataset_motion_files(const std::filesystem::path& dataset);
+
+// Every session of `dataset`, on all cores, into DATASET/derivatives/chaserig-fit/; `progress`,
+// when given, is started with the number of sessions and advanced as each is fitted.
 DatasetFitResult fit_dataset(const std::filesystem::path& dataset,
                              const fitting::DecomposeOptions& options,
-                             bool allow_capture_frame = false);
+                             bool allow_capture_frame = false, Progress* progress = nullptr);
 // DATASET/derivatives/chaserig-fit/sub-ID/ses-ID/..._fit.json, derived from the session's path.
 std::filesystem::path fit_json_path(const std::filesystem::path& motion_tsv);
 // Writes a session's FIT_JSON to fit_json_path (the derivative folder described as BIDS wants).

@@ -500,7 +500,8 @@ Decomposition decompose(const RawTrajectory& raw, const DecomposeOptions& option
 }
 
 std::vector<BatchItem> decompose_batch(const std::vector<RawTrajectory>& raws,
-                                       const DecomposeOptions& options, unsigned threads) {
+                                       const DecomposeOptions& options, unsigned threads,
+                                       const std::function<void()>& on_done) {
   std::vector<BatchItem> out(raws.size());
   if (threads == 0) threads = std::max(1u, std::thread::hardware_concurrency());
   threads =
@@ -513,6 +514,7 @@ std::vector<BatchItem> decompose_batch(const std::vector<RawTrajectory>& raws,
       } catch (const std::exception& e) {
         out[i].error = e.what();
       }
+      if (on_done) on_done();
     }
   };
   std::vector<std::thread> pool;

@@ -2,6 +2,7 @@
 // from raw positions to minimum-jerk submovements, their reach targets and the fit error.
 #pragma once
 
+#include <functional>
 #include <string>
 #include <vector>
 
@@ -91,8 +92,11 @@ struct BatchItem {
   std::string error;  // empty on success, else the exception's message
 };
 // Decomposes each trajectory on its own thread, using up to `threads` cores (0 = all).
+// `on_done`, when given, is called after each trajectory (from the worker that did it, so it
+// must be thread-safe): for progress reports.
 std::vector<BatchItem> decompose_batch(const std::vector<RawTrajectory>& raws,
-                                       const DecomposeOptions& options = {}, unsigned threads = 0);
+                                       const DecomposeOptions& options = {}, unsigned threads = 0,
+                                       const std::function<void()>& on_done = {});
 
 // The reach target sequence: each submovement's end time and end point.
 std::vector<ReachTarget> reach_targets(const std::vector<Submovement>& submovements);

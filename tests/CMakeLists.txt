@@ -4,13 +4,17 @@ include(GoogleTest)
 
 get_filename_component(CHASERIG_SHARED_DATA "${CHASERIG_SOURCE_ROOT}/../shared/data" ABSOLUTE)
 
-# chaserig_test(NAME [WINDOW] [SERIAL] SOURCES... LIBS libs...): one gtest binary, each test its own ctest
+# chaserig_test(NAME [WINDOW] [SERIAL] [TIMEOUT S] SOURCES... LIBS libs...): one gtest binary, each test its own ctest
 # entry. WINDOW: the binary starts its own Xvfb and draws through Mesa, so it is one entry (one
 # server); under ASan its leak check is off, since Mesa's driver leaks at exit and is unloaded
 # before LeakSanitizer can name it (address and undefined-behaviour checks stay on). SERIAL: what
 # it measures against the wall clock must not share the 2 cores with other tests (ctest -j).
 function(chaserig_test name)
-  cmake_parse_arguments(T "WINDOW;SERIAL" "" "SOURCES;LIBS" ${ARGN})
+  cmake_parse_arguments(T "WINDOW;SERIAL" "TIMEOUT" "SOURCES;LIBS" ${ARGN})
+  set(timeout_property)
+  if(T_TIMEOUT)
+    set(timeout_property TIMEOUT ${T_TIMEOUT})
+  endif()
   add_executable(test_${name} ${T_SOURCES})
   target_link_libraries(test_${name} PRIVATE ${T_LIBS} GTest::gtest_main GTest::gmock
     chaserig_warnings)
@@ -23,7 +27,8 @@ function(chaserig_test name)
       set_tests_properties(${name} PROPERTIES ENVIRONMENT "ASAN_OPTIONS=detect_leaks=0:abort_on_error=1")
     endif()
   else()
-    gtest_discover_tests(test_${name} DISCOVERY_TIMEOUT 60 PROPERTIES RUN_SERIAL ${T_SERIAL})
+    gtest_discover_tests(test_${name} DISCOVERY_TIMEOUT 60 PROPERTIES RUN_SERIAL ${T_SERIAL}
+      ${timeout_property})
   endif()
   if(T_WINDOW AND T_SERIAL)
     set_tests_properties(${name} PROPERTIES RUN_SERIAL TRUE)

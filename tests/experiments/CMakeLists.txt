@@ -5,6 +5,19 @@ add_dependencies(test_experiments chaserig)
 target_compile_definitions(test_experiments PRIVATE
   CHASERIG_EXE="$<TARGET_FILE:chaserig>"
   CHASERIG_TOOLS="$ENV{CHASERIG_TOOLS}")
+# The progress reporter, and `chaserig fit DATASET` under a pseudo-terminal (forkpty: libutil).
+chaserig_test(progress
+  SOURCES progress_test.cpp
+  LIBS chaserig_experiments util)
+add_dependencies(test_progress chaserig)
+target_compile_definitions(test_progress PRIVATE CHASERIG_EXE="$<TARGET_FILE:chaserig>" CHASERIG_TOOLS="")
+# `chaserig report`: the demo session's report screenshotted in headless Chromium, a dataset's,
+# bad input.
+chaserig_test(report TIMEOUT 120
+  SOURCES report_test.cpp
+  LIBS chaserig_experiments)
+add_dependencies(test_report chaserig)
+target_compile_definitions(test_report PRIVATE CHASERIG_EXE="$<TARGET_FILE:chaserig>" CHASERIG_TOOLS="")
 # What is measured against the wall clock (a SIGKILL's loss) runs alone, so other tests do not
 # starve it on a 2-core machine.
 chaserig_test(experiments_realtime SERIAL
