@@ -28,6 +28,11 @@ add_library(chaserig_experiments
   camera_latency_file.cpp
   window_flash_display.cpp
   command_camera_latency.cpp
+  session_generate.cpp
+  command_generate.cpp
+  session_input.cpp
+  session_compare.cpp
+  command_compare.cpp
 )
 target_include_directories(chaserig_experiments PUBLIC ${CHASERIG_SOURCE_ROOT})
 target_link_libraries(chaserig_experiments PUBLIC CLI11::CLI11 chaserig_stimulus chaserig_devices chaserig_device_camera chaserig_usb chaserig_acquisition

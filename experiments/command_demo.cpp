@@ -91,7 +91,9 @@ void add_demo_command(CLI::App& app) {
       const auto model = fit_model_files({fit_file});
       auto model_file = fit_file;
       model_file.replace_filename(result.paths.prefix() + "_model.json");
-      write_json_atomically(model_file, fitting::model_fit_to_json(model));
+      nlohmann::json model_json = fitting::model_fit_to_json(model);
+      model_json["sources"] = {std::filesystem::absolute(fit_file).lexically_normal().string()};
+      write_json_atomically(model_file, model_json);
       std::cout << "model     " << model_file.string() << "\n\n";
       print_parameter_table(fitting::ModelParams{}, model, std::cout);
     } catch (const std::runtime_error& e) {

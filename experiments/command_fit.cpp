@@ -97,7 +97,12 @@ void add_model_command(CLI::App& app) {
   fit->callback([files, out, allow_capture_frame] {
     const std::vector<fs::path> paths(files->begin(), files->end());
     const auto model = fit_model_files(paths, *allow_capture_frame);
-    write_json_atomically(*out, fitting::model_fit_to_json(model));
+    nlohmann::json model_json = fitting::model_fit_to_json(model);
+    // What the model was fitted from, so a session generated from it can name its source.
+    for (const auto& p : paths) {
+      model_json["sources"].push_back(fs::absolute(p).lexically_normal().string());
+    }
+    write_json_atomically(*out, model_json);
     std::cout << "model     " << *out << "\n";
     print_model(model, std::cout);
   });

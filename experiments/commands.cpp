@@ -17,6 +17,8 @@ void add_calibrate_command(CLI::App& app);
 void add_pattern_command(CLI::App& app);
 void add_character_command(CLI::App& app);
 void add_camera_latency_command(CLI::App& app);
+void add_generate_command(CLI::App& app);
+void add_compare_command(CLI::App& app);
 
 const std::vector<AddCommand>& all_commands() {
   static const std::vector<AddCommand> commands = {
@@ -34,6 +36,8 @@ const std::vector<AddCommand>& all_commands() {
       add_pattern_command,
       add_character_command,
       add_camera_latency_command,
+      add_generate_command,
+      add_compare_command,
       add_version_command,
       // clang-format on
   };

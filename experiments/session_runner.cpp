@@ -133,6 +133,8 @@ RunResult run_session(const RunRequest& req) {
   std::unique_ptr<acq::Source> source = device.open(ctx);
   const acq::SourceInfo& info = source->info();
   const acq::RecordedStimulus* recorded = source->recorded_stimulus();
+  const bool own_recording = recorded != nullptr;
+  if (!recorded && req.recorded_schedule) recorded = &*req.recorded_schedule;
   if (recorded && req.window.manual) {
     throw std::invalid_argument("--schedule manual has no schedule, but " + info.uri +
                                 " brings its recorded one");
@@ -216,7 +218,9 @@ RunResult run_session(const RunRequest& req) {
        {{"MinInterval_s", req.schedule.min_interval_s},
         {"MaxInterval_s", req.schedule.max_interval_s},
         {"Margin_m", req.schedule.margin_m},
-        {"Source", recorded ? "the replayed recording's events" : "generated from the seed"},
+        {"Source", own_recording ? "the replayed recording's events"
+                   : recorded    ? req.recorded_schedule_origin
+                                 : "generated from the seed"},
         {"Targets", targets}}},
       {"StopReason", "recording (interrupted if this remains)"},
       {"Calibration",
@@ -225,6 +229,7 @@ RunResult run_session(const RunRequest& req) {
              : nlohmann::json("none")},
       {"StartedAtUnix_s",
        std::chrono::duration<double>(std::chrono::system_clock::now().time_since_epoch()).count()}};
+  meta.chaserig.update(req.extra_facts);
   // Refuses an existing session (OutputError) before anything is recorded, so nothing is lost.
   acq::SessionWriter writer(paths, meta);
 

@@ -12,6 +12,7 @@
 #include "acquisition/dataset/bids_paths.hpp"
 #include "acquisition/dataset/session_writer.hpp"
 #include "acquisition/sample_guard.hpp"
+#include "acquisition/source.hpp"
 #include "experiments/commands.hpp"
 #include "experiments/presenter_choice.hpp"
 #include "stimulus/schedule.hpp"
@@ -34,6 +35,12 @@ struct RunRequest {
   std::optional<nlohmann::json> calibration_json;
   std::string calibration_origin;
   stimulus::ScheduleOptions schedule;
+  // A recorded schedule (and its display) shown instead of one drawn from the seed, as a replay
+  // shows its own: `chaserig generate --events`. A device's own recorded schedule wins over it.
+  std::optional<acquisition::RecordedStimulus> recorded_schedule;
+  std::string recorded_schedule_origin;  // where it came from, for the Schedule facts
+  // Merged into the session's ChaseRig facts (_events.json), e.g. what generated the session.
+  nlohmann::json extra_facts = nlohmann::json::object();
   bool realtime = false;
   PresenterChoice presenter = PresenterChoice::Headless;
   std::optional<int> monitor;               // window: fullscreen on this monitor; unset: windowed

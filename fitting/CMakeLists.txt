@@ -24,6 +24,7 @@ add_library(chaserig_fitting
   correction_threshold_fit.cpp
   model_fit.cpp
   fit_file.cpp
+  chasing_features.cpp
 )
 target_include_directories(chaserig_fitting PUBLIC ${CHASERIG_SOURCE_ROOT})
 target_link_libraries(chaserig_fitting PUBLIC chaserig_model chaserig_core

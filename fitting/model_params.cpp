@@ -3,6 +3,8 @@
 #include "fitting/model_params.hpp"
 
 #include <nlohmann/json.hpp>
+#include <utility>
+#include <vector>
 
 #include "fitting/core/json_file.hpp"
 
@@ -56,6 +58,26 @@ nlohmann::json model_to_json(const ModelParams& m) {
 
 ModelParams load_model(const std::filesystem::path& path) {
   return model_from_json(read_json_file(path), path.string());
+}
+
+ModelParams complete_model_from_json(const nlohmann::json& j, const std::string& where) {
+  json::object(j, where);
+  json::required_number(j, "t_reaction", where);
+  json::required_number(j, "eps_reach", where);
+  for (const auto& [group, keys] :
+       {std::pair<const char*, std::vector<const char*>>{"reach", {"a", "b"}},
+        {"eps_target", {"h", "c", "d"}}}) {
+    const std::string name = json::member_name(where, group);
+    const auto& g = json::object(json::member(j, group, where), name);
+    for (const char* key : keys) json::required_number(g, key, name);
+  }
+  const ModelParams m = model_from_json(j, where);
+  json::in_range(m.t_reaction_s, 0.0, 2.0, json::member_name(where, "t_reaction"));
+  return m;
+}
+
+ModelParams load_complete_model(const std::filesystem::path& path) {
+  return complete_model_from_json(read_json_file(path), path.string());
 }
 
 }  // namespace chaserig::fitting

@@ -32,5 +32,10 @@ struct ModelParams {
 ModelParams model_from_json(const nlohmann::json& j, const std::string& where);
 nlohmann::json model_to_json(const ModelParams& m);
 ModelParams load_model(const std::filesystem::path& path);
+// As above, but every parameter of the model must be given (correction_threshold alone may be
+// left to its default) and t_reaction must not exceed 2 s (the fit's own bound): a file that is
+// to reproduce a subject must describe one, not fall back on the paper's subject unnoticed.
+ModelParams complete_model_from_json(const nlohmann::json& j, const std::string& where);
+ModelParams load_complete_model(const std::filesystem::path& path);
 
 }  // namespace chaserig::fitting

@@ -1,5 +1,6 @@
 chaserig_test(experiments
   SOURCES run_session_test.cpp cli_test.cpp exit_codes_test.cpp fit_frame_test.cpp import_test.cpp device_faults_test.cpp fit_commands_test.cpp disk_full_test.cpp point_calibration_test.cpp camera_latency_test.cpp
+    reproduction_test.cpp
   LIBS chaserig_experiments)
 add_dependencies(test_experiments chaserig)
 target_compile_definitions(test_experiments PRIVATE
