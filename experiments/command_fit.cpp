@@ -59,7 +59,8 @@ void add_fit_command(CLI::App& app) {
     if (a->threshold >= 0) o.threshold = a->threshold;
     if (fs::is_directory(a->input)) {
       const DatasetShard shard = a->shard.empty() ? DatasetShard{} : *parse_dataset_shard(a->shard);
-      const auto r = fit_dataset(a->input, o, a->allow_capture_frame, shard);
+      auto progress = Progress::on_stderr("fit", "sessions");
+      const auto r = fit_dataset(a->input, o, a->allow_capture_frame, shard, &progress);
       if (!a->shard.empty()) {
         std::cout << "shard     " << a->shard << ": " << r.written.size() + r.failures.size()
                   << " of the dataset's " << r.dataset_sessions << " sessions\n";
@@ -118,7 +119,12 @@ void add_model_command(CLI::App& app) {
   fit->callback([files, out, allow_capture_frame] {
     const std::vector<fs::path> paths(files->begin(), files->end());
     const auto model = fit_model_files(paths, *allow_capture_frame);
-    write_json_atomically(*out, fitting::model_fit_to_json(model));
+    nlohmann::json model_json = fitting::model_fit_to_json(model);
+    // What the model was fitted from, so a session generated from it can name its source.
+    for (const auto& p : paths) {
+      model_json["sources"].push_back(fs::absolute(p).lexically_normal().string());
+    }
+    write_json_atomically(*out, model_json);
     std::cout << "model     " << *out << "\n";
     print_model(model, std::cout);
   });

@@ -18,6 +18,9 @@ void add_calibrate_command(CLI::App& app);
 void add_pattern_command(CLI::App& app);
 void add_character_command(CLI::App& app);
 void add_camera_latency_command(CLI::App& app);
+void add_report_command(CLI::App& app);
+void add_generate_command(CLI::App& app);
+void add_compare_command(CLI::App& app);
 
 const std::vector<AddCommand>& all_commands() {
   static const std::vector<AddCommand> commands = {
@@ -35,6 +38,9 @@ const std::vector<AddCommand>& all_commands() {
       add_pattern_command,
       add_character_command,
       add_camera_latency_command,
+      add_report_command,
+      add_generate_command,
+      add_compare_command,
       add_version_command,
       // clang-format on
   };

@@ -10,6 +10,7 @@
 
 #include "acquisition/dataset/session_reader.hpp"
 #include "experiments/dataset_shard.hpp"
+#include "experiments/progress.hpp"
 #include "fitting/decompose.hpp"
 #include "fitting/model_fit.hpp"
 
@@ -41,12 +42,17 @@ struct DatasetFitResult {
   std::vector<std::string> failures;  // "MOTION_TSV: why"
   std::vector<std::string> warnings;  // "sub-ID/ses-ID: what", from each written FIT_JSON
 };
+// Every session's _motion.tsv in a dataset (derivatives and sourcedata left out), sorted.
+std::vector<std::filesystem::path> dataset_motion_files(const std::filesystem::path& dataset);
+
 // Every session of `dataset` (or of its `shard`), on all cores, into
 // DATASET/derivatives/chaserig-fit/. Shards write disjoint files, and the same
-// dataset_description.json (atomically), so N of them may run at once.
+// dataset_description.json (atomically), so N of them may run at once. `progress`, when given,
+// is started with the number of sessions and advanced as each is fitted.
 DatasetFitResult fit_dataset(const std::filesystem::path& dataset,
                              const fitting::DecomposeOptions& options,
-                             bool allow_capture_frame = false, const DatasetShard& shard = {});
+                             bool allow_capture_frame = false, const DatasetShard& shard = {},
+                             Progress* progress = nullptr);
 // DATASET/derivatives/chaserig-fit/sub-ID/ses-ID/..._fit.json, derived from the session's path.
 std::filesystem::path fit_json_path(const std::filesystem::path& motion_tsv);
 // Writes a session's FIT_JSON to fit_json_path (the derivative folder described as BIDS wants).
