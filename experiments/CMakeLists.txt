@@ -33,6 +33,11 @@ add_library(chaserig_experiments
   session_input.cpp
   session_compare.cpp
   command_compare.cpp
+  resampled_path.cpp
+  c3d_file.cpp
+  bvh_file.cpp
+  csv_file.cpp
+  command_export.cpp
 )
 target_include_directories(chaserig_experiments PUBLIC ${CHASERIG_SOURCE_ROOT})
 target_link_libraries(chaserig_experiments PUBLIC CLI11::CLI11 chaserig_stimulus chaserig_devices chaserig_device_camera chaserig_usb chaserig_acquisition

@@ -19,6 +19,7 @@ void add_character_command(CLI::App& app);
 void add_camera_latency_command(CLI::App& app);
 void add_generate_command(CLI::App& app);
 void add_compare_command(CLI::App& app);
+void add_export_command(CLI::App& app);
 
 const std::vector<AddCommand>& all_commands() {
   static const std::vector<AddCommand> commands = {
@@ -38,6 +39,7 @@ const std::vector<AddCommand>& all_commands() {
       add_camera_latency_command,
       add_generate_command,
       add_compare_command,
+      add_export_command,
       add_version_command,
       // clang-format on
   };

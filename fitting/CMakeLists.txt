@@ -7,6 +7,7 @@ add_library(chaserig_model
   min_jerk.cpp
   model_params.cpp
   chasing_subject.cpp
+  arm_ik.cpp
 )
 target_include_directories(chaserig_model PUBLIC ${CHASERIG_SOURCE_ROOT})
 target_link_libraries(chaserig_model PUBLIC chaserig_core nlohmann_json::nlohmann_json

@@ -1,11 +1,15 @@
 chaserig_test(experiments
   SOURCES run_session_test.cpp cli_test.cpp exit_codes_test.cpp fit_frame_test.cpp import_test.cpp device_faults_test.cpp fit_commands_test.cpp disk_full_test.cpp point_calibration_test.cpp camera_latency_test.cpp
-    reproduction_test.cpp
+    reproduction_test.cpp export_test.cpp
   LIBS chaserig_experiments)
 add_dependencies(test_experiments chaserig)
+# The BVH export is checked by three.js's BVHLoader under node (scripts/setup installs both).
+find_program(CHASERIG_NODE_EXE node)
 target_compile_definitions(test_experiments PRIVATE
   CHASERIG_EXE="$<TARGET_FILE:chaserig>"
-  CHASERIG_TOOLS="$ENV{CHASERIG_TOOLS}")
+  CHASERIG_TOOLS="$ENV{CHASERIG_TOOLS}"
+  CHASERIG_NODE="${CHASERIG_NODE_EXE}"
+  CHASERIG_BVH_SCRIPT="${CMAKE_CURRENT_SOURCE_DIR}/bvh_fingertip.mjs")
 # What is measured against the wall clock (a SIGKILL's loss) runs alone, so other tests do not
 # starve it on a 2-core machine.
 chaserig_test(experiments_realtime SERIAL
