@@ -19,8 +19,7 @@ namespace chaserig::experiments {
 
 namespace {
 
-// The shoulder in front of the display, below its centre: x at the middle, y at 30 % of the
-// height, 45 cm out; the default arm reaches every corner of a 40-inch display from there.
+// The shoulder fitting::default_shoulder puts before the session's display.
 Vec3 default_shoulder(const acquisition::MotionRecording& rec) {
   calibration::DisplayGeometry d;
   const auto stimulus = acquisition::recorded_stimulus_of(rec.paths);
@@ -28,7 +27,7 @@ Vec3 default_shoulder(const acquisition::MotionRecording& rec) {
     d = calibration::display_from_json(stimulus.display,
                                        rec.paths.events_json().string() + ": ChaseRig.Display");
   }
-  return {d.width_m / 2.0, 0.3 * d.height_m, 0.45};
+  return fitting::default_shoulder(d.width_m, d.height_m);
 }
 
 }  // namespace

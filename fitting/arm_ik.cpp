@@ -11,6 +11,10 @@ double dot(const Vec3& a, const Vec3& b) { return a[0] * b[0] + a[1] * b[1] + a[
 Vec3 unit(const Vec3& a) { return (1.0 / norm(a)) * a; }
 }  // namespace
 
+Vec3 default_shoulder(double display_width_m, double display_height_m) {
+  return {display_width_m / 2.0, 0.3 * display_height_m, 0.45};
+}
+
 ArmPose solve_arm(const Vec3& shoulder, const ArmLengths& len, const Vec3& target,
                   const Vec3& pole) {
   const double l1 = len.upper_m;

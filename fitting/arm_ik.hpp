@@ -19,6 +19,11 @@ struct ArmPose {
   bool reached = true;  // false: the target was out of reach and the fingertip stops short of it
 };
 
+// Where the BVH export and the character put the shoulder unless told: in front of a display of
+// this size, at its middle, 30 % of its height up and 45 cm out, from where the default arm
+// reaches every corner of a 40-inch display.
+Vec3 default_shoulder(double display_width_m, double display_height_m);
+
 // The wrist is kept straight (the hand continues the forearm), so shoulder-elbow-fingertip is a
 // two-link chain of upper and fore + hand, solved in closed form by the law of cosines. The elbow
 // lies in the plane of the shoulder-target line and `pole`, on pole's side of the line (a right
