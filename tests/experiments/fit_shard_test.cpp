@@ -1,5 +1,6 @@
 // `chaserig fit DATASET --shard K/N`: the parser, slices that are disjoint and cover the dataset,
-// shards run at once giving byte for byte one whole run's derivatives (BIDS-valid), bad values.
+// shards run at once giving byte for byte one whole run's derivatives (BIDS-valid), bad values,
+// an empty shard.
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
@@ -125,6 +126,12 @@ TEST(FitShard, BadShardIsAUsageErrorNamingTheOption) {
   EXPECT_EQ(r.exit_code, 2) << r.output;
   EXPECT_THAT(r.output, HasSubstr("give a dataset folder")) << r.output;
   EXPECT_FALSE(fs::exists(dir.path() / "derivatives" / "chaserig-fit"));
+
+  // More shards than sessions (an array job sized for a bigger study): the empty one is no error.
+  const auto empty = run_command(kExe + " fit " + d + " --shard 2/2");
+  EXPECT_EQ(empty.exit_code, 0) << empty.output;
+  EXPECT_THAT(empty.output, HasSubstr("2/2: 0 of the dataset's 1 sessions"));
+  EXPECT_FALSE(fs::exists(dir.path() / "derivatives" / "chaserig-fit" / "sub-1"));
 }
 
 }  // namespace
