@@ -15,6 +15,7 @@ add_library(chaserig_experiments
   report_figures.cpp
   report_html.cpp
   report.cpp
+  report_reproduction.cpp
   command_report.cpp
   command_fit.cpp
   command_demo.cpp

@@ -14,6 +14,7 @@ void add_report_command(CLI::App& app) {
   struct Args {
     std::string input, out;
     double from_s = -1, length_s = 8.0;
+    std::uint64_t seed = 1;
   };
   auto a = std::make_shared<Args>();
   cmd->add_option("SESSION|DATASET", a->input,
@@ -27,10 +28,13 @@ void add_report_command(CLI::App& app) {
       ->check(CLI::NonNegativeNumber);
   cmd->add_option("--length", a->length_s, "Length of that stretch, s (default 8)")
       ->check(CLI::Range(0.5, 600.0));
+  cmd->add_option("--seed", a->seed,
+                  "Seed of the session reproduced from its fitted model (default 1)");
   cmd->callback([a] {
     ReportOptions o;
     if (a->from_s >= 0) o.from_s = a->from_s;
     o.length_s = a->length_s;
+    o.seed = a->seed;
     auto progress = Progress::on_stderr("report", "sessions");
     o.progress = &progress;
     const auto r = write_report(a->input, a->out, o);

@@ -9,7 +9,9 @@
 #include <sstream>
 
 #include "experiments/report_html.hpp"
+#include "experiments/report_reproduction.hpp"
 #include "experiments/session_fit.hpp"
+#include "experiments/session_input.hpp"
 #include "fitting/core/errors.hpp"
 #include "fitting/core/json_file.hpp"
 
@@ -68,8 +70,27 @@ void add_feature_figures(Built& b, const fitting::SubjectFeatures& features,
                             "bound +-eps_target(l): h l up to d, c beyond."});
 }
 
-Built session_report(const fs::path& input, const ReportOptions& options) {
-  const fs::path motion = motion_tsv_of_session(input);
+void add_reproduction(Built& b, const SessionAnalysis& a, const fitting::ModelFit& model,
+                      const TimeWindow& w, const fs::path& dir, std::uint64_t seed) {
+  const Reproduction r = reproduce_session(a, model, dir, seed);
+  SessionAnalysis reproduced;
+  reproduced.recording = acquisition::read_motion(r.motion_tsv);
+  b.figures.push_back(reproduction_figure(a, reproduced, w));
+  b.page.figures.push_back(
+      {"reproduction", "Recorded against reproduced",
+       "The session's own fitted model (model.json) run as the simulated subject under the "
+       "recorded targets (seed " +
+           std::to_string(seed) +
+           "; the session is in reproduced/), beside the recording. "
+           "The table below compares them (chaserig compare)."});
+  b.page.tables.push_back(
+      {"Recorded (A) against reproduced (B): two-sample Kolmogorov-Smirnov per feature",
+       {"feature", "KS D", "p", "n A", "n B", "median A", "median B", "unit"},
+       comparison_rows(r.comparison)});
+}
+
+Built session_report(const fs::path& input, const ReportOptions& options, const fs::path& staging) {
+  const fs::path motion = resolve_motion_tsv(input);
   const SessionAnalysis a = analyse_session(motion);
   const fitting::ModelFit model = model_of({&a}, motion.string());
 
@@ -107,6 +128,7 @@ Built session_report(const fs::path& input, const ReportOptions& options) {
                             "When each target T was shown, when each submovement ran to its F, "
                             "and which target each serves (arrows: reaction time)."});
   add_feature_figures(b, a.features, model);
+  if (options.reproduce) add_reproduction(b, a, model, w, staging, options.seed);
 
   b.page.tables.push_back(
       {"Model parameters", {"parameter", "value", "unit", "note"}, parameter_rows(model)});
@@ -246,14 +268,14 @@ ReportResult write_report(const fs::path& input, const fs::path& out_dir,
                       ": exists and is not a report (no index.html): choose another --out");
   }
   require_gnuplot();
-  Built b =
-      is_dataset_folder(input) ? dataset_report(input, options) : session_report(input, options);
   {
     std::error_code ec;
     fs::create_directories(target.parent_path(), ec);
     if (ec) throw OutputError(target.parent_path().string() + ": cannot create: " + ec.message());
   }
   StagingDir staging(target);
+  Built b = is_dataset_folder(input) ? dataset_report(input, options)
+                                     : session_report(input, options, staging.path());
   render_figures(b.figures, staging.path());
   write_file_atomically(staging.path() / "index.html", render_html(b.page, staging.path()));
   publish(staging.path(), target);

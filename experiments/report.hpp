@@ -2,6 +2,7 @@
 // every figure as SVG and PDF beside it; written atomically (a failure leaves nothing behind).
 #pragma once
 
+#include <cstdint>
 #include <filesystem>
 #include <optional>
 #include <string>
@@ -17,6 +18,9 @@ struct ReportOptions {
   std::optional<double> from_s;
   double length_s = 8.0;
   Progress* progress = nullptr;  // a dataset's sessions and subjects
+  // A session's report reproduces it from its fitted model (seeded) and compares the two.
+  bool reproduce = true;
+  std::uint64_t seed = 1;
 };
 
 struct ReportResult {

@@ -12,12 +12,9 @@
 
 namespace chaserig::experiments {
 
-// The _motion.tsv files directly in `folder` or in its motion/ folder (a session's), sorted.
+// The _motion.tsv files directly in `folder` or in its motion/ folder (a session's), sorted: a
+// folder without any is a dataset to the report.
 std::vector<std::filesystem::path> motion_files_of_folder(const std::filesystem::path& folder);
-
-// A SESSION argument: a _motion.tsv, or a session folder (DATASET/sub-ID/ses-ID or its motion/)
-// holding exactly one. Throws InputError naming the path otherwise.
-std::filesystem::path motion_tsv_of_session(const std::filesystem::path& session);
 
 struct SessionAnalysis {
   std::filesystem::path motion_tsv;
@@ -31,9 +28,9 @@ struct SessionAnalysis {
   std::string label() const;  // "sub-ID ses-ID"
 };
 
-// Reads the session and its events, reads its FIT_JSON or fits it (never writing into the
-// dataset). Throws InputError naming the file: a session without events (the report needs the
-// targets), one too short to fit, an unreadable file.
+// Reads the session and its events, and its fit (fit_of_session: an up-to-date FIT_JSON, else
+// fitted in memory, never written into the dataset). Throws InputError naming the file: a session
+// without events (the report needs the targets), one too short to fit, an unreadable file.
 SessionAnalysis analyse_session(const std::filesystem::path& motion_tsv);
 
 // The subject model of one or more analysed sessions; InputError naming `where` when the

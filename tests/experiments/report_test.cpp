@@ -19,7 +19,8 @@ using testing_support::run_command;
 
 const std::string kExe = CHASERIG_EXE;
 const std::vector<std::string> kSessionFigures = {
-    "speed", "path", "timing", "reaction_time", "duration_distance", "endpoint_error"};
+    "speed",          "path",        "timing", "reaction_time", "duration_distance",
+    "endpoint_error", "reproduction"};
 
 // What is left in `dir` besides `keep`: a failed report must leave no folder, partial or not.
 std::vector<std::string> leftovers(const fs::path& dir, const std::vector<std::string>& keep) {
@@ -106,6 +107,15 @@ TEST_F(Report, DemoSessionReportHasEveryFigureDrawnInChromium) {
   }
   // The fit chaserig demo wrote is the one reported.
   EXPECT_NE(html.find("derivatives/chaserig-fit"), std::string::npos);
+  // Recorded against reproduced: the compare table, every feature a row, the model and session.
+  for (const char* feature :
+       {"<td>duration</td>", "<td>peak_speed</td>", "<td>amplitude</td>", "<td>reaction_time</td>",
+        "<td>endpoint_error</td>", "<td>corrections</td>", "path distance (same targets)"}) {
+    EXPECT_NE(html.find(feature), std::string::npos) << feature;
+  }
+  EXPECT_TRUE(fs::exists(out / "model.json"));
+  EXPECT_TRUE(fs::exists(out / "reproduced" / "sub-demo" / "ses-01" / "motion" /
+                         "sub-demo_ses-01_task-chase_tracksys-sim_motion.tsv"));
 
   // One Chromium launch, one screenshot of the whole page.
   using namespace experiments;
