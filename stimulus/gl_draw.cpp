@@ -5,8 +5,6 @@
 #include <GL/gl.h>
 
 #include <cmath>
-#include <cstdint>
-#include <cstring>
 #include <numbers>
 
 namespace chaserig::stimulus {
@@ -17,59 +15,29 @@ constexpr int kDiscSides = 256;
 
 void set_colour(Rgb c) { glColor3ub(c.r, c.g, c.b); }
 
-// 5x7 glyphs, one byte per row from the top, bit 4 the leftmost dot.
-struct Glyph {
-  char c;
-  std::uint8_t rows[7];
-};
-constexpr Glyph kGlyphs[] = {
-    {'A', {0x0E, 0x11, 0x11, 0x1F, 0x11, 0x11, 0x11}},
-    {'B', {0x1E, 0x11, 0x11, 0x1E, 0x11, 0x11, 0x1E}},
-    {'C', {0x0E, 0x11, 0x10, 0x10, 0x10, 0x11, 0x0E}},
-    {'D', {0x1E, 0x11, 0x11, 0x11, 0x11, 0x11, 0x1E}},
-    {'E', {0x1F, 0x10, 0x10, 0x1E, 0x10, 0x10, 0x1F}},
-    {'F', {0x1F, 0x10, 0x10, 0x1E, 0x10, 0x10, 0x10}},
-    {'G', {0x0E, 0x11, 0x10, 0x17, 0x11, 0x11, 0x0F}},
-    {'H', {0x11, 0x11, 0x11, 0x1F, 0x11, 0x11, 0x11}},
-    {'I', {0x0E, 0x04, 0x04, 0x04, 0x04, 0x04, 0x0E}},
-    {'J', {0x07, 0x02, 0x02, 0x02, 0x02, 0x12, 0x0C}},
-    {'K', {0x11, 0x12, 0x14, 0x18, 0x14, 0x12, 0x11}},
-    {'L', {0x10, 0x10, 0x10, 0x10, 0x10, 0x10, 0x1F}},
-    {'M', {0x11, 0x1B, 0x15, 0x15, 0x11, 0x11, 0x11}},
-    {'N', {0x11, 0x11, 0x19, 0x15, 0x13, 0x11, 0x11}},
-    {'O', {0x0E, 0x11, 0x11, 0x11, 0x11, 0x11, 0x0E}},
-    {'P', {0x1E, 0x11, 0x11, 0x1E, 0x10, 0x10, 0x10}},
-    {'Q', {0x0E, 0x11, 0x11, 0x11, 0x15, 0x12, 0x0D}},
-    {'R', {0x1E, 0x11, 0x11, 0x1E, 0x14, 0x12, 0x11}},
-    {'S', {0x0F, 0x10, 0x10, 0x0E, 0x01, 0x01, 0x1E}},
-    {'T', {0x1F, 0x04, 0x04, 0x04, 0x04, 0x04, 0x04}},
-    {'U', {0x11, 0x11, 0x11, 0x11, 0x11, 0x11, 0x0E}},
-    {'V', {0x11, 0x11, 0x11, 0x11, 0x11, 0x0A, 0x04}},
-    {'W', {0x11, 0x11, 0x11, 0x15, 0x15, 0x15, 0x0A}},
-    {'X', {0x11, 0x11, 0x0A, 0x04, 0x0A, 0x11, 0x11}},
-    {'Y', {0x11, 0x11, 0x0A, 0x04, 0x04, 0x04, 0x04}},
-    {'Z', {0x1F, 0x01, 0x02, 0x04, 0x08, 0x10, 0x1F}},
-    {'0', {0x0E, 0x11, 0x13, 0x15, 0x19, 0x11, 0x0E}},
-    {'1', {0x04, 0x0C, 0x04, 0x04, 0x04, 0x04, 0x0E}},
-    {'2', {0x0E, 0x11, 0x01, 0x02, 0x04, 0x08, 0x1F}},
-    {'3', {0x1F, 0x02, 0x04, 0x02, 0x01, 0x11, 0x0E}},
-    {'4', {0x02, 0x06, 0x0A, 0x12, 0x1F, 0x02, 0x02}},
-    {'5', {0x1F, 0x10, 0x1E, 0x01, 0x01, 0x11, 0x0E}},
-    {'6', {0x06, 0x08, 0x10, 0x1E, 0x11, 0x11, 0x0E}},
-    {'7', {0x1F, 0x01, 0x02, 0x04, 0x08, 0x08, 0x08}},
-    {'8', {0x0E, 0x11, 0x11, 0x0E, 0x11, 0x11, 0x0E}},
-    {'9', {0x0E, 0x11, 0x11, 0x0F, 0x01, 0x02, 0x0C}},
-    {':', {0x00, 0x0C, 0x0C, 0x00, 0x0C, 0x0C, 0x00}},
-    {'.', {0x00, 0x00, 0x00, 0x00, 0x00, 0x0C, 0x0C}},
-    {',', {0x00, 0x00, 0x00, 0x00, 0x0C, 0x04, 0x08}},
-    {'-', {0x00, 0x00, 0x00, 0x1F, 0x00, 0x00, 0x00}},
-};
+// A texture of 8-bit rows as they are in memory, sampled nearest, so texels land on pixels.
+void upload(GLenum format, const GreyImage& image) {
+  glPixelStorei(GL_UNPACK_ALIGNMENT, 1);
+  glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_NEAREST);
+  glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_NEAREST);
+  glTexImage2D(GL_TEXTURE_2D, 0, static_cast<GLint>(format), image.width, image.height, 0, format,
+               GL_UNSIGNED_BYTE, image.pixels.data());
+}
 
-const Glyph* find_glyph(char c) {
-  for (const Glyph& g : kGlyphs) {
-    if (g.c == c) return &g;
-  }
-  return nullptr;  // space and anything unknown draw nothing
+// The bound texture 1:1 with its top-left at (u, v): texture row 0 is the image's top row.
+void draw_textured_quad(double u, double v, int width, int height) {
+  glEnable(GL_TEXTURE_2D);
+  glBegin(GL_QUADS);
+  glTexCoord2d(0, 0);
+  glVertex2d(u, v);
+  glTexCoord2d(1, 0);
+  glVertex2d(u + width, v);
+  glTexCoord2d(1, 1);
+  glVertex2d(u + width, v + height);
+  glTexCoord2d(0, 1);
+  glVertex2d(u, v + height);
+  glEnd();
+  glDisable(GL_TEXTURE_2D);
 }
 
 }  // namespace
@@ -123,48 +91,37 @@ void draw_grey_image(const GreyImage& image) {
   static GLuint texture = 0;
   if (texture == 0) glGenTextures(1, &texture);
   glBindTexture(GL_TEXTURE_2D, texture);
-  glPixelStorei(GL_UNPACK_ALIGNMENT, 1);
-  glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_NEAREST);
-  glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_NEAREST);
-  glTexImage2D(GL_TEXTURE_2D, 0, GL_LUMINANCE, image.width, image.height, 0, GL_LUMINANCE,
-               GL_UNSIGNED_BYTE, image.pixels.data());
+  upload(GL_LUMINANCE, image);
   glTexEnvi(GL_TEXTURE_ENV, GL_TEXTURE_ENV_MODE, GL_REPLACE);
-  glEnable(GL_TEXTURE_2D);
-  // Texture row 0 is the image's top row, drawn at v = 0: nearest sampling at pixel centres.
-  glBegin(GL_QUADS);
-  glTexCoord2d(0, 0);
-  glVertex2d(0, 0);
-  glTexCoord2d(1, 0);
-  glVertex2d(image.width, 0);
-  glTexCoord2d(1, 1);
-  glVertex2d(image.width, image.height);
-  glTexCoord2d(0, 1);
-  glVertex2d(0, image.height);
-  glEnd();
-  glDisable(GL_TEXTURE_2D);
+  draw_textured_quad(0, 0, image.width, image.height);
 }
 
-double text_width_px(const char* text, double dot_px) {
-  const auto n = static_cast<double>(std::strlen(text));
-  return n > 0 ? (n * 6 - 1) * dot_px : 0.0;
+CoverageTexture::CoverageTexture(const GreyImage& coverage)
+    : width_(coverage.width), height_(coverage.height) {
+  if (width_ == 0 || height_ == 0) return;  // nothing to draw
+  GLuint texture = 0;
+  glGenTextures(1, &texture);
+  texture_ = texture;
+  glBindTexture(GL_TEXTURE_2D, texture_);
+  upload(GL_ALPHA, coverage);
 }
 
-double draw_text(const char* text, double u, double v, double dot_px, Rgb colour) {
+CoverageTexture::~CoverageTexture() {
+  if (texture_ == 0) return;
+  const GLuint texture = texture_;
+  glDeleteTextures(1, &texture);
+}
+
+void CoverageTexture::draw(int u, int v, Rgb colour) const {
+  if (texture_ == 0) return;
+  glBindTexture(GL_TEXTURE_2D, texture_);
+  // The colour's alpha is the texel's coverage, blended over what is drawn.
+  glTexEnvi(GL_TEXTURE_ENV, GL_TEXTURE_ENV_MODE, GL_MODULATE);
   set_colour(colour);
-  double x = u;
-  for (const char* p = text; *p; ++p, x += 6 * dot_px) {
-    const Glyph* g = find_glyph(*p);
-    if (!g) continue;
-    for (int row = 0; row < 7; ++row) {
-      for (int col = 0; col < 5; ++col) {
-        if (g->rows[row] & (0x10 >> col)) {
-          glRectd(x + col * dot_px, v + row * dot_px, x + (col + 1) * dot_px,
-                  v + (row + 1) * dot_px);
-        }
-      }
-    }
-  }
-  return text_width_px(text, dot_px);
+  glEnable(GL_BLEND);
+  glBlendFunc(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA);
+  draw_textured_quad(u, v, width_, height_);
+  glDisable(GL_BLEND);
 }
 
 }  // namespace chaserig::stimulus

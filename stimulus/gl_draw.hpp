@@ -19,8 +19,23 @@ void fill_rect(double left_px, double top_px, double right_px, double bottom_px,
 void fill_bar(std::array<double, 2> a_px, std::array<double, 2> b_px, double width_px, Rgb colour);
 // A grey image 1:1 at the top-left corner, pixel for pixel (a calibration pattern).
 void draw_grey_image(const GreyImage& image);
-// Upper-case text in a 5x7 dot font, `dot_px` per dot, top-left at (u, v); returns its width.
-double draw_text(const char* text, double u_px, double v_px, double dot_px, Rgb colour);
-double text_width_px(const char* text, double dot_px);
+
+// A coverage image (text) kept in a texture, so a frame that shows it only draws one quad. The
+// window's context must be current when it is made, drawn and destroyed.
+class CoverageTexture {
+ public:
+  explicit CoverageTexture(const GreyImage& coverage);
+  ~CoverageTexture();
+  CoverageTexture(const CoverageTexture&) = delete;
+  CoverageTexture& operator=(const CoverageTexture&) = delete;
+  int width_px() const { return width_; }
+  int height_px() const { return height_; }
+  // `colour` blended over the frame by coverage, top-left at whole pixel (u, v), 1:1.
+  void draw(int u_px, int v_px, Rgb colour) const;
+
+ private:
+  unsigned texture_ = 0;
+  int width_ = 0, height_ = 0;
+};
 
 }  // namespace chaserig::stimulus

@@ -126,7 +126,10 @@ void GlWindow::on_key(GLFWwindow* w, int key, int, int action, int) {
   if (action == GLFW_REPEAT) return;
   InputEvent e;
   e.kind = InputEvent::Kind::Key;
-  e.key = key == GLFW_KEY_ESCAPE ? Key::Escape : key == GLFW_KEY_SPACE ? Key::Space : Key::Other;
+  e.key = key == GLFW_KEY_ESCAPE                              ? Key::Escape
+          : key == GLFW_KEY_SPACE                             ? Key::Space
+          : key == GLFW_KEY_ENTER || key == GLFW_KEY_KP_ENTER ? Key::Enter
+                                                              : Key::Other;
   e.pressed = action == GLFW_PRESS;
   self->received_.push_back(e);
 }

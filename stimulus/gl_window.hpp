@@ -38,7 +38,7 @@ struct WindowOptions {
   std::string title = "ChaseRig";
 };
 
-enum class Key { Escape, Space, Other };
+enum class Key { Escape, Space, Enter, Other };
 
 // Window input in window pixels (origin top-left, v down). Mouse buttons are the left button.
 struct InputEvent {

@@ -6,6 +6,7 @@
 #include <string>
 
 #include "acquisition/interrupt.hpp"
+#include "stimulus/font_file.hpp"
 #include "stimulus/gl_draw.hpp"
 
 namespace chaserig::stimulus {
@@ -13,8 +14,16 @@ namespace chaserig::stimulus {
 namespace {
 
 constexpr double kFallbackRefreshHz = 60.0;  // when the video mode reports no rate (Xvfb)
-constexpr Rgb kTextColour{200, 200, 200};
 constexpr Rgb kFeedbackColour{255, 200, 0};
+constexpr double kCountdownScale = 3.0;  // countdown digits, in text heights
+constexpr const char* kPausedText = "Paused: press Space to resume";
+constexpr const char* kIntroKeys = "Press Space to start. Space pauses, Esc ends and saves.";
+
+// Light grey on a dark background, dark grey on a light one.
+Rgb text_colour_on(Rgb background) {
+  const double luma = 0.2126 * background.r + 0.7152 * background.g + 0.0722 * background.b;
+  return luma > 128 ? Rgb{40, 40, 40} : Rgb{200, 200, 200};
+}
 
 std::string colour_text(Rgb c) {
   char s[8];
@@ -29,6 +38,8 @@ WindowPresenter::WindowPresenter(std::unique_ptr<GlWindow> window,
                                  std::vector<ScheduledTarget> schedule,
                                  WindowPresenterOptions options, acquisition::Clock& clock)
     : window_(std::move(window)),
+      text_(display, options.text_mm, find_font_file()),
+      text_colour_(text_colour_on(options.background)),
       display_(display),
       schedule_(std::move(schedule)),
       options_(options),
@@ -41,44 +52,63 @@ TimeNs WindowPresenter::frame_ns() const {
   return acquisition::ns_from_seconds(1.0 / hz);
 }
 
+std::string WindowPresenter::instructions() const {
+  if (instructions_) return *instructions_;
+  return options_.manual ? "Move the circle with the mouse."
+                         : "Chase the circle with your fingertip.\nKeep the tip on its centre.";
+}
+
+void WindowPresenter::flip_unlogged() {
+  if (capture_) last_frame_ = window_->read_back_buffer();
+  window_->flip(clock_);
+}
+
+MessageKey WindowPresenter::show_message(const std::string& text) {
+  MessageKey key = MessageKey::none;
+  for (const InputEvent& e : window_->poll_events()) {
+    if (e.kind != InputEvent::Kind::Key || !e.pressed) continue;
+    if (e.key == Key::Escape) key = MessageKey::quit;
+    if ((e.key == Key::Space || e.key == Key::Enter) && key == MessageKey::none) {
+      key = MessageKey::advance;
+    }
+  }
+  if (window_->close_requested()) key = MessageKey::quit;
+  begin_frame(display_.width_px, display_.height_px, options_.background);
+  text_.draw_centred(text, text_colour_);
+  flip_unlogged();
+  return key;
+}
+
 bool WindowPresenter::run_intro() {
   // The first frames of a context are slow (shader compilation in Mesa): spend them here, not on
-  // the first target.
-  // Everything is drawn once, in the background colour, so the scene's states are compiled.
+  // the first target. Everything is drawn once, in the background colour, so the scene's states
+  // are compiled, and the pause banner is rendered before any frame of the session needs it.
+  const std::string intro = instructions() + "\n\n" + kIntroKeys;
   for (int k = 0; k < 3; ++k) {
     begin_frame(display_.width_px, display_.height_px, options_.background);
     fill_disc(display_.width_px / 2.0, display_.height_px / 2.0, 50.0, options_.background);
     fill_ring(display_.width_px / 2.0, display_.height_px / 2.0, 6.0, 9.0, options_.background);
     fill_rect(0, 0, 20, 20, options_.background);
-    draw_text("0", 0, 0, 2, options_.background);
+    text_.draw_top(kPausedText, options_.background);
     present();
   }
   log_ = FrameLog(window_->nominal_refresh_hz());
   if (!options_.intro) return !quit_;
   const TimeNs frame_ns = this->frame_ns();
-  const double dot = std::max(2.0, std::round(display_.height_px / 150.0));
-  auto centred = [&](const char* text, double v) {
-    draw_text(text, (display_.width_px - text_width_px(text, dot)) / 2, v, dot, kTextColour);
-  };
   // A manual clock does not move by itself: step it a frame per flip, as a screen would.
   auto next_frame = [&] {
-    window_->flip(clock_);
+    flip_unlogged();
     if (clock_.is_manual()) clock_.sleep_until(clock_.now() + frame_ns);
   };
   for (bool begin = false; !begin;) {
     for (const InputEvent& e : window_->poll_events()) {
       if (e.kind != InputEvent::Kind::Key || !e.pressed) continue;
       if (e.key == Key::Escape) quit_ = true;
-      if (e.key == Key::Space) begin = true;
+      if (e.key == Key::Space || e.key == Key::Enter) begin = true;
     }
     if (quit_ || window_->close_requested() || acquisition::interrupt_requested()) return false;
     begin_frame(display_.width_px, display_.height_px, options_.background);
-    const double mid = display_.height_px / 2.0;
-    centred(
-        options_.manual ? "MOVE THE CIRCLE WITH THE MOUSE" : "CHASE THE CIRCLE WITH YOUR FINGERTIP",
-        mid - 30 * dot);
-    centred("KEEP THE TIP ON ITS CENTRE", mid - 18 * dot);
-    centred("SPACE: START OR PAUSE    ESC: END AND SAVE", mid + 6 * dot);
+    text_.draw_centred(intro, text_colour_);
     next_frame();
   }
   const TimeNs countdown_end = clock_.now() + acquisition::ns_from_seconds(options_.countdown_s);
@@ -89,9 +119,7 @@ bool WindowPresenter::run_intro() {
     if (quit_ || window_->close_requested() || acquisition::interrupt_requested()) return false;
     begin_frame(display_.width_px, display_.height_px, options_.background);
     const int left = static_cast<int>(std::ceil(acquisition::seconds_from_ns(countdown_end - now)));
-    const std::string digits = std::to_string(left);
-    draw_text(digits.c_str(), (display_.width_px - text_width_px(digits.c_str(), 4 * dot)) / 2,
-              display_.height_px / 2.0 - 14 * dot, 4 * dot, kTextColour);
+    text_.draw_centred(std::to_string(left), text_colour_, kCountdownScale);
     next_frame();
   }
   return true;
@@ -186,11 +214,7 @@ void WindowPresenter::draw_scene() {
     const double side = std::round(options_.photodiode_mm * 1e-3 * px_per_m);
     fill_rect(0, 0, side, side, changes_ % 2 ? Rgb{255, 255, 255} : Rgb{0, 0, 0});
   }
-  if (paused_) {
-    const char* text = "PAUSED - SPACE TO RESUME";
-    const double dot = std::max(2.0, std::round(display_.height_px / 300.0));
-    draw_text(text, (display_.width_px - text_width_px(text, dot)) / 2, 4 * dot, dot, kTextColour);
-  }
+  if (paused_) text_.draw_top(kPausedText, text_colour_);
 }
 
 FlipStamp WindowPresenter::present() {
@@ -253,6 +277,10 @@ nlohmann::json WindowPresenter::session_facts() const {
            {{"Diameter_mm", options_.target_diameter_mm},
             {"Colour", colour_text(options_.target_colour)},
             {"Background", colour_text(options_.background)}}},
+          {"Text",
+           {{"CapHeight_mm", options_.text_mm},
+            {"CapHeight_px", text_.cap_height_px()},
+            {"Font", text_.font_file()}}},
           {"Photodiode",
            options_.photodiode ? nlohmann::json(options_.photodiode_mm) : nlohmann::json("off")}};
 }

@@ -4,12 +4,14 @@
 
 #include <memory>
 #include <optional>
+#include <string>
 
 #include "acquisition/clock.hpp"
 #include "stimulus/colour.hpp"
 #include "stimulus/frame_log.hpp"
 #include "stimulus/gl_window.hpp"
 #include "stimulus/presenter.hpp"
+#include "stimulus/screen_text.hpp"
 
 namespace chaserig::stimulus {
 
@@ -26,15 +28,22 @@ struct WindowPresenterOptions {
   bool intro = true;  // instruction screen (until Space) and countdown
   double countdown_s = 3.0;
   bool feedback_cursor = false;  // a ring at the tracked fingertip
+  // The height of a capital letter in the instructions and messages, on the glass: 10 mm reads
+  // easily at arm's length and is still legible from 3 m.
+  double text_mm = 10.0;
 };
 
 class WindowPresenter final : public Presenter {
  public:
   // `clock` is the rig clock (steady for a live run, manual in tests, which then advance it).
+  // Throws std::runtime_error when no font can be found for the text.
   WindowPresenter(std::unique_ptr<GlWindow> window, calibration::DisplayGeometry display,
                   std::vector<ScheduledTarget> schedule, WindowPresenterOptions options,
                   acquisition::Clock& clock);
 
+  void set_instructions(const std::string& text) override { instructions_ = text; }
+  bool has_screen() const override { return true; }
+  MessageKey show_message(const std::string& text) override;
   bool run_intro() override;
   void start(TimeNs session_start_ns) override;
   void update(TimeNs now) override;
@@ -65,9 +74,15 @@ class WindowPresenter final : public Presenter {
   void move_manual_target(double u_px, double v_px);
   void draw_scene();
   FlipStamp present();
+  // A frame outside the session (intro, messages): flipped, not logged.
+  void flip_unlogged();
+  std::string instructions() const;
   TimeNs frame_ns() const;  // the nominal frame period, or the fallback's
 
   std::unique_ptr<GlWindow> window_;
+  ScreenText text_;  // after the window: its textures go while the context is still there
+  Rgb text_colour_;
+  std::optional<std::string> instructions_;
   calibration::DisplayGeometry display_;
   std::vector<ScheduledTarget> schedule_;
   WindowPresenterOptions options_;

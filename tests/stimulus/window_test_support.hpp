@@ -1,5 +1,5 @@
-// Helpers for the window tests: a small windowed presenter on the test's Xvfb, and pixel
-// measurements on read-back frames.
+// Helpers for the window tests: a small windowed presenter on the test's Xvfb, screenshots, and
+// pixel measurements on read-back frames.
 #pragma once
 
 #include <array>
@@ -21,5 +21,13 @@ struct Blob {
   std::size_t pixels;
 };
 std::optional<Blob> find_colour(const stimulus::RgbImage& image, stimulus::Rgb colour);
+
+// What the X server shows on its whole root window (the screen), as a user would see it.
+stimulus::RgbImage x_screenshot();
+
+// The box around every pixel that is not `background` (pixel corners at integers: left, top,
+// right, bottom); nullopt when there is none.
+std::optional<std::array<int, 4>> ink_box(const stimulus::RgbImage& image,
+                                          stimulus::Rgb background);
 
 }  // namespace chaserig::testing
