@@ -311,6 +311,10 @@ std::vector<cal::PointPair> capture_live(const PointsOptions& o) {
   const cal::DisplayGeometry display =
       window ? stimulus::window_display(*window, file_display, o.display)
              : file_display.value_or(cal::DisplayGeometry{});
+  if (window) {
+    stimulus::print_display_size(
+        display, stimulus::window_display_size(*window, file_display, o.display), std::cerr);
+  }
   const auto targets = cal::point_targets(display, o.targets, o.margin_mm * 1e-3);
 
   const std::unique_ptr<acq::Clock> clock =
@@ -510,7 +514,10 @@ void add_calibrate_command(CLI::App& app) {
   points->add_option("--timeout-s", p->capture.timeout_s, "Live: skip a target after this")
       ->capture_default_str()
       ->check(CLI::Range(1.0, 3600.0));
-  points->add_option("--display", p->display, "Live: display geometry JSON")
+  points
+      ->add_option("--display", p->display,
+                   "Live: display geometry JSON (default: with a window, the size the monitor "
+                   "reports; headless, the paper's 40-inch 1920x1080 panel)")
       ->check(CLI::ExistingFile);
   points->add_option("--seed", p->seed, "Live: seed for a simulated device (default: a fresh one)");
   add_presenter_options(points, p->presenter);

@@ -15,6 +15,7 @@
 #include "experiments/camera_latency.hpp"
 #include "experiments/camera_latency_file.hpp"
 #include "experiments/commands.hpp"
+#include "experiments/presenter_choice.hpp"
 #include "experiments/run_seed.hpp"
 #include "experiments/window_flash_display.hpp"
 #include "fitting/core/json_file.hpp"
@@ -29,7 +30,7 @@ struct LatencyArgs {
   std::string device;
   int flashes = 30;
   std::optional<std::uint64_t> seed;
-  int monitor = 0;
+  WindowChoice window;
   double patch_mm = 0;
   double timeout_s = 1.0;
   std::string out = ".";
@@ -53,9 +54,9 @@ std::unique_ptr<camera::FrameTransport> open_camera(const std::string& device, i
   return transport;
 }
 
-stimulus::GlWindow open_window(int monitor) {
+stimulus::GlWindow open_window(const WindowChoice& choice) {
   stimulus::WindowOptions w;
-  w.monitor = monitor;
+  w.monitor = choice.monitor_index();
   w.title = "ChaseRig camera latency";
   try {
     return stimulus::GlWindow(w);
@@ -103,7 +104,7 @@ void run(const LatencyArgs& a) {
   // The camera first: a missing one is reported without a window flashing up.
   int index = 0;
   const auto transport = open_camera(a.device, index, clock);
-  stimulus::GlWindow window = open_window(a.monitor);
+  stimulus::GlWindow window = open_window(a.window);
   WindowFlashDisplay display(window, clock, patch_px(window, a.patch_mm));
 
   LatencySetup setup;
@@ -147,9 +148,7 @@ void add_camera_latency_command(CLI::App& app) {
       ->check(CLI::Range(1, 1000))
       ->capture_default_str();
   cmd->add_option("--seed", a->seed, "Seed of the dark intervals (default: a fresh one)");
-  cmd->add_option("--monitor", a->monitor, "Fullscreen on this monitor")
-      ->check(CLI::Range(0, 63))
-      ->capture_default_str();
+  add_window_options(cmd, a->window);
   cmd->add_option("--patch-mm", a->patch_mm,
                   "A centred square of this side flashes (default: "
                   "the whole screen)")

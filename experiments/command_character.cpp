@@ -7,6 +7,7 @@
 #include "acquisition/clock.hpp"
 #include "calibration/display_geometry.hpp"
 #include "experiments/commands.hpp"
+#include "experiments/presenter_choice.hpp"
 #include "fitting/model_params.hpp"
 #include "stimulus/character_scene.hpp"
 #include "stimulus/gl_window.hpp"
@@ -19,15 +20,15 @@ void add_character_command(CLI::App& app) {
       "character", "Watch the chasing model's arm chase a target you move with the mouse");
   auto model = std::make_shared<std::string>();
   auto display = std::make_shared<std::string>();
-  auto monitor = std::make_shared<int>(-1);
+  auto window_choice = std::make_shared<WindowChoice>();
   auto seed = std::make_shared<std::uint64_t>(1);
   auto duration = std::make_shared<double>(0.0);
   cmd->add_option("--model", *model, "Model JSON (default: the paper's fitted values)")
       ->check(CLI::ExistingFile);
-  cmd->add_option("--display", *display, "Display geometry JSON (default: the monitor's)")
+  cmd->add_option("--display", *display,
+                  "Display geometry JSON (default: the size the monitor reports)")
       ->check(CLI::ExistingFile);
-  cmd->add_option("--monitor", *monitor, "Fullscreen on this monitor; default windowed")
-      ->check(CLI::Range(0, 63));
+  add_window_options(cmd, *window_choice);
   cmd->add_option("--seed", *seed, "Seed of the model's jitter")->capture_default_str();
   cmd->add_option("--duration", *duration, "End after this many seconds (default: at Esc)")
       ->check(CLI::Range(0.0, 24 * 3600.0));
@@ -36,9 +37,7 @@ void add_character_command(CLI::App& app) {
         model->empty() ? fitting::ModelParams{} : fitting::load_model(*model);
     std::optional<calibration::DisplayGeometry> file;
     if (!display->empty()) file = calibration::load_display(*display);
-    std::optional<int> mon;
-    if (*monitor >= 0) mon = *monitor;
-    const auto window_options = stimulus::window_options_for(mon, file);
+    const auto window_options = stimulus::window_options_for(window_choice->monitor_index(), file);
     std::optional<stimulus::GlWindow> window_slot;
     try {
       window_slot.emplace(window_options);
@@ -50,6 +49,8 @@ void add_character_command(CLI::App& app) {
     }
     stimulus::GlWindow& window = *window_slot;
     const calibration::DisplayGeometry d = stimulus::window_display(window, file, *display);
+    stimulus::print_display_size(d, stimulus::window_display_size(window, file, *display),
+                                 std::cerr);
     acquisition::SteadyClock clock;
     stimulus::CharacterScene scene(window, d, params, *seed, clock);
     std::cout << "character: click or drag to move the target; Esc ends\n";

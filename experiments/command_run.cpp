@@ -44,7 +44,9 @@ void add_run_command(CLI::App& app) {
   auto seed = std::make_shared<std::optional<std::uint64_t>>();
   cmd->add_option("--seed", *seed,
                   "Seed of the schedule and of a simulated subject (default: a fresh one)");
-  cmd->add_option("--display", *display, "Display geometry JSON (default: 40-inch 1920x1080)")
+  cmd->add_option("--display", *display,
+                  "Display geometry JSON (default: with a window, the size the monitor reports, "
+                  "checked and recorded; headless, the paper's 40-inch 1920x1080 panel)")
       ->check(CLI::ExistingFile);
   cmd->add_option("--min-interval", req->schedule.min_interval_s, "Shortest jump interval, s")
       ->check(CLI::Range(0.001, 3600.0));
@@ -82,6 +84,10 @@ void add_run_command(CLI::App& app) {
       ->capture_default_str();
   cmd->add_flag("--feedback", w.feedback_cursor, "Show a cursor at the tracked fingertip");
   cmd->add_flag("--no-intro", *no_intro, "Skip the instruction screen and countdown");
+  cmd->add_option("--text-mm", w.text_mm,
+                  "Height of a capital letter in the instructions and messages, mm")
+      ->check(CLI::Range(1.0, 200.0))
+      ->capture_default_str();
   cmd->add_option("--countdown", w.countdown_s, "Countdown before the first target, s")
       ->check(CLI::Range(0.0, 60.0))
       ->capture_default_str();

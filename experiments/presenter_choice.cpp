@@ -5,14 +5,32 @@
 
 namespace chaserig::experiments {
 
-PresenterChoice PresenterOptions::choice() const {
-  return presenter == "window"     ? PresenterChoice::Window
-         : presenter == "headless" ? PresenterChoice::Headless
-                                   : PresenterChoice::Auto;
+std::optional<int> WindowChoice::monitor_index() const {
+  return windowed ? std::nullopt : std::optional<int>(monitor);
 }
 
-std::optional<int> PresenterOptions::monitor_index() const {
-  return monitor >= 0 ? std::optional<int>(monitor) : std::nullopt;
+void add_window_options(CLI::App* cmd, WindowChoice& choice) {
+  auto* monitor = cmd->add_option_function<int>(
+                         "--monitor",
+                         [&choice](const int& n) {
+                           choice.monitor = n;
+                           choice.given = true;
+                         },
+                         "Fullscreen on this monitor (default 0, the primary)")
+                      ->check(CLI::Range(0, 63));
+  cmd->add_flag_function(
+         "--windowed",
+         [&choice](std::int64_t) {
+           choice.windowed = true;
+           choice.given = true;
+         },
+         "A window (the display file's size, else 1280x720) instead of fullscreen")
+      ->excludes(monitor);
+}
+
+PresenterChoice PresenterOptions::choice() const {
+  if (presenter == "headless") return PresenterChoice::Headless;
+  return presenter == "window" || window.given ? PresenterChoice::Window : PresenterChoice::Auto;
 }
 
 void add_presenter_options(CLI::App* cmd, PresenterOptions& options) {
@@ -20,9 +38,7 @@ void add_presenter_options(CLI::App* cmd, PresenterOptions& options) {
                   "window, headless, or auto: the window when a display is present")
       ->check(CLI::IsMember({"auto", "window", "headless"}))
       ->capture_default_str();
-  cmd->add_option("--monitor", options.monitor,
-                  "Fullscreen on this monitor (0 = primary); default windowed")
-      ->check(CLI::Range(0, 63));
+  add_window_options(cmd, options.window);
 }
 
 std::unique_ptr<stimulus::GlWindow> open_window(
@@ -32,7 +48,7 @@ std::unique_ptr<stimulus::GlWindow> open_window(
   try {
     return std::make_unique<stimulus::GlWindow>(stimulus::window_options_for(monitor, file));
   } catch (const stimulus::DisplayUnavailable&) {
-    if (choice == PresenterChoice::Window || monitor) throw;
+    if (choice == PresenterChoice::Window) throw;
     return nullptr;
   }
 }

@@ -107,11 +107,14 @@ RunResult run_session(const RunRequest& req) {
     throw stimulus::DisplayUnavailable("--schedule manual needs a display for its window");
   }
   calibration::DisplayGeometry display;
+  const std::string display_file_name = req.display_file ? req.display_file->string() : "";
+  stimulus::DisplaySize display_size = stimulus::default_display_size();
   if (window) {
-    display = stimulus::window_display(*window, file_display,
-                                       req.display_file ? req.display_file->string() : "");
+    display = stimulus::window_display(*window, file_display, display_file_name);
+    display_size = stimulus::window_display_size(*window, file_display, display_file_name);
   } else if (file_display) {
     display = *file_display;
+    display_size = stimulus::file_display_size(display_file_name);
   }
 
   // A window follows real time: its frames are the world's.
@@ -140,6 +143,11 @@ RunResult run_session(const RunRequest& req) {
   if (recorded && !window && !file_display && recorded->display.is_object()) {
     display = calibration::display_from_json(recorded->display,
                                              info.uri + ": the recording's ChaseRig.Display");
+    display_size = {"the replayed recording's ChaseRig.Display", {}};
+  }
+  // A window's size is what the subject sees at, so where it came from is said aloud.
+  if (window || !display_size.warnings.empty()) {
+    stimulus::print_display_size(display, display_size, std::cerr);
   }
 
   std::optional<double> end_s = req.duration_s;
@@ -209,6 +217,7 @@ RunResult run_session(const RunRequest& req) {
       {"Device", req.device_uri},
       {"Seed", req.seed},
       {"Presenter", presenter_name},
+      {"DisplaySize", display_size.to_json()},
       {"Pacing", realtime ? "realtime" : "asap"},
       {"Acquisition", threaded ? "acquisition thread, bounded queue"
                                : "inline on a manual clock (the samples' times set the pace)"},

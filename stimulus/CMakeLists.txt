@@ -19,6 +19,7 @@ add_library(chaserig_stimulus
   gl_draw.cpp
   frame_log.cpp
   window_display.cpp
+  display_size.cpp
   window_presenter.cpp
   font_file.cpp
   text_raster.cpp

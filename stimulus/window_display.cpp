@@ -43,4 +43,14 @@ calibration::DisplayGeometry window_display(const GlWindow& w,
   return d;
 }
 
+DisplaySize window_display_size(const GlWindow& w,
+                                const std::optional<calibration::DisplayGeometry>& file,
+                                const std::string& file_name) {
+  if (file) return file_display_size(file_name);
+  DisplaySize s = monitor_display_size(w.monitor_width_px(), w.monitor_height_px(),
+                                       w.monitor_width_mm(), w.monitor_height_mm());
+  if (!w.fullscreen()) s.source += ", scaled to the window's pixels";
+  return s;
+}
+
 }  // namespace chaserig::stimulus

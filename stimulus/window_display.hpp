@@ -6,6 +6,7 @@
 #include <string>
 
 #include "calibration/display_geometry.hpp"
+#include "stimulus/display_size.hpp"
 #include "stimulus/gl_window.hpp"
 
 namespace chaserig::stimulus {
@@ -20,5 +21,10 @@ WindowOptions window_options_for(std::optional<int> monitor,
 calibration::DisplayGeometry window_display(const GlWindow& window,
                                             const std::optional<calibration::DisplayGeometry>& file,
                                             const std::string& file_name);
+
+// Where window_display() took the size from: the file, or the monitor's report (checked).
+DisplaySize window_display_size(const GlWindow& window,
+                                const std::optional<calibration::DisplayGeometry>& file,
+                                const std::string& file_name);
 
 }  // namespace chaserig::stimulus

@@ -14,7 +14,8 @@ add_dependencies(test_experiments_realtime chaserig)
 target_compile_definitions(test_experiments_realtime PRIVATE
   CHASERIG_EXE="$<TARGET_FILE:chaserig>"
   CHASERIG_TOOLS="$ENV{CHASERIG_TOOLS}")
-# The chaserig program's runs with a window, under the test's own Xvfb (one process, one server).
+# The chaserig program's runs with a window, under the test's own Xvfb (one process, one server),
+# and the window flags that choose it.
 chaserig_test(experiments_window WINDOW SERIAL
-  SOURCES window_run_test.cpp window_calibration_test.cpp
+  SOURCES window_run_test.cpp window_calibration_test.cpp presenter_choice_test.cpp
   LIBS chaserig_experiments chaserig_window_test_support)

@@ -75,6 +75,50 @@ TEST(WindowRun, EventsCarryFramesAndTheSidecarTheFrameFacts) {
   EXPECT_TRUE(fs::exists(*result.frame_log));
 }
 
+TEST(WindowRun, FullscreenRunSaysWhereItsDisplaySizeCameFromAndDoubtsXvfbs) {
+  RunRequest r = window_request(fresh_dataset("window-fullscreen"));
+  r.monitor = 0;
+  r.duration_s = 0.3;
+  ::testing::internal::CaptureStderr();
+  const RunResult result = run_session(r);
+  const std::string err = ::testing::internal::GetCapturedStderr();
+  EXPECT_NE(err.find("display   0.508 x 0.285 m, 1920 x 1080 px (0.265 mm/px), from the "
+                     "monitor's own report"),
+            std::string::npos)
+      << err;
+  EXPECT_NE(err.find("warning   display size: the monitor's size is exactly 96 dpi"),
+            std::string::npos)
+      << err;
+  const auto rig = read_json_file(result.paths.events_json())["ChaseRig"];
+  EXPECT_EQ(rig["Fullscreen"], true);
+  EXPECT_EQ(rig["Display"]["width_px"], 1920);
+  EXPECT_EQ(rig["Display"]["height_px"], 1080);
+  const auto& size = rig["DisplaySize"];
+  EXPECT_NE(size["Source"].get<std::string>().find("EDID"), std::string::npos) << size;
+  ASSERT_EQ(size["Warnings"].size(), 1u) << size;
+  EXPECT_NE(size["Warnings"][0].get<std::string>().find("Xvfb"), std::string::npos) << size;
+  EXPECT_NEAR(rig["Text"]["CapHeight_px"].get<double>(), 10.0 / (285.0 / 1080), 1e-9);
+}
+
+TEST(WindowRun, ADisplayFileIsNamedAsTheSizesSource) {
+  const fs::path dataset = fresh_dataset("window-display-file");
+  fs::create_directories(dataset.parent_path());
+  const fs::path display = dataset.parent_path() / "window-display-file.json";
+  std::ofstream(display) << R"({"width_px": 1280, "height_px": 720, "width_m": 0.64, )"
+                         << R"("height_m": 0.36})";
+  RunRequest r = window_request(dataset);
+  r.display_file = display;
+  r.duration_s = 0.3;
+  ::testing::internal::CaptureStderr();
+  const RunResult result = run_session(r);
+  const std::string err = ::testing::internal::GetCapturedStderr();
+  EXPECT_NE(err.find("from the display file " + display.string()), std::string::npos) << err;
+  EXPECT_EQ(err.find("warning"), std::string::npos) << err;
+  const auto rig = read_json_file(result.paths.events_json())["ChaseRig"];
+  EXPECT_EQ(rig["DisplaySize"]["Source"], "the display file " + display.string());
+  EXPECT_EQ(rig["Fullscreen"], false);
+}
+
 // A capture frame placed as a tracker would be, and its calibration (capture -> screen).
 constexpr const char* kTrackerFrame =
     "frame_x_mm=300&frame_y_mm=-200&frame_z_mm=700&frame_rz_deg=35";

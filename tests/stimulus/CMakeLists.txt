@@ -1,6 +1,7 @@
 chaserig_test(stimulus
   SOURCES schedule_test.cpp headless_presenter_test.cpp
     frame_log_test.cpp tag_pattern_test.cpp text_raster_test.cpp
+    display_size_test.cpp
   LIBS chaserig_stimulus apriltag::apriltag apriltag::apriltag-utils)
 
 # Window tests: the test process starts its own Xvfb (xvfb_display.cpp) and stops it, so they
