@@ -11,6 +11,7 @@
 #include "calibration/display_geometry.hpp"
 #include "experiments/commands.hpp"
 #include "experiments/session_input.hpp"
+#include "experiments/presenter_choice.hpp"
 #include "fitting/model_params.hpp"
 #include "stimulus/character_scene.hpp"
 #include "stimulus/gl_window.hpp"
@@ -25,7 +26,7 @@ void add_character_command(CLI::App& app) {
       "targets), or replay a session's path");
   auto model = std::make_shared<std::string>();
   auto display = std::make_shared<std::string>();
-  auto monitor = std::make_shared<int>(-1);
+  auto window_choice = std::make_shared<WindowChoice>();
   auto seed = std::make_shared<std::uint64_t>(1);
   auto duration = std::make_shared<double>(0.0);
   auto targets = std::make_shared<std::string>();
@@ -36,10 +37,10 @@ void add_character_command(CLI::App& app) {
                             1e3 * fitting::ArmLengths{}.hand_m});
   cmd->add_option("--model", *model, "Model JSON (default: the paper's fitted values)")
       ->check(CLI::ExistingFile);
-  cmd->add_option("--display", *display, "Display geometry JSON (default: the monitor's)")
+  cmd->add_option("--display", *display,
+                  "Display geometry JSON (default: the size the monitor reports)")
       ->check(CLI::ExistingFile);
-  cmd->add_option("--monitor", *monitor, "Fullscreen on this monitor; default windowed")
-      ->check(CLI::Range(0, 63));
+  add_window_options(cmd, *window_choice);
   cmd->add_option("--seed", *seed, "Seed of the model's jitter")->capture_default_str();
   cmd->add_option("--duration", *duration, "End after this many seconds (default: at Esc)")
       ->check(CLI::Range(0.0, 24 * 3600.0));
@@ -90,9 +91,7 @@ void add_character_command(CLI::App& app) {
         model->empty() ? fitting::ModelParams{} : fitting::load_model(*model);
     std::optional<calibration::DisplayGeometry> file;
     if (!display->empty()) file = calibration::load_display(*display);
-    std::optional<int> mon;
-    if (*monitor >= 0) mon = *monitor;
-    const auto window_options = stimulus::window_options_for(mon, file);
+    const auto window_options = stimulus::window_options_for(window_choice->monitor_index(), file);
     std::optional<stimulus::GlWindow> window_slot;
     try {
       window_slot.emplace(window_options);
@@ -104,6 +103,8 @@ void add_character_command(CLI::App& app) {
     }
     stimulus::GlWindow& window = *window_slot;
     const calibration::DisplayGeometry d = stimulus::window_display(window, file, *display);
+    stimulus::print_display_size(d, stimulus::window_display_size(window, file, *display),
+                                 std::cerr);
     acquisition::SteadyClock clock;
     const bool replaying = !options.schedule.empty();
     stimulus::CharacterScene scene(window, d, params, *seed, clock, std::move(options));
