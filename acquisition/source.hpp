@@ -9,6 +9,7 @@
 #include <string>
 #include <vector>
 
+#include "acquisition/dataset/bids_paths.hpp"
 #include "acquisition/dataset/position_frame.hpp"
 #include "acquisition/dataset/target_event.hpp"
 #include "acquisition/frame_mapping.hpp"
@@ -54,6 +55,11 @@ struct SessionOutput {
   // on the rig clock relative to the driver's start() (the session start), so that `replay:` of
   // the file through the same parser gives the same samples. A replay does not write one again.
   bool keep_raw = true;
+  std::optional<int> run;  // a study's block: the run entity of every file the device writes
+
+  SessionPaths paths(std::string tracksys) const {
+    return SessionPaths{dataset, subject, session, std::move(tracksys), run};
+  }
 };
 
 struct SourceContext {

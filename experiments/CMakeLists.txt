@@ -28,11 +28,20 @@ add_library(chaserig_experiments
   camera_latency_file.cpp
   window_flash_display.cpp
   command_camera_latency.cpp
+  protocol.cpp
+  study_dataset.cpp
+  terminal_keys.cpp
+  operator_console.cpp
+  study_summary.cpp
+  study_runner.cpp
 )
 target_include_directories(chaserig_experiments PUBLIC ${CHASERIG_SOURCE_ROOT})
+# toml++ (Debian's libtomlplusplus-dev) for study protocols, through its pkg-config file.
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(TOMLPLUSPLUS REQUIRED IMPORTED_TARGET tomlplusplus)
 target_link_libraries(chaserig_experiments PUBLIC CLI11::CLI11 chaserig_stimulus chaserig_devices chaserig_device_camera chaserig_usb chaserig_acquisition
   chaserig_calibration chaserig_fitting
-  PRIVATE chaserig_warnings)
+  PRIVATE chaserig_warnings PkgConfig::TOMLPLUSPLUS)
 
 add_executable(chaserig main.cpp)
 target_link_libraries(chaserig PRIVATE chaserig_experiments chaserig_warnings)

@@ -10,22 +10,12 @@
 #include "experiments/run_seed.hpp"
 #include "experiments/session_fit.hpp"
 #include "experiments/session_runner.hpp"
+#include "experiments/study_dataset.hpp"
 #include "fitting/core/json_file.hpp"
 
 namespace chaserig::experiments {
 
 namespace {
-
-// The first session label not yet recorded for the demo subject, so demo can be rerun.
-std::string next_free_session(const std::filesystem::path& dataset, const std::string& subject) {
-  for (int i = 1;; ++i) {
-    char label[16];
-    std::snprintf(label, sizeof label, "%02d", i);
-    if (!std::filesystem::exists(dataset / ("sub-" + subject) / (std::string("ses-") + label))) {
-      return label;
-    }
-  }
-}
 
 // The simulated subject's parameters beside those recovered from its session.
 void print_parameter_table(const fitting::ModelParams& truth, const fitting::ModelFit& fit,

@@ -81,7 +81,7 @@ void add_import_command(CLI::App& app) {
     o.pos_scale = a->pos_unit == "mm" ? 1e-3 : a->pos_unit == "cm" ? 1e-2 : 1.0;
     o.skip_rows = a->skip;
     o.position_frame = *acquisition::position_frame_from_string(a->frame);
-    const acquisition::SessionPaths out{a->out, a->subject, a->session, "imported"};
+    const acquisition::SessionPaths out{a->out, a->subject, a->session, "imported", std::nullopt};
     const auto r = acquisition::import_csv(a->file, o, out);
     for (const auto& w : r.warnings) std::cerr << "chaserig: warning: " << w << "\n";
     std::cout << "motion    " << r.paths.motion_tsv().string() << "\n"

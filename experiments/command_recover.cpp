@@ -20,11 +20,13 @@ void add_recover_command(CLI::App& app) {
     const auto r = acquisition::recover_session(*dir);
     // A driver may have left files of its own in parts (the simulator's ground truth): what
     // reached the disk is kept.
-    const auto paths = acquisition::paths_from_motion_tsv(r.motion_files.front());
-    for (const auto& scheme : acquisition::builtin_schemes()) {
-      if (!scheme.recover) continue;
-      for (const auto& file : scheme.recover(paths)) {
-        std::cout << "truth     " << file.string() << " (completed from what reached the disk)\n";
+    for (const auto& motion : r.motion_files) {
+      const auto paths = acquisition::paths_from_motion_tsv(motion);
+      for (const auto& scheme : acquisition::builtin_schemes()) {
+        if (!scheme.recover) continue;
+        for (const auto& file : scheme.recover(paths)) {
+          std::cout << "truth     " << file.string() << " (completed from what reached the disk)\n";
+        }
       }
     }
     if (r.state == acquisition::SessionState::ClosedNormally) {

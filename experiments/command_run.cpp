@@ -1,4 +1,6 @@
 // `chaserig run`: record one session from a device into a Motion-BIDS dataset.
+#include <unistd.h>
+
 #include <CLI/CLI.hpp>
 #include <cctype>
 #include <cstdint>
@@ -8,6 +10,7 @@
 #include "experiments/commands.hpp"
 #include "experiments/run_seed.hpp"
 #include "experiments/session_runner.hpp"
+#include "experiments/study_runner.hpp"
 #include "stimulus/colour.hpp"
 
 namespace chaserig::experiments {
@@ -19,7 +22,16 @@ void add_run_command(CLI::App& app) {
   auto jumps = std::make_shared<int>(0);
   auto display = std::make_shared<std::string>();
   auto margin_mm = std::make_shared<double>(50.0);
-  cmd->add_option("--device", req->device_uri, "Device URI (see chaserig devices)")->required();
+  auto study = std::make_shared<StudyRequest>();
+  auto protocol = std::make_shared<std::string>();
+  auto* device = cmd->add_option("--device", req->device_uri, "Device URI (see chaserig devices)");
+  auto* protocol_opt =
+      cmd->add_option("--protocol", *protocol,
+                      "Study protocol TOML: its blocks recorded as runs of one session, the next "
+                      "free session label unless --session (annotated example: "
+                      "experiments/protocols/example.toml)")
+          ->check(CLI::ExistingFile);
+  device->excludes(protocol_opt);
   cmd->add_option("--out", req->dataset, "Dataset folder (created if missing)")->required();
   const auto label = CLI::Validator(
       [](std::string& v) {
@@ -33,14 +45,32 @@ void add_run_command(CLI::App& app) {
   cmd->add_option("--subject", req->subject, "Subject label (letters and digits)")
       ->required()
       ->check(label);
-  cmd->add_option("--session", req->session, "Session label (letters and digits)")
-      ->required()
-      ->check(label);
+  auto* session = cmd->add_option("--session", req->session,
+                                  "Session label (letters and digits); with --protocol optional")
+                      ->check(label);
+  auto* resume = cmd->add_flag("--resume", study->resume,
+                               "With --protocol: continue the subject's latest session (or "
+                               "--session): finished blocks kept, an interrupted one recovered "
+                               "and run again as a new run");
+  resume->needs(protocol_opt);
+  auto age = std::make_shared<double>(-1.0);
+  auto sex = std::make_shared<std::string>();
+  auto handedness = std::make_shared<std::string>();
+  cmd->add_option("--age", *age, "With --protocol: the subject's age for participants.tsv, years")
+      ->check(CLI::Range(0.0, 150.0))
+      ->needs(protocol_opt);
+  cmd->add_option("--sex", *sex, "With --protocol: male, female or other (M, F, O)")
+      ->needs(protocol_opt);
+  cmd->add_option("--handedness", *handedness,
+                  "With --protocol: left, right or ambidextrous (L, R, A)")
+      ->needs(protocol_opt);
   auto* dur = cmd->add_option("--duration", *duration, "Session length, s (default 60)")
                   ->check(CLI::Range(0.001, 7 * 24 * 3600.0));
   auto* jmp = cmd->add_option("--jumps", *jumps, "Number of targets to show")
                   ->check(CLI::Range(1, 10'000'000));
   dur->excludes(jmp);
+  dur->excludes(protocol_opt);
+  jmp->excludes(protocol_opt);
   auto seed = std::make_shared<std::optional<std::uint64_t>>();
   cmd->add_option("--seed", *seed,
                   "Seed of the schedule and of a simulated subject (default: a fresh one)");
@@ -86,6 +116,31 @@ void add_run_command(CLI::App& app) {
       ->check(CLI::Range(0.0, 60.0))
       ->capture_default_str();
   cmd->callback([=] {
+    if (!protocol->empty()) {
+      StudyRequest s = *study;
+      s.protocol = *protocol;
+      s.dataset = req->dataset;
+      s.subject = req->subject;
+      if (*session) s.session = req->session;
+      s.realtime = req->realtime;
+      if (*age >= 0) s.participant.age = *age;
+      if (!sex->empty()) s.participant.sex = sex_level(*sex, "--sex");
+      if (!handedness->empty())
+        s.participant.handedness = handedness_level(*handedness, "--handedness");
+      s.presenter = presenter->choice();
+      s.monitor = presenter->monitor_index();
+      s.window = req->window;
+      s.window.intro = !*no_intro;
+      s.window.target_colour = stimulus::parse_colour(*target_colour, "--target-colour");
+      s.window.background = stimulus::parse_colour(*background, "--background");
+      const StudyResult result = run_study(s, std::cout, std::cerr, ::isatty(STDERR_FILENO));
+      std::cout << "study     sub-" << s.subject << "/ses-" << result.session << ": "
+                << result.stop_reason << "\n";
+      if (result.exit_code != kExitOk) throw CommandFailed(result.stop_reason, result.exit_code);
+      return;
+    }
+    if (device->empty()) throw CLI::RequiredError("--device (or --protocol)");
+    if (!*session) throw CLI::RequiredError("--session");
     RunRequest r = *req;
     r.seed = seed_or_fresh(*seed);
     if (*duration > 0) r.duration_s = *duration;

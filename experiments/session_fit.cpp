@@ -125,8 +125,7 @@ nlohmann::json fit_session(const FitRequest& req) {
 
 fs::path fit_json_path(const fs::path& motion_tsv) {
   const auto p = acq::paths_from_motion_tsv(motion_tsv);
-  return fit_root(p.dataset) / ("sub-" + p.subject) / ("ses-" + p.session) /
-         (p.prefix() + "_tracksys-" + p.tracksys + "_fit.json");
+  return fit_root(p.dataset) / ("sub-" + p.subject) / ("ses-" + p.session) / p.tracked("_fit.json");
 }
 
 fs::path write_fit_derivative(const fs::path& motion_tsv, const nlohmann::json& fit) {

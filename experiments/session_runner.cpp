@@ -27,8 +27,14 @@ namespace fs = std::filesystem;
 
 namespace {
 
-acq::TargetEvent to_event(const stimulus::Onset& o, acq::TimeNs t0, double planned_duration_s) {
+acq::TargetEvent to_event(const stimulus::Onset& o, acq::TimeNs t0, double planned_duration_s,
+                          const std::optional<BlockRun>& block) {
   acq::TargetEvent e;
+  if (block) {
+    e.block = block->name;
+    e.trial = o.index + 1;
+    e.practice = block->practice;
+  }
   e.index = o.index;
   e.onset_s = acq::seconds_from_ns(o.time_ns - t0);
   e.duration_s = planned_duration_s;
@@ -77,6 +83,9 @@ constexpr acq::TimeNs kThreadedPollWait = 5'000'000;
 // sample timed before the end is recorded however late it arrives (a tracker's latency), as a
 // replay of the raw capture records it; a device silent then ends the run here.
 constexpr acq::TimeNs kEndGrace = 500'000'000;
+// How often an observer hears of the run (rig clock), and the silence that counts as untracked.
+constexpr acq::TimeNs kProgressInterval = 200'000'000;
+constexpr acq::TimeNs kTrackedGap = 100'000'000;
 
 }  // namespace
 
@@ -124,7 +133,8 @@ RunResult run_session(const RunRequest& req) {
   acq::SourceContext ctx;
   ctx.clock = clock.get();
   ctx.targets = &feed;
-  ctx.output = acq::SessionOutput{req.dataset, req.subject, req.session};
+  ctx.output = acq::SessionOutput{req.dataset, req.subject, req.session, true,
+                                  req.block ? std::optional<int>(req.block->run) : std::nullopt};
   const auto centre = display.centre_m();
   ctx.rest_position_m = {centre[0], centre[1], 0.0};
   ctx.display_size_m = std::array<double, 2>{display.width_m, display.height_m};
@@ -188,8 +198,7 @@ RunResult run_session(const RunRequest& req) {
   acq::PublishedTargets published;
   feed.attach(threaded ? static_cast<acq::TargetFeed*>(&published) : presenter.get());
 
-  acq::SessionPaths paths{req.dataset, req.subject, req.session,
-                          acq::to_bids_label(info.tracking_system)};
+  acq::SessionPaths paths = ctx.output->paths(acq::to_bids_label(info.tracking_system));
   acq::SessionMetadata meta;
   meta.tracking_system_name = info.model.empty() ? info.scheme : info.model;
   meta.manufacturer = info.manufacturer;
@@ -198,6 +207,7 @@ RunResult run_session(const RunRequest& req) {
   meta.display = calibration::display_to_json(display);
   meta.channels = info.channels;
   meta.position_frame = info.position_frame;
+  meta.blocks = req.block.has_value();
   acq::PipelineOptions pipeline_options;
   pipeline_options.threaded = threaded;
   if (calib) {
@@ -225,6 +235,19 @@ RunResult run_session(const RunRequest& req) {
              : nlohmann::json("none")},
       {"StartedAtUnix_s",
        std::chrono::duration<double>(std::chrono::system_clock::now().time_since_epoch()).count()}};
+  if (req.block) {
+    meta.chaserig["Block"] = {
+        {"Name", req.block->name},
+        {"Index", req.block->index},
+        {"Run", req.block->run},
+        {"Practice", req.block->practice},
+        {"ForAnalysis", !req.block->practice},
+        {"Protocol", req.block->protocol},
+        {"Note", req.block->practice
+                     ? "A practice block: recorded, not for analysis (events column practice = 1)"
+                     : "A task block, for analysis"}};
+    if (!req.block->instructions.empty()) presenter->set_instructions(req.block->instructions);
+  }
   // Refuses an existing session (OutputError) before anything is recorded, so nothing is lost.
   acq::SessionWriter writer(paths, meta);
 
@@ -235,6 +258,8 @@ RunResult run_session(const RunRequest& req) {
   const acq::TimeNs t0 = clock->now();
   acq::TimeNs stop_ns = t0;
   acq::TimeNs last_sample_ns = t0;
+  acq::TimeNs last_valid_ns = t0;
+  acq::TimeNs next_progress_ns = t0;
   bool output_failed = false;
   acq::TimeNs onset_cutoff = INT64_MAX;  // at the end: onsets flipped after the stop are dropped
   auto log_onsets = [&] {
@@ -242,7 +267,7 @@ RunResult run_session(const RunRequest& req) {
       if (o.time_ns >= onset_cutoff) continue;
       writer.finish_last_event(acq::seconds_from_ns(o.time_ns - t0));
       const auto i = static_cast<std::size_t>(o.index);
-      writer.write_event(to_event(o, t0, i < targets ? planned_durations[i] : 0.0));
+      writer.write_event(to_event(o, t0, i < targets ? planned_durations[i] : 0.0, req.block));
       if (threaded) published.publish({o.index, o.time_ns, {o.x_m, o.y_m}});
     }
   };
@@ -257,6 +282,18 @@ RunResult run_session(const RunRequest& req) {
   acq::Pipeline pipeline(*source, *clock, pipeline_options);
   const acq::TimeNs end_ns = end_s ? t0 + acq::ns_from_seconds(*end_s) : INT64_MAX;
   onset_cutoff = end_ns;
+  auto progress_at = [&](acq::TimeNs now) {
+    RunProgress p;
+    p.elapsed_s = acq::seconds_from_ns(now - t0);
+    if (end_ns != INT64_MAX) p.end_s = acq::seconds_from_ns(end_ns - t0);
+    p.samples = writer.totals().samples;
+    p.invalid = writer.totals().invalid;
+    p.dropped = writer.totals().dropped;
+    p.nominal_rate_hz = info.nominal_rate_hz;
+    const acq::TimeNs lost = now - last_valid_ns;
+    p.tracking_lost_s = lost > kTrackedGap ? acq::seconds_from_ns(lost) : 0.0;
+    return p;
+  };
   const std::string end_reached =
       req.jumps ? "all " + std::to_string(targets) + " targets shown" : "duration reached";
   if (!started) {
@@ -320,6 +357,7 @@ RunResult run_session(const RunRequest& req) {
           break;
         }
         last_sample_ns = s.host_time_ns;
+        if (s.valid) last_valid_ns = s.host_time_ns;
         if (req.window.feedback_cursor) {
           presenter->show_feedback(
               s.valid ? std::optional<std::array<double, 2>>({s.position_m[0], s.position_m[1]})
@@ -327,6 +365,21 @@ RunResult run_session(const RunRequest& req) {
         }
       }
       if (done) break;
+      if (req.observer) {
+        const acq::TimeNs now = threaded ? clock->now() : last_sample_ns;
+        if (now >= next_progress_ns) {
+          next_progress_ns = now + kProgressInterval;
+          result.command = req.observer->progress(progress_at(now));
+          if (result.command != RunCommand::Continue) {
+            result.stop_reason = result.command == RunCommand::Abort ? "aborted by the operator"
+                                 : result.command == RunCommand::Pause
+                                     ? "paused by the operator (the block is run again)"
+                                     : "study stopped by the operator";
+            stop_ns = now;
+            break;
+          }
+        }
+      }
       if (state == acq::PipelineState::Ended) {
         result.stop_reason = pipeline.end_reason();
         // What was recorded sets the end; a replay's last target was shown until the original
@@ -371,6 +424,7 @@ RunResult run_session(const RunRequest& req) {
       result.frame_log = frame_log_path(paths);
       stimulus::write_frame_log(window_presenter->frame_log(), t0, *result.frame_log);
     }
+    if (req.observer) req.observer->after_run(*presenter);
   } catch (const std::runtime_error& e) {
     result.stop_reason += std::string("; closing failed: ") + e.what() +
                           " (run chaserig recover on the session when there is space)";

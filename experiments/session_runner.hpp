@@ -19,6 +19,34 @@
 
 namespace chaserig::experiments {
 
+// A study's block recorded as one run of its session.
+struct BlockRun {
+  int run = 1;               // the BIDS run index (`_run-N`)
+  int index = 0;             // the block's place in the protocol, from 0
+  std::string name;          // the events' block column
+  bool practice = false;     // recorded, marked not for analysis
+  std::string instructions;  // the presenter's instruction screen (empty: its own)
+  std::string protocol;      // the protocol file, for the sidecar
+};
+
+// What the experiment loop tells whoever watches it (the study's operator console), every
+// fifth of a second of the rig clock, and what it may be told back.
+struct RunProgress {
+  double elapsed_s = 0.0;
+  std::optional<double> end_s;  // when the run ends by itself (duration, last target)
+  std::uint64_t samples = 0, invalid = 0, dropped = 0;
+  double nominal_rate_hz = 0.0;
+  double tracking_lost_s = 0.0;  // how long the fingertip has been untracked now (0: tracked)
+};
+enum class RunCommand { Continue, Abort /* end the block */, Pause, Quit /* end the study */ };
+class RunObserver {
+ public:
+  virtual ~RunObserver() = default;
+  virtual RunCommand progress(const RunProgress& p) = 0;
+  // After the run's files are closed, while its presenter is still up (a break message on it).
+  virtual void after_run(stimulus::Presenter& presenter) = 0;
+};
+
 struct RunRequest {
   std::string device_uri;
   std::filesystem::path dataset;
@@ -38,6 +66,8 @@ struct RunRequest {
   PresenterChoice presenter = PresenterChoice::Headless;
   std::optional<int> monitor;               // window: fullscreen on this monitor; unset: windowed
   stimulus::WindowPresenterOptions window;  // target, colours, photodiode, manual mode, intro
+  std::optional<BlockRun> block;            // a study's block: a run of the session
+  RunObserver* observer = nullptr;
 };
 
 struct RunResult {
@@ -49,7 +79,8 @@ struct RunResult {
   double duration_s = 0.0;
   std::optional<std::filesystem::path> truth;  // the simulator's ground truth, when there is one
   acquisition::DeviceFaults faults;
-  int exit_code = 0;  // non-zero when the device failed
+  int exit_code = 0;                          // non-zero when the device failed
+  RunCommand command = RunCommand::Continue;  // what the observer said last (Abort, Pause, Quit)
 };
 
 inline constexpr double kDefaultDuration_s = 60.0;

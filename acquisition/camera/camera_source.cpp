@@ -85,8 +85,7 @@ void CameraSource::start(TimeNs origin_ns) {
 
 void CameraSource::open_raw() {
   if (!keep_raw_ || !output_ || !output_->keep_raw) return;
-  const SessionPaths paths{output_->dataset, output_->subject, output_->session,
-                           to_bids_label(info_.tracking_system)};
+  const SessionPaths paths = output_->paths(to_bids_label(info_.tracking_system));
   nlohmann::json options = nlohmann::json::object();
   for (const auto& [k, v] : config_.given) options[k] = v;
   nlohmann::json sidecar = {{"URI", config_.uri},

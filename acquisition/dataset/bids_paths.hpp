@@ -15,10 +15,15 @@ struct SessionPaths {
   std::string subject;   // BIDS label without "sub-"
   std::string session;   // without "ses-"
   std::string tracksys;  // without "tracksys-"
+  // A study records each task block as a run of the session (`_run-N` in every file name);
+  // unset, the files carry no run entity, as a single `chaserig run` session has them.
+  std::optional<int> run;
 
   std::filesystem::path session_dir() const;  // DATASET/sub-ID/ses-ID
   std::filesystem::path motion_dir() const;   // .../motion
-  std::string prefix() const;                 // sub-ID_ses-ID_task-chase
+  std::string prefix() const;                 // sub-ID_ses-ID_task-chase[_run-N]
+  // The tracking system's files: sub-ID_ses-ID_task-chase_tracksys-T[_run-N]SUFFIX.
+  std::string tracked(const std::string& suffix) const;
   std::filesystem::path motion_tsv() const;
   std::filesystem::path channels_tsv() const;
   std::filesystem::path channels_json() const;
@@ -40,8 +45,9 @@ std::string to_bids_label(const std::string& text);
 // True for a file named like a session's motion data (..._motion.tsv).
 bool is_motion_tsv(const std::filesystem::path& path);
 
-// Recovers the paths from `.../sub-A/ses-B/motion/sub-A_ses-B_task-chase_tracksys-T_motion.tsv`;
-// throws std::invalid_argument when the name does not follow that pattern.
+// Recovers the paths from
+// `.../sub-A/ses-B/motion/sub-A_ses-B_task-chase_tracksys-T[_run-N]_motion.tsv`; throws
+// std::invalid_argument when the name does not follow that pattern.
 SessionPaths paths_from_motion_tsv(const std::filesystem::path& motion_tsv);
 // The session a raw capture under sourcedata/ belongs to (the way back from raw_capture()), or
 // nullopt for a file elsewhere (a standalone recording).

@@ -84,12 +84,15 @@ nlohmann::json channels_sidecar(const SampleChannels& x) {
   return j;
 }
 
-std::string events_header() {
-  return "onset\tduration\ttrial_type\ttarget_x\ttarget_y\ttarget_px_x\ttarget_px_y\tframe\n";
+std::string events_header(bool with_block) {
+  return with_block
+             ? "onset\tduration\ttrial_type\ttarget_x\ttarget_y\ttarget_px_x\ttarget_px_y\tframe"
+               "\tblock\ttrial\tpractice\n"
+             : "onset\tduration\ttrial_type\ttarget_x\ttarget_y\ttarget_px_x\ttarget_px_y\tframe\n";
 }
 
-nlohmann::json events_sidecar() {
-  return {
+nlohmann::json events_sidecar(bool with_block) {
+  nlohmann::json j = {
       {"onset",
        {{"Description",
          "Time the target appeared, seconds since session start "
@@ -112,6 +115,15 @@ nlohmann::json events_sidecar() {
          "Presenter frame counter of the flip that showed the target; n/a for "
          "the headless presenter"}}},
   };
+  if (with_block) {
+    j["block"] = {{"Description", "Name of the protocol block the target was shown in"}};
+    j["trial"] = {{"Description", "Number of the target within its block, from 1"}};
+    j["practice"] = {{"Description", "Whether the block was practice: recorded, not for analysis"},
+                     {"Levels",
+                      {{"0", "A task block, for analysis"},
+                       {"1", "A practice block: leave it out of analysis"}}}};
+  }
+  return j;
 }
 
 namespace {
@@ -186,6 +198,13 @@ std::string event_row(const TargetEvent& e) {
   std::string row = format("%.6f\t%.6f\ttarget\t%.6f\t%.6f\t%.2f\t%.2f\t", e.onset_s, e.duration_s,
                            e.x_m, e.y_m, e.px_x, e.px_y);
   row += e.frame ? std::to_string(*e.frame) : "n/a";
+  if (!e.block.empty()) {
+    row += '\t';
+    row += e.block;
+    row += '\t';
+    row += std::to_string(e.trial);
+    row += e.practice ? "\t1" : "\t0";
+  }
   return row + "\n";
 }
 

@@ -30,8 +30,9 @@ std::string channels_tsv_text(const std::vector<Channel>& channels = session_cha
 nlohmann::json channels_sidecar(const SampleChannels& extra = {});
 
 // Event columns: onset duration trial_type target_x target_y target_px_x target_px_y frame.
-std::string events_header();
-nlohmann::json events_sidecar();
+// A study's runs add: block trial practice (TargetEvent's block, trial and practice).
+std::string events_header(bool with_block = false);
+nlohmann::json events_sidecar(bool with_block = false);
 
 // Latency to the microsecond, positions to 0.1 micrometre; invalid positions are n/a.
 std::string motion_row(double latency_s, const std::array<double, 3>& position_m, bool valid);

@@ -182,8 +182,11 @@ std::vector<TargetEvent> read_events(const fs::path& path) {
   const std::size_t type = column_of(header, "trial_type", path);
   const std::size_t x = column_of(header, "target_x", path);
   const std::size_t y = column_of(header, "target_y", path);
-  std::optional<std::size_t> px, py, frame;
+  std::optional<std::size_t> px, py, frame, block, trial, practice;
   for (std::size_t k = 0; k < header.size(); ++k) {
+    if (header[k] == "block") block = k;
+    if (header[k] == "trial") trial = k;
+    if (header[k] == "practice") practice = k;
     if (header[k] == "target_px_x") px = k;
     if (header[k] == "target_px_y") py = k;
     if (header[k] == "frame") frame = k;
@@ -218,6 +221,13 @@ std::vector<TargetEvent> read_events(const fs::path& path) {
       number(*frame, v);
       e.frame = static_cast<std::int64_t>(v);
     }
+    if (block) e.block = f[*block];
+    if (trial && f[*trial] != "n/a") {
+      double v = 0;
+      number(*trial, v);
+      e.trial = static_cast<int>(v);
+    }
+    if (practice) e.practice = f[*practice] == "1";
     if (!events.empty() && e.onset_s < events.back().onset_s) {
       fail(path, i + 1, "onset goes backwards");
     }

@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <chrono>
 #include <ctime>
+#include <optional>
 
 #include "acquisition/dataset/bids_paths.hpp"
 #include "acquisition/dataset/file_io.hpp"
@@ -43,15 +44,55 @@ RecoveryReport recover_session(const fs::path& session_dir) {
     throw InputError(session_dir.string() +
                      ": not a session folder (expected sub-ID/ses-ID with motion/ inside)");
   }
-  RecoveryReport report;
+  std::vector<fs::path> motion_files;
   for (const auto& entry : fs::directory_iterator(motion_dir)) {
-    if (is_motion_tsv(entry.path())) report.motion_files.push_back(entry.path());
+    if (is_motion_tsv(entry.path())) motion_files.push_back(entry.path());
   }
-  if (report.motion_files.empty()) {
+  if (motion_files.empty()) {
     throw InputError(motion_dir.string() + ": no _motion.tsv file to recover");
   }
+  std::sort(motion_files.begin(), motion_files.end());
+  // A study's session holds one recording per run, each closed (or not) on its own.
+  std::vector<std::optional<int>> runs;
+  for (const auto& f : motion_files) {
+    const auto run = paths_from_motion_tsv(f).run;
+    if (std::find(runs.begin(), runs.end(), run) == runs.end()) runs.push_back(run);
+  }
+  RecoveryReport total;
+  total.state = SessionState::ClosedNormally;
+  for (const auto& run : runs) {
+    SessionPaths p = paths_from_motion_tsv(motion_files.front());
+    p.run = run;
+    const RecoveryReport r = recover_recording(p);
+    total.motion_files.insert(total.motion_files.end(), r.motion_files.begin(),
+                              r.motion_files.end());
+    if (r.state == SessionState::Interrupted) {
+      total.state = SessionState::Interrupted;
+      total.samples += r.samples;
+      total.events += r.events;
+      total.truncated_bytes += r.truncated_bytes;
+      total.last_latency_s = std::max(total.last_latency_s, r.last_latency_s);
+    } else if (r.state == SessionState::AlreadyRecovered &&
+               total.state == SessionState::ClosedNormally) {
+      total.state = SessionState::AlreadyRecovered;
+      total.recovered_at = r.recovered_at;
+    }
+  }
+  return total;
+}
+
+RecoveryReport recover_recording(const SessionPaths& paths) {
+  RecoveryReport report;
+  for (const auto& entry : fs::directory_iterator(paths.motion_dir())) {
+    if (is_motion_tsv(entry.path()) && paths_from_motion_tsv(entry.path()).run == paths.run) {
+      report.motion_files.push_back(entry.path());
+    }
+  }
+  if (report.motion_files.empty()) {
+    throw InputError(paths.motion_dir().string() + ": no " + paths.prefix() +
+                     " motion file to recover");
+  }
   std::sort(report.motion_files.begin(), report.motion_files.end());
-  const SessionPaths paths = paths_from_motion_tsv(report.motion_files.front());
   if (!fs::exists(paths.events_json())) {
     throw InputError(paths.events_json().string() + ": missing; cannot tell the state");
   }
@@ -106,7 +147,13 @@ RecoveryReport recover_session(const fs::path& session_dir) {
 
   std::vector<TargetEvent> events =
       fs::exists(paths.events_tsv()) ? read_events(paths.events_tsv()) : std::vector<TargetEvent>{};
-  std::string table = events_header();
+  // A study's run keeps its block columns (the header says, also when no target was shown).
+  bool with_block = false;
+  if (fs::exists(paths.events_tsv())) {
+    const std::string text = read_text_file(paths.events_tsv());
+    with_block = text.substr(0, text.find('\n')).find("\tblock\t") != std::string::npos;
+  }
+  std::string table = events_header(with_block);
   for (auto& e : events) {
     e.duration_s = std::max(0.0, std::min(e.duration_s, report.last_latency_s - e.onset_s));
     table += event_row(e);

@@ -7,6 +7,8 @@
 #include <string>
 #include <vector>
 
+#include "acquisition/dataset/bids_paths.hpp"
+
 namespace chaserig::acquisition {
 
 // What recover_session found: only an interrupted session is changed.
@@ -24,6 +26,9 @@ struct RecoveryReport {
 
 // `session_dir` is the sub-ID/ses-ID folder. Throws InputError naming what is missing. A session
 // it recovers is marked so (ChaseRig.Interruption.RecoveredAt in _events.json).
+// A study's session is recovered run by run: the report sums the interrupted runs.
 RecoveryReport recover_session(const std::filesystem::path& session_dir);
+// One recording of a session (a study's run: `paths.run`), the same way.
+RecoveryReport recover_recording(const SessionPaths& paths);
 
 }  // namespace chaserig::acquisition

@@ -86,7 +86,7 @@ SessionWriter::SessionWriter(SessionPaths paths, SessionMetadata metadata)
   write_json_atomically(paths_.motion_json(), motion_sidecar());
   motion_ = std::make_unique<AppendFile>(paths_.motion_tsv());
   events_ = std::make_unique<AppendFile>(paths_.events_tsv());
-  events_->append(events_header());
+  events_->append(events_header(metadata_.blocks));
   events_->sync();
   last_flush_ = std::chrono::steady_clock::now();
   sync_ = std::make_unique<BackgroundSync>(
@@ -140,10 +140,9 @@ void SessionWriter::finish_last_event(double end_s) {
   if (!last_event_) return;
   TargetEvent& e = *last_event_;
   const double measured = end_s - e.onset_s;
-  if (event_row(e) !=
-      event_row({e.index, e.onset_s, measured, e.x_m, e.y_m, e.px_x, e.px_y, e.frame})) {
-    events_changed_ = true;
-  }
+  TargetEvent finished = e;
+  finished.duration_s = measured;
+  if (event_row(e) != event_row(finished)) events_changed_ = true;
   e.duration_s = measured;
   durations_.back() = measured;
 }
@@ -213,7 +212,7 @@ nlohmann::json SessionWriter::motion_sidecar() const {
 }
 
 nlohmann::json SessionWriter::events_sidecar_with_run() const {
-  nlohmann::json j = events_sidecar();
+  nlohmann::json j = events_sidecar(metadata_.blocks);
   nlohmann::json rig = metadata_.chaserig.is_null() ? nlohmann::json::object() : metadata_.chaserig;
   if (metadata_.display.is_object()) {
     j["StimulusPresentation"] = {

@@ -32,6 +32,7 @@ struct SessionMetadata {
   nlohmann::json chaserig;  // run facts (device URI, seed, schedule)
   SampleChannels channels;  // what the device delivers beyond latency and position
   PositionFrame position_frame = PositionFrame::Screen;
+  bool blocks = false;  // a study's run: its events carry block, trial and practice columns
 };
 
 struct SessionTotals {

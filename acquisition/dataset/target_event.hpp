@@ -4,6 +4,7 @@
 
 #include <cstdint>
 #include <optional>
+#include <string>
 
 namespace chaserig::acquisition {
 
@@ -14,6 +15,12 @@ struct TargetEvent {
   double x_m = 0.0, y_m = 0.0;
   double px_x = 0.0, px_y = 0.0;
   std::optional<std::int64_t> frame;
+  // A study's block this target belongs to (its protocol name), the target's number within it
+  // (from 1) and whether the block was practice (recorded, not for analysis). An empty block:
+  // a plain session, whose events file has no block columns.
+  std::string block;
+  int trial = 0;
+  bool practice = false;
 };
 
 }  // namespace chaserig::acquisition

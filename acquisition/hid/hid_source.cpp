@@ -137,8 +137,7 @@ void HidSource::start(TimeNs origin_ns) {
     throw DeviceError(options_.uri + ": the device came back with another report descriptor");
   }
   if (transport_->live() && output_ && output_->keep_raw && !raw_) {
-    const SessionPaths paths{output_->dataset, output_->subject, output_->session,
-                             to_bids_label(info_.tracking_system)};
+    const SessionPaths paths = output_->paths(to_bids_label(info_.tracking_system));
     std::map<std::string, std::string> facts{{"usage", name_of(parser_->layout().application)},
                                              {"map", options_.map_display ? "display" : "capture"}};
     if (options_.layout.surface_mm) facts["surface_mm"] = mm_text(*options_.layout.surface_mm);

@@ -73,8 +73,7 @@ class NatNetSource final : public Source {
       started_once_ = true;
       if (!replay_file_ && ctx_.output && ctx_.output->keep_raw) {
         raw_ = std::make_unique<PcapWriter>(
-            SessionPaths{ctx_.output->dataset, ctx_.output->subject, ctx_.output->session, "natnet"}
-                .raw_capture("pcap"));
+ctx_.output->paths("natnet").raw_capture("pcap"));
       }
     }
     try {

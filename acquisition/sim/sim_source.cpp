@@ -47,8 +47,7 @@ class SimSource final : public Source {
     info_.position_frame = opt_.frame_is_screen ? PositionFrame::Screen : PositionFrame::Capture;
     if (ctx.output) {
       info_.ground_truth =
-          SessionPaths{ctx.output->dataset, ctx.output->subject, ctx.output->session, "sim"}
-              .sim_truth_json();
+ctx.output->paths("sim").sim_truth_json();
     }
   }
   ~SimSource() override {
@@ -65,7 +64,7 @@ class SimSource final : public Source {
     t0_ = origin_ns;
     k_ = 0;
     if (ctx_.output && !truth_ && !stopped_) {
-      SessionPaths paths{ctx_.output->dataset, ctx_.output->subject, ctx_.output->session, "sim"};
+      const SessionPaths paths = ctx_.output->paths("sim");
       truth_ = std::make_unique<SimTruthWriter>(
           paths, params_, subject_.initial_hand(),
           SimTruthInfo{opt_.seed, opt_.rate_hz, opt_.noise_mm, opt_.hover_mm});

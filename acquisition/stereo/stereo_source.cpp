@@ -80,7 +80,7 @@ void StereoSource::start(TimeNs origin_ns) {
                        "x" + std::to_string(s.model->height));
     }
     if (!s.raw && keep_raw_ && output_ && output_->keep_raw) {
-      const SessionPaths paths{output_->dataset, output_->subject, output_->session, "stereo"};
+      const SessionPaths paths = output_->paths("stereo");
       const std::string ext = s.copy_of ? s.copy_of->extension().string() : std::string(".avi");
       nlohmann::json sidecar = {{"URI", uri_},
                                 {"Camera", i == 0 ? rig_.left_json : rig_.right_json},

@@ -290,7 +290,7 @@ TEST(NatNetSource, ReplayOfTheRawCaptureGivesTheSameSamples) {
   {
     // A standalone capture (no session files beside it) tracks its only rigid body.
     Live live({4, 1, 0, 0}, "body=finger", {{"finger", 3, -1, {}}});
-    live.ctx.output = SessionOutput{dir, "01", "01", true};
+    live.ctx.output = SessionOutput{dir, "01", "01", true, std::nullopt};
     auto source = open_source(live.uri, live.ctx);
     source->start(live.ctx.clock->now());
     for (std::int32_t n = 1; n <= 40; ++n) {
@@ -299,7 +299,7 @@ TEST(NatNetSource, ReplayOfTheRawCaptureGivesTheSameSamples) {
       live_samples.push_back(live.read_one(*source));
     }
     source->stop();
-    pcap = SessionPaths{dir, "01", "01", "natnet"}.raw_capture("pcap");
+    pcap = SessionPaths{dir, "01", "01", "natnet", std::nullopt}.raw_capture("pcap");
   }
   ASSERT_TRUE(std::filesystem::exists(pcap));
   ManualClock manual;

@@ -18,3 +18,12 @@ target_compile_definitions(test_experiments_realtime PRIVATE
 chaserig_test(experiments_window WINDOW SERIAL
   SOURCES window_run_test.cpp window_calibration_test.cpp
   LIBS chaserig_experiments chaserig_window_test_support)
+# Study protocols: the parser in-process, and `chaserig run --protocol` end to end (files, a
+# kill and --resume, the BIDS validator, the console under a pseudo terminal).
+chaserig_test(experiments_study
+  SOURCES protocol_test.cpp study_test.cpp
+  LIBS chaserig_experiments)
+add_dependencies(test_experiments_study chaserig)
+target_compile_definitions(test_experiments_study PRIVATE
+  CHASERIG_EXE="$<TARGET_FILE:chaserig>"
+  CHASERIG_TOOLS="$ENV{CHASERIG_TOOLS}")

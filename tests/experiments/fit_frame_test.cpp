@@ -29,7 +29,7 @@ const std::string kExe = CHASERIG_EXE;
 // minimum-jerk reach of 0.5 s. `frame` is the reference_frame column's value, none: no column.
 acq::SessionPaths write_session(const fs::path& dataset, const std::string& subject,
                                 const std::optional<std::string>& frame) {
-  const acq::SessionPaths p{dataset, subject, "1", "hand"};
+  const acq::SessionPaths p{dataset, subject, "1", "hand", std::nullopt};
   fs::create_directories(p.motion_tsv().parent_path());
   const std::string extra_head = frame ? "\treference_frame" : "";
   const std::string pos = frame ? "\t" + *frame : "";

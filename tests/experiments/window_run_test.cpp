@@ -163,7 +163,7 @@ TEST(WindowRun, CtrlCDuringTheIntroEndsTheRunWithItsFilesKept) {
   RunRequest r = window_request(dataset);
   r.window.intro = true;  // waits for Space, which never comes
   r.duration_s = 60.0;
-  const acquisition::SessionPaths paths{dataset, r.subject, r.session, "sim"};
+  const acquisition::SessionPaths paths{dataset, r.subject, r.session, "sim", std::nullopt};
   // The operator's Ctrl-C, once the run is waiting on its instruction screen.
   std::thread operator_hand([&] {
     for (int i = 0; i < 3000 && !fs::exists(paths.events_json()); ++i) {
