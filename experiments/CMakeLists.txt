@@ -50,11 +50,20 @@ add_library(chaserig_experiments
   bvh_file.cpp
   csv_file.cpp
   command_export.cpp
+  protocol.cpp
+  study_dataset.cpp
+  terminal_keys.cpp
+  operator_console.cpp
+  study_summary.cpp
+  study_runner.cpp
 )
 target_include_directories(chaserig_experiments PUBLIC ${CHASERIG_SOURCE_ROOT})
+# toml++ (Debian's libtomlplusplus-dev) for study protocols, through its pkg-config file.
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(TOMLPLUSPLUS REQUIRED IMPORTED_TARGET tomlplusplus)
 target_link_libraries(chaserig_experiments PUBLIC CLI11::CLI11 chaserig_stimulus chaserig_devices chaserig_device_camera chaserig_usb chaserig_acquisition
   chaserig_calibration chaserig_fitting
-  PRIVATE chaserig_warnings)
+  PRIVATE chaserig_warnings PkgConfig::TOMLPLUSPLUS)
 
 # Two programs, so a command on files starts fast (README: Start-up and speed). chaserig runs
 # file_commands() itself: the linker takes only the objects they reach from the static libraries,
