@@ -24,6 +24,7 @@ add_library(chaserig_fitting
   target_jitter_fit.cpp
   correction_threshold_fit.cpp
   model_fit.cpp
+  model_bootstrap.cpp
   fit_file.cpp
 )
 target_include_directories(chaserig_fitting PUBLIC ${CHASERIG_SOURCE_ROOT})

@@ -3,6 +3,7 @@
 #include "fitting/model_fit.hpp"
 
 #include <algorithm>
+#include <cmath>
 #include <nlohmann/json.hpp>
 #include <stdexcept>
 
@@ -89,9 +90,24 @@ SubjectFeatures pooled_features(const std::vector<SessionInput>& sessions,
   return pooled;
 }
 
+FitOptions with_standard_errors(const std::vector<SessionInput>& sessions, FitOptions options) {
+  if (!options.use_standard_errors || options.reach.duration_noise_s > 0.0) return options;
+  double sum2 = 0.0;
+  int n = 0;
+  for (const SessionInput& s : sessions) {
+    for (const Submovement& m : s.submovements) {
+      if (!m.se || m.amplitude_m < 0.01 || !std::isfinite(m.se->duration_s)) continue;
+      sum2 += m.se->duration_s * m.se->duration_s;
+      ++n;
+    }
+  }
+  if (n > 0) options.reach.duration_noise_s = std::sqrt(sum2 / n);
+  return options;
+}
+
 ModelFit fit_model(const std::vector<SessionInput>& sessions, const MatchOptions& match,
                    const FitOptions& options) {
-  return fit_model(pooled_features(sessions, match), options);
+  return fit_model(pooled_features(sessions, match), with_standard_errors(sessions, options));
 }
 
 nlohmann::json model_fit_to_json(const ModelFit& fit) {

@@ -19,6 +19,10 @@ namespace chaserig::fitting {
 struct FitOptions {
   ReachLawOptions reach;       // duration noise, outlier trimming, minimum primary reaches
   TargetJitterOptions target;  // endpoint noise, split search (error_axes comes from the data)
+  // Sessions whose submovements carry standard errors (FIT_JSON "se") set the decomposition's
+  // duration noise, which eps_reach must not count as the subject's, to the RMS duration error
+  // of their submovements of at least 1 cm, unless reach.duration_noise_s is given.
+  bool use_standard_errors = true;
 };
 
 struct ModelFit {
@@ -51,6 +55,9 @@ struct SessionInput {
   std::vector<Submovement> submovements;
   std::vector<Stimulus> stimuli;
 };
+
+// `options` with reach.duration_noise_s from the sessions' standard errors (see FitOptions).
+FitOptions with_standard_errors(const std::vector<SessionInput>& sessions, FitOptions options);
 
 // Matches each session on its own (its own hover height) and pools the features.
 SubjectFeatures pooled_features(const std::vector<SessionInput>& sessions,

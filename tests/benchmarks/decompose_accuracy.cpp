@@ -1,12 +1,16 @@
 // Accuracy of both decomposition methods on synthetic sessions with known submovements: several
-// parameter sets, seeds and tracker qualities. Prints one table row per condition and method.
+// parameter sets, seeds and tracker qualities. Prints one row per condition and method: pooled
+// scores, the worst and median over seeds, the Cramér-Rao ceiling of duration R^2, and CPU.
+#include <algorithm>
 #include <chrono>
 #include <cstdio>
 #include <ctime>
 #include <string>
 #include <vector>
 
+#include "fitting/core/statistics.hpp"
 #include "fitting/decompose.hpp"
+#include "fitting/submovement_uncertainty.hpp"
 #include "tests/fitting/decomposition_score.hpp"
 #include "tests/fitting/synthetic_chasing.hpp"
 
@@ -35,12 +39,47 @@ ModelParams params(double t_reaction, double a, double b, double eps_reach, doub
 
 double cpu_s() { return static_cast<double>(std::clock()) / CLOCKS_PER_SEC; }
 
+// The duration R^2 an unbiased fit at the Cramér-Rao bound would reach on this session: 1 - the
+// sum of the bound's duration variances over the spread of the true durations (the scored
+// reaches of at least 1 cm), from the true submovements and the tracker's noise.
+double duration_r2_ceiling(const synthetic::SyntheticSession& s, double duration_s, double rate_hz,
+                           double noise_m, const testing::ScoreOptions& so) {
+  Segment grid;
+  grid.dt_s = 1.0 / rate_hz;
+  grid.position_m.resize(static_cast<std::size_t>(duration_s * rate_hz));
+  const std::vector<StandardErrors> crb = cramer_rao_bound(grid, s.submovements, noise_m);
+  std::vector<double> d, var;
+  for (std::size_t k = 0; k < s.submovements.size(); ++k) {
+    const Submovement& m = s.submovements[k];
+    if (m.amplitude_m < so.min_amplitude_m || m.onset_s < so.begin_s || m.onset_s >= so.end_s) {
+      continue;
+    }
+    d.push_back(m.duration_s);
+    var.push_back(crb[k].duration_s * crb[k].duration_s);
+  }
+  double mean = 0.0, tot = 0.0, err = 0.0;
+  for (double x : d) mean += x / static_cast<double>(d.size());
+  for (std::size_t i = 0; i < d.size(); ++i) {
+    tot += (d[i] - mean) * (d[i] - mean);
+    err += var[i];
+  }
+  return tot > 0.0 ? 1.0 - err / tot : 0.0;
+}
+
+struct PerSeed {
+  std::vector<double> f1, duration, amplitude, speed, ceiling;
+};
+
+double worst(const std::vector<double>& v) { return *std::min_element(v.begin(), v.end()); }
+using chaserig::median;
+
 }  // namespace
 
 int main(int argc, char** argv) {
-  const int seeds = argc > 1 ? std::stoi(argv[1]) : 3;
+  const int seeds = argc > 1 ? std::stoi(argv[1]) : 20;
   const double duration_s = argc > 2 ? std::stod(argv[2]) : 60.0;
-  // Seeds first_seed .. first_seed + seeds - 1: develop on 1-10, check on 11-20 as held-out data.
+  // Seeds first_seed .. first_seed + seeds - 1: 1-20 were seen while developing; 21-40 are held
+  // out (bench_decompose_accuracy 20 60 21).
   const int first_seed = argc > 3 ? std::stoi(argv[3]) : 1;
   DecomposeOptions base;
   if (argc > 4) base.threshold = std::stod(argv[4]);
@@ -66,11 +105,16 @@ int main(int argc, char** argv) {
       "threshold %g, noise gain factor %g, cancellation weight %g\n",
       seeds, first_seed, duration_s, base.threshold, base.noise_gain_factor,
       base.cancellation_weight);
-  std::printf("%-22s %-6s %5s %5s %5s %6s %8s %8s %8s %9s %7s\n", "condition", "method", "TP", "FP",
-              "FN", "F1", "R2 dur", "R2 amp", "R2 speed", "E_norm", "ms/s");
+  std::printf(
+      "pooled over seeds, then worst / median of the per-seed values; CRB: the duration R^2 of a "
+      "fit at the Cramer-Rao bound (median over seeds)\n");
+  std::printf("%-20s %-6s %5s %5s %5s %6s %7s %7s %8s %8s %13s %13s %13s %15s %6s %6s\n",
+              "condition", "method", "TP", "FP", "FN", "F1", "R2 dur", "R2 amp", "R2 speed",
+              "E_norm", "F1 w/med", "dur w/med", "amp w/med", "speed w/med", "CRB", "ms/s");
   for (const Condition& c : conditions) {
     for (Method method : {Method::Vector, Method::Paper}) {
       testing::ScoreTally tally;
+      PerSeed per;
       double cpu = 0.0, e_norm = 0.0;
       for (int seed = first_seed; seed < first_seed + seeds; ++seed) {
         const auto u_seed = static_cast<std::uint64_t>(seed);
@@ -88,11 +132,23 @@ int main(int argc, char** argv) {
         so.begin_s = 0.5;
         so.end_s = duration_s - 1.6;
         testing::score(s.reaches, d.submovements, raw.t_s, so, tally);
+        testing::ScoreTally one;
+        testing::score(s.reaches, d.submovements, raw.t_s, so, one);
+        per.f1.push_back(one.f1());
+        per.duration.push_back(testing::ScoreTally::r2(one.duration));
+        per.amplitude.push_back(testing::ScoreTally::r2(one.amplitude));
+        per.speed.push_back(testing::ScoreTally::r2(one.speed));
+        per.ceiling.push_back(duration_r2_ceiling(s, duration_s, c.rate_hz, c.noise_m, so));
       }
-      std::printf("%-22s %-6s %5d %5d %5d %6.3f %8.3f %8.3f %8.4f %9.2e %7.3f\n", c.name.c_str(),
-                  method_name(method), tally.true_pos, tally.false_pos, tally.false_neg, tally.f1(),
-                  testing::ScoreTally::r2(tally.duration), testing::ScoreTally::r2(tally.amplitude),
-                  testing::ScoreTally::r2(tally.speed), e_norm, 1e3 * cpu / (seeds * duration_s));
+      std::printf(
+          "%-20s %-6s %5d %5d %5d %6.3f %7.3f %7.3f %8.4f %8.1e %6.3f/%6.3f %6.3f/%6.3f "
+          "%6.3f/%6.3f %7.4f/%7.4f %6.3f %6.3f\n",
+          c.name.c_str(), method_name(method), tally.true_pos, tally.false_pos, tally.false_neg,
+          tally.f1(), testing::ScoreTally::r2(tally.duration),
+          testing::ScoreTally::r2(tally.amplitude), testing::ScoreTally::r2(tally.speed), e_norm,
+          worst(per.f1), median(per.f1), worst(per.duration), median(per.duration),
+          worst(per.amplitude), median(per.amplitude), worst(per.speed), median(per.speed),
+          median(per.ceiling), 1e3 * cpu / (seeds * duration_s));
       std::fflush(stdout);
     }
   }

@@ -11,4 +11,5 @@ chaserig_test(fitting
 
 chaserig_test(fitting_model
   SOURCES stimulus_matching_test.cpp model_fit_test.cpp fit_file_test.cpp
+    model_bootstrap_test.cpp
   LIBS chaserig_synthetic_chasing chaserig_fitting)
