@@ -351,8 +351,7 @@ class SegmentDecomposer {
     int added = grow(fit, pulses, sse, i1 - i0, onset_min, onset_max, false);
     if (added > 0) {  // the greedy steps moved neighbourhoods; now everything together
       sse = finish(fit, pulses, fit.refine(pulses));
-      // A fit that needed a cancelling pair grows again from what is left, refusing such pairs;
-      // if that cannot fit the window to the session's threshold, the pair stays (counted).
+      // A fit that needed a cancelling pair grows again from what is left, refusing such pairs.
       if (vector_ && oversized(pulses) < pulses.size()) {
         std::vector<Pulse> bounded = pulses;
         const int dropped = oversized_dropped_;
@@ -360,7 +359,10 @@ class SegmentDecomposer {
         if (grow(fit, bounded, bounded_sse, i1 - i0, onset_min, onset_max, true) > 0) {
           bounded_sse = drop_oversized(fit, bounded, finish(fit, bounded, fit.refine(bounded)));
         }
-        if (bounded_sse / (static_cast<double>(i1 - i0) * peak2_) <= o_.threshold) {
+        // The bounded fit stands if it explains the window nearly as well (within three times the
+        // error) and to the session's threshold; else the data need the pair (counted).
+        if (bounded_sse <= 3.0 * sse &&
+            bounded_sse / (static_cast<double>(i1 - i0) * peak2_) <= o_.threshold) {
           pulses = std::move(bounded);
           sse = bounded_sse;
         } else {

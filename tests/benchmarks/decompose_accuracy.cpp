@@ -3,6 +3,7 @@
 // scores, the worst and median over seeds, the Cramér-Rao ceiling of duration R^2, and CPU.
 #include <algorithm>
 #include <chrono>
+#include <cmath>
 #include <cstdio>
 #include <ctime>
 #include <string>
@@ -51,7 +52,8 @@ double duration_r2_ceiling(const synthetic::SyntheticSession& s, double duration
   std::vector<double> d, var;
   for (std::size_t k = 0; k < s.submovements.size(); ++k) {
     const Submovement& m = s.submovements[k];
-    if (m.amplitude_m < so.min_amplitude_m || m.onset_s < so.begin_s || m.onset_s >= so.end_s) {
+    if (m.amplitude_m < so.min_amplitude_m || m.onset_s < so.begin_s || m.onset_s >= so.end_s ||
+        !std::isfinite(crb[k].duration_s)) {
       continue;
     }
     d.push_back(m.duration_s);
