@@ -1,11 +1,15 @@
 // `chaserig fit` (a session or a dataset into submovements, targets and stimulus features) and
 // `chaserig model fit` (FIT_JSON files into the subject's generative model).
 #include <CLI/CLI.hpp>
+#include <cstdint>
 #include <iostream>
+#include <nlohmann/json.hpp>
 
 #include "experiments/commands.hpp"
 #include "experiments/session_fit.hpp"
 #include "fitting/core/json_file.hpp"
+#include "fitting/fit_file.hpp"
+#include "fitting/model_bootstrap.hpp"
 
 namespace chaserig::experiments {
 
@@ -94,10 +98,34 @@ void add_model_command(CLI::App& app) {
   auto allow_capture_frame = std::make_shared<bool>(false);
   fit->add_flag("--allow-capture-frame", *allow_capture_frame,
                 "Use fits of capture-frame positions anyway (warned), instead of refusing");
-  fit->callback([files, out, allow_capture_frame] {
+  auto bootstrap = std::make_shared<int>(0);
+  auto seed = std::make_shared<std::uint64_t>(1);
+  fit->add_option("--bootstrap", *bootstrap,
+                  "Replicates for 95 % confidence intervals of every parameter (MODEL_JSON "
+                  "\"bootstrap\"; 0 = none)")
+      ->check(CLI::Range(0, 100000));
+  fit->add_option("--seed", *seed, "Seed of the bootstrap's resampling (default 1)");
+  fit->callback([files, out, allow_capture_frame, bootstrap, seed] {
     const std::vector<fs::path> paths(files->begin(), files->end());
     const auto model = fit_model_files(paths, *allow_capture_frame);
-    write_json_atomically(*out, fitting::model_fit_to_json(model));
+    nlohmann::json j = fitting::model_fit_to_json(model);
+    if (*bootstrap == 1) throw InputError("--bootstrap: need at least 2 replicates");
+    if (*bootstrap > 0) {
+      // The files were checked by fit_model_files; the bootstrap resamples their pooled features.
+      std::vector<fitting::SessionInput> sessions;
+      for (const auto& p : paths) {
+        sessions.push_back(fitting::session_from_fit_json(read_json_file(p), p.string()));
+      }
+      const auto b =
+          fitting::bootstrap_model(fitting::pooled_features(sessions),
+                                   fitting::with_standard_errors(sessions, {}), *bootstrap, *seed);
+      j["bootstrap"] = fitting::model_bootstrap_to_json(b);
+      for (const auto& p : b.parameters) {
+        std::cout << "  " << p.name << " " << p.estimate << " [" << p.low << ", " << p.high
+                  << "] (95 %, " << b.replicates - b.failed << " replicates)\n";
+      }
+    }
+    write_json_atomically(*out, j);
     std::cout << "model     " << *out << "\n";
     print_model(model, std::cout);
   });
