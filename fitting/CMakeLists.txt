@@ -25,6 +25,7 @@ add_library(chaserig_fitting
   target_jitter_fit.cpp
   correction_threshold_fit.cpp
   model_fit.cpp
+  model_bootstrap.cpp
   fit_file.cpp
   chasing_features.cpp
 )
