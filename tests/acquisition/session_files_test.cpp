@@ -24,7 +24,7 @@ class SessionFiles : public ::testing::Test {
     fs::remove_all(root_);
   }
   void TearDown() override { fs::remove_all(root_); }
-  SessionPaths paths() const { return {root_, "01", "a", "sim"}; }
+  SessionPaths paths() const { return {root_, "01", "a", "sim", std::nullopt}; }
   fs::path root_;
 };
 
@@ -42,7 +42,7 @@ TEST_F(SessionFiles, WritesAndReadsBack) {
     w.write_sample(0.0, {0.1, 0.2, 0.3}, true);
     w.write_sample(0.01, {0, 0, 0}, false);
     w.write_sample(0.02, {0.4, 0.5, 0.6}, true);
-    w.write_event({0, 0.0, 0.5, 0.1, 0.2, 1.0, 2.0, std::nullopt});
+    w.write_event({0, 0.0, 0.5, 0.1, 0.2, 1.0, 2.0, std::nullopt, "", 0, false});
     w.close();
   }
   const auto rec = read_motion(paths().motion_tsv());
@@ -76,9 +76,10 @@ TEST_F(SessionFiles, WritesAndReadsBack) {
 }
 
 TEST_F(SessionFiles, MeasuredDurationsRewriteTheEventRowsAtClose) {
-  const std::vector<TargetEvent> planned = {{0, 0.0, 0.5, 0.1, 0.2, 1.0, 2.0, std::nullopt},
-                                            {1, 0.75, 0.4, 0.3, 0.1, 7.25, 3.5, 42},
-                                            {2, 1.5, 0.9, 0.05, 0.45, 12.0, 99.5, 43}};
+  const std::vector<TargetEvent> planned = {
+      {0, 0.0, 0.5, 0.1, 0.2, 1.0, 2.0, std::nullopt, "", 0, false},
+      {1, 0.75, 0.4, 0.3, 0.1, 7.25, 3.5, 42, "", 0, false},
+      {2, 1.5, 0.9, 0.05, 0.45, 12.0, 99.5, 43, "", 0, false}};
   {
     SessionWriter w(paths(), SessionMetadata{});
     for (const auto& e : planned) {

@@ -24,7 +24,7 @@ class SimTruth : public ::testing::Test {
     fs::remove_all(root_);
   }
   void TearDown() override { fs::remove_all(root_); }
-  SessionPaths paths() const { return {root_, "01", "a", "sim"}; }
+  SessionPaths paths() const { return {root_, "01", "a", "sim", std::nullopt}; }
   fs::path root_;
 };
 
