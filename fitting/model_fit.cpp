@@ -92,16 +92,20 @@ SubjectFeatures pooled_features(const std::vector<SessionInput>& sessions,
 
 FitOptions with_standard_errors(const std::vector<SessionInput>& sessions, FitOptions options) {
   if (!options.use_standard_errors || options.reach.duration_noise_s > 0.0) return options;
-  double sum2 = 0.0;
-  int n = 0;
+  // The median, not the RMS: a few ill-determined pulses (a pulse cut by a gap, a cancelling
+  // pair) carry standard errors of a second or more, and their square would swamp eps_reach.
+  std::vector<double> se;
   for (const SessionInput& s : sessions) {
     for (const Submovement& m : s.submovements) {
       if (!m.se || m.amplitude_m < 0.01 || !std::isfinite(m.se->duration_s)) continue;
-      sum2 += m.se->duration_s * m.se->duration_s;
-      ++n;
+      se.push_back(m.se->duration_s);
     }
   }
-  if (n > 0) options.reach.duration_noise_s = std::sqrt(sum2 / n);
+  if (!se.empty()) {
+    const auto mid = se.begin() + static_cast<std::ptrdiff_t>(se.size() / 2);
+    std::nth_element(se.begin(), mid, se.end());
+    options.reach.duration_noise_s = *mid;
+  }
   return options;
 }
 

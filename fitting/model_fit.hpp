@@ -20,8 +20,8 @@ struct FitOptions {
   ReachLawOptions reach;       // duration noise, outlier trimming, minimum primary reaches
   TargetJitterOptions target;  // endpoint noise, split search (error_axes comes from the data)
   // Sessions whose submovements carry standard errors (FIT_JSON "se") set the decomposition's
-  // duration noise, which eps_reach must not count as the subject's, to the RMS duration error
-  // of their submovements of at least 1 cm, unless reach.duration_noise_s is given.
+  // duration noise, which eps_reach must not count as the subject's, to the median duration
+  // error of their submovements of at least 1 cm, unless reach.duration_noise_s is given.
   bool use_standard_errors = true;
 };
 
