@@ -8,6 +8,8 @@ void add_fit_command(CLI::App& app);
 void add_model_command(CLI::App& app);
 void add_import_command(CLI::App& app);
 void add_version_command(CLI::App& app);
+void add_compare_command(CLI::App& app);
+void add_export_command(CLI::App& app);
 
 const std::vector<AddCommand>& file_commands() {
   static const std::vector<AddCommand> commands = {
@@ -15,6 +17,8 @@ const std::vector<AddCommand>& file_commands() {
       add_import_command,
       add_fit_command,
       add_model_command,
+      add_compare_command,
+      add_export_command,
       add_version_command,
       // clang-format on
   };
