@@ -72,8 +72,7 @@ class NatNetSource final : public Source {
       t0_ = origin_ns;
       started_once_ = true;
       if (!replay_file_ && ctx_.output && ctx_.output->keep_raw) {
-        raw_ = std::make_unique<PcapWriter>(
-ctx_.output->paths("natnet").raw_capture("pcap"));
+        raw_ = std::make_unique<PcapWriter>(ctx_.output->paths("natnet").raw_capture("pcap"));
       }
     }
     try {

@@ -46,8 +46,7 @@ class SimSource final : public Source {
     info_.live = false;
     info_.position_frame = opt_.frame_is_screen ? PositionFrame::Screen : PositionFrame::Capture;
     if (ctx.output) {
-      info_.ground_truth =
-ctx.output->paths("sim").sim_truth_json();
+      info_.ground_truth = ctx.output->paths("sim").sim_truth_json();
     }
   }
   ~SimSource() override {
