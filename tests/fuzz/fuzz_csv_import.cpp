@@ -22,7 +22,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   o.time_col = 1;
   o.pos_cols = {2, 3, 4};
   try {
-    chaserig::acquisition::import_csv(csv, o, {dir / "ds", "1", "1", "imported"});
+    chaserig::acquisition::import_csv(csv, o, {dir / "ds", "1", "1", "imported", std::nullopt});
   } catch (const std::exception&) {
   }
   return 0;
