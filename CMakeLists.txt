@@ -36,6 +36,29 @@ if(CHASERIG_FUZZ)
   add_link_options(-fsanitize=fuzzer-no-link)
 endif()
 
+# lld links 5-10x faster than ld.bfd (an ASan test program: 0.9 s against 4.8 s), and a build
+# links some forty programs and libraries; ld.bfd stays the linker where lld is missing.
+include(CheckLinkerFlag)
+check_linker_flag(CXX -fuse-ld=lld CHASERIG_HAVE_LLD)
+if(CHASERIG_HAVE_LLD)
+  add_link_options(-fuse-ld=lld)
+endif()
+
+# chaserig_cold_code(SOURCES...): code that runs once per process or only checks results (option
+# parsing, test bodies) builds at -O1 (-O0 under a sanitizer) whatever the build type asks; the
+# code it calls keeps its optimisation. That code is most of the build: CLI11 is header-only, so
+# each command file compiles its own copy of the parser (80 % of command_run.o), and a test file
+# is mostly gtest macros; at -O1 they compile in 0.7x the time of -O3, at -O0 in 0.5x of -O1.
+function(chaserig_cold_code)
+  if(CHASERIG_SANITIZE STREQUAL "")
+    set(level $<$<NOT:$<CONFIG:Debug>>:-O1>)
+  else()
+    set(level -O0)
+  endif()
+  set_source_files_properties(${ARGN} DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR}
+    PROPERTIES COMPILE_OPTIONS ${level})
+endfunction()
+
 # Every target of ours gets the same warnings through this interface library.
 add_library(chaserig_warnings INTERFACE)
 target_compile_options(chaserig_warnings INTERFACE -Wall -Wextra -Wpedantic -Wshadow -Wconversion

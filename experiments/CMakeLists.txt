@@ -58,6 +58,10 @@ add_library(chaserig_experiments
   study_runner.cpp
 )
 target_include_directories(chaserig_experiments PUBLIC ${CHASERIG_SOURCE_ROOT})
+# The command files and the program around them only parse options and call the code that works.
+get_target_property(experiments_sources chaserig_experiments SOURCES)
+list(FILTER experiments_sources INCLUDE REGEX "^(command_.*|program|full_program|file_commands|exit_codes)\\.cpp$")
+chaserig_cold_code(${experiments_sources} main.cpp main_full.cpp)
 # toml++ (Debian's libtomlplusplus-dev) for study protocols, through its pkg-config file.
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(TOMLPLUSPLUS REQUIRED IMPORTED_TARGET tomlplusplus)

@@ -16,6 +16,9 @@ function(chaserig_test name)
     set(timeout_property TIMEOUT ${T_TIMEOUT})
   endif()
   add_executable(test_${name} ${T_SOURCES})
+  # Test bodies are cold; what they drive (our libraries, the renderers in support libraries) is not.
+  list(FILTER T_SOURCES INCLUDE REGEX "_test\\.cpp$")
+  chaserig_cold_code(${T_SOURCES})
   target_link_libraries(test_${name} PRIVATE ${T_LIBS} GTest::gtest_main GTest::gmock
     chaserig_warnings)
   target_compile_definitions(test_${name} PRIVATE
