@@ -4,15 +4,8 @@
 # true ones. Both models keep d identifiable: c differs from h d, so the step at d shows.
 # Usage: tests/benchmarks/end_to_end_recovery.sh [BUILD_DIR] [SEEDS]
 set -euo pipefail
-build="${1:-build}"
 seeds="${2:-3}"
-exe="$build/experiments/chaserig"
-work="$(mktemp -d)"
-trap 'rm -rf "$work"' EXIT
-cat > "$work/paper.json" <<'M'
-{"t_reaction": 0.155, "reach": {"a": 0.4008, "b": 0.3637}, "eps_reach": 0.13,
- "eps_target": {"h": 0.5, "c": 0.05, "d": 0.05}}
-M
+. "$(dirname "$0")/lib.sh" "${1:-build}"
 cat > "$work/brisk.json" <<'M'
 {"t_reaction": 0.21, "reach": {"a": 0.25, "b": 0.30}, "eps_reach": 0.06,
  "eps_target": {"h": 0.3, "c": 0.04, "d": 0.08}}

@@ -5,17 +5,10 @@
 # c sqrt((n_a + n_b) / (n_a n_b)), and the worst over the seeds (the README's headline).
 # Usage: tests/benchmarks/reproduction_similarity.sh [BUILD_DIR] [FIRST_SEED] [LAST_SEED]
 set -euo pipefail
-build="${1:-build}"
 first="${2:-1}"
 last="${3:-10}"
-exe="$build/experiments/chaserig"
-work="$(mktemp -d)"
-trap 'rm -rf "$work"' EXIT
+. "$(dirname "$0")/lib.sh" "${1:-build}"
 # The same two models as tests/experiments/reproduction_test.cpp.
-cat > "$work/paper.json" <<'M'
-{"t_reaction": 0.155, "reach": {"a": 0.4008, "b": 0.3637}, "eps_reach": 0.13,
- "eps_target": {"h": 0.5, "c": 0.05, "d": 0.05}}
-M
 cat > "$work/other.json" <<'M'
 {"t_reaction": 0.30, "reach": {"a": 0.8, "b": 0.25}, "eps_reach": 0.05,
  "eps_target": {"h": 0.2, "c": 0.02, "d": 0.1}}
