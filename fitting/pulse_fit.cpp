@@ -6,6 +6,7 @@
 #include <algorithm>
 #include <cmath>
 #include <stdexcept>
+#include <utility>
 
 #include "fitting/min_jerk.hpp"
 
@@ -50,14 +51,15 @@ double PulseFit::dot(const Column& a, const Column& b) const {
   return s;
 }
 
-double PulseFit::dot(const Column& a, std::size_t lo, const std::vector<double>& g) const {
+double PulseFit::dot(const Column& a, std::size_t lo, const std::vector<double>& g,
+                     const std::vector<double>& g_prefix) const {
   const std::size_t ea = a.end(), eg = lo + g.size();
   double s = 0.0;
   for (std::size_t i = std::max(a.lo, lo); i < std::min(ea, eg); ++i) {
     s += a.value[i - a.lo] * g[i - lo];
   }
-  if (a.tail != 0.0) {
-    for (std::size_t i = std::max(ea, lo); i < eg; ++i) s += a.tail * g[i - lo];
+  if (a.tail != 0.0 && std::max(ea, lo) < eg) {
+    s += a.tail * (g_prefix[g.size()] - g_prefix[std::max(ea, lo) - lo]);
   }
   return s;
 }
@@ -73,46 +75,129 @@ double PulseFit::dot_y(const Column& a, int channel) const {
   return s;
 }
 
-void PulseFit::sample(const std::vector<Pulse>& pulses) {
+// The shapes below are the min_jerk ones without their range tests: inside a pulse's samples tau
+// is in [0, 1] (up to rounding, where they are zero), and loops without branches vectorise.
+void PulseFit::sample_column(Column& col, double t, double d) const {
   const bool position = config_.basis == PulseBasis::Position;
+  col.onset_s = t;
+  col.duration_s = d;
+  const double first = std::ceil((t - t0_s_) / dt_s_);
+  const double last = std::floor((t + d - t0_s_) / dt_s_);
+  const std::size_t lo = first <= 0.0 ? 0 : std::min(n_, static_cast<std::size_t>(first));
+  const std::size_t end = last < 0.0 ? 0 : std::min(n_, static_cast<std::size_t>(last) + 1);
+  const std::size_t hi = std::max(lo, end);
+  col.lo = lo;
+  col.dlo = lo;
+  col.tail = position ? 1.0 : 0.0;
+  col.value.resize(hi - lo);
+  col.has_derivatives = false;
+  const double inv_d = 1.0 / d, tau0 = (time_at(lo) - t) * inv_d, step = dt_s_ * inv_d;
+  double* value = col.value.data();
+  const std::size_t m = hi - lo;
+  if (position) {
+    for (std::size_t j = 0; j < m; ++j) {
+      const double tau = std::clamp(tau0 + static_cast<double>(j) * step, 0.0, 1.0);
+      value[j] = tau * tau * tau * (10.0 + tau * (-15.0 + 6.0 * tau));
+    }
+  } else {
+    for (std::size_t j = 0; j < m; ++j) {
+      const double tau = tau0 + static_cast<double>(j) * step;
+      const double u = tau * (1.0 - tau);
+      value[j] = 30.0 * u * u * inv_d;
+    }
+  }
+  col.prefix.resize(m + 1);
+  col.prefix[0] = 0.0;
+  for (std::size_t j = 0; j < m; ++j) col.prefix[j + 1] = col.prefix[j] + value[j];
+  col.y_dot = {};
+  const auto c = static_cast<std::size_t>(c_);
+  const double* y = y_.data() + lo * c;
+  if (c == 3) {
+    double s0 = 0.0, s1 = 0.0, s2 = 0.0;
+    for (std::size_t j = 0; j < m; ++j) {
+      s0 += value[j] * y[3 * j];
+      s1 += value[j] * y[3 * j + 1];
+      s2 += value[j] * y[3 * j + 2];
+    }
+    col.y_dot = {s0, s1, s2};
+  } else {
+    for (std::size_t ch = 0; ch < c; ++ch) {
+      for (std::size_t j = 0; j < m; ++j) col.y_dot[ch] += value[j] * y[j * c + ch];
+    }
+  }
+  if (col.tail != 0.0 && col.end() < n_) {
+    for (std::size_t ch = 0; ch < c; ++ch) {
+      col.y_dot[ch] += col.tail * (y_prefix_[n_ * c + ch] - y_prefix_[col.end() * c + ch]);
+    }
+  }
+}
+
+void PulseFit::sample_derivatives(Column& col) const {
+  if (col.has_derivatives) return;
+  const bool position = config_.basis == PulseBasis::Position;
+  const std::size_t m = col.value.size();
+  col.d_onset.resize(m);
+  col.d_duration.resize(m);
+  const double inv_d = 1.0 / col.duration_s, inv_d2 = inv_d * inv_d;
+  const double tau0 = (time_at(col.lo) - col.onset_s) * inv_d, step = dt_s_ * inv_d;
+  double* d_onset = col.d_onset.data();
+  double* d_duration = col.d_duration.data();
+  for (std::size_t j = 0; j < m; ++j) {
+    const double tau = tau0 + static_cast<double>(j) * step;
+    const double u = tau * (1.0 - tau);
+    const double s = 30.0 * u * u;
+    if (position) {
+      d_onset[j] = -s * inv_d;
+      d_duration[j] = -tau * s * inv_d;
+    } else {
+      const double ds = tau * (60.0 + tau * (-180.0 + 120.0 * tau));
+      d_onset[j] = -ds * inv_d2;
+      d_duration[j] = -(s + tau * ds) * inv_d2;
+    }
+  }
+  if (position) {
+    for (auto [g, prefix] : {std::pair{&col.d_onset, &col.d_onset_prefix},
+                             std::pair{&col.d_duration, &col.d_duration_prefix}}) {
+      prefix->resize(g->size() + 1);
+      (*prefix)[0] = 0.0;
+      for (std::size_t j = 0; j < g->size(); ++j) (*prefix)[j + 1] = (*prefix)[j] + (*g)[j];
+    }
+  }
+  col.has_derivatives = true;
+}
+
+void PulseFit::sample(const std::vector<Pulse>& pulses) {
+  const double tail = config_.basis == PulseBasis::Position ? 1.0 : 0.0;
+  constexpr double kTaken = -3.0;  // a spare column moved out (never a timing)
+  spare_.swap(cols_);
   cols_.resize(pulses.size() + (config_.constant_term ? 1 : 0));
+  std::vector<std::size_t> unmatched;
   for (std::size_t k = 0; k < pulses.size(); ++k) {
     const double t = pulses[k].onset_s, d = pulses[k].duration_s;
-    Column& col = cols_[k];
-    if (col.onset_s == t && col.duration_s == d && col.tail == (position ? 1.0 : 0.0)) continue;
-    col.onset_s = t;
-    col.duration_s = d;
-    const double first = std::ceil((t - t0_s_) / dt_s_);
-    const double last = std::floor((t + d - t0_s_) / dt_s_);
-    const std::size_t lo = first <= 0.0 ? 0 : std::min(n_, static_cast<std::size_t>(first));
-    const std::size_t end = last < 0.0 ? 0 : std::min(n_, static_cast<std::size_t>(last) + 1);
-    const std::size_t hi = std::max(lo, end);
-    col.lo = lo;
-    col.dlo = lo;
-    col.tail = position ? 1.0 : 0.0;
-    col.value.resize(hi - lo);
-    col.d_onset.resize(hi - lo);
-    col.d_duration.resize(hi - lo);
-    for (std::size_t i = lo; i < hi; ++i) {
-      const double tau = (time_at(i) - t) / d;
-      const double s = min_jerk_velocity_shape(tau);
-      const std::size_t j = i - lo;
-      if (position) {
-        col.value[j] = min_jerk_position_shape(tau);
-        col.d_onset[j] = -s / d;
-        col.d_duration[j] = -tau * s / d;
-      } else {
-        const double ds = min_jerk_acceleration_shape(tau);
-        col.value[j] = s / d;
-        col.d_onset[j] = -ds / (d * d);
-        col.d_duration[j] = -(s + tau * ds) / (d * d);
+    const auto same = [&](const Column& col) {
+      return col.onset_s == t && col.duration_s == d && col.tail == tail;
+    };
+    std::size_t j = k < spare_.size() && same(spare_[k]) ? k : spare_.size();
+    for (std::size_t i = 0; j == spare_.size() && i < spare_.size(); ++i) {
+      if (same(spare_[i])) j = i;
+    }
+    if (j == spare_.size()) {
+      unmatched.push_back(k);
+      continue;
+    }
+    std::swap(cols_[k], spare_[j]);
+    spare_[j].duration_s = kTaken;
+  }
+  for (std::size_t k : unmatched) {
+    // The storage of a column no longer needed (any one will do), so sampling rarely allocates.
+    for (std::size_t i = 0; i < spare_.size(); ++i) {
+      if (spare_[i].duration_s != kTaken) {
+        std::swap(cols_[k], spare_[i]);
+        spare_[i].duration_s = kTaken;
+        break;
       }
     }
-    col.prefix.resize(col.value.size() + 1);
-    col.prefix[0] = 0.0;
-    for (std::size_t j = 0; j < col.value.size(); ++j) {
-      col.prefix[j + 1] = col.prefix[j] + col.value[j];
-    }
+    sample_column(cols_[k], pulses[k].onset_s, pulses[k].duration_s);
   }
   if (config_.constant_term) {
     Column& col = cols_.back();
@@ -120,6 +205,7 @@ void PulseFit::sample(const std::vector<Pulse>& pulses) {
     col.prefix = {0.0};
     col.tail = 1.0;
     col.duration_s = -2.0;  // never a pulse's timing
+    for (int ch = 0; ch < c_; ++ch) col.y_dot[static_cast<std::size_t>(ch)] = dot_y(col, ch);
   }
 }
 
@@ -134,14 +220,18 @@ double PulseFit::solve_sampled(std::vector<Pulse>& pulses) {
       gram_(ix(i), ix(j)) = g;
       gram_(ix(j), ix(i)) = g;
     }
-    for (int c = 0; c < c_; ++c) rhs_(ix(i), c) = dot_y(cols_[i], c);
+    for (int c = 0; c < c_; ++c) rhs_(ix(i), c) = cols_[i].y_dot[static_cast<std::size_t>(c)];
   }
   // A pulse that left the window has an empty column; the ridge keeps its coefficient at zero.
   const double ridge = 1e-10 * (b > 0 ? gram_.diagonal().maxCoeff() : 0.0) + 1e-300;
-  Eigen::MatrixXd regular = gram_;
-  regular.diagonal().array() += ridge;
-  gram_ldlt_.compute(regular);
-  coef_ = b > 0 ? Eigen::MatrixXd(gram_ldlt_.solve(rhs_)) : rhs_;
+  gram_.diagonal().array() += ridge;  // only its factorisation is kept
+  gram_ldlt_.compute(gram_);
+  if (b > 0) {
+    coef_.resize(ix(b), c_);
+    coef_ = gram_ldlt_.solve(rhs_);
+  } else {
+    coef_ = rhs_;
+  }
   for (std::size_t i = 0; i < pulses.size(); ++i) {
     for (int c = 0; c < c_; ++c) pulses[i].coef[static_cast<std::size_t>(c)] = coef_(ix(i), c);
   }
@@ -218,6 +308,7 @@ double PulseFit::refine(std::vector<Pulse>& pulses, double free_from_s, double f
     }
     const std::size_t k = free.size();
     if (k == 0) break;
+    for (std::size_t j : free) sample_derivatives(cols_[j]);
     const std::size_t b = cols_.size();
     const auto np = ix(2 * k);
     Eigen::MatrixXd h(ix(b), np), q(np, np), gy(np, c_);
@@ -226,9 +317,10 @@ double PulseFit::refine(std::vector<Pulse>& pulses, double free_from_s, double f
     for (std::size_t j = 0; j < k; ++j) {
       const Column& g = cols_[free[j]];
       const std::vector<double>* gj[2] = {&g.d_onset, &g.d_duration};
+      const std::vector<double>* gp[2] = {&g.d_onset_prefix, &g.d_duration_prefix};
       for (int u = 0; u < 2; ++u) {
         const Eigen::Index pj = ix(2 * j) + u;
-        for (std::size_t i = 0; i < b; ++i) h(ix(i), pj) = dot(cols_[i], g.dlo, *gj[u]);
+        for (std::size_t i = 0; i < b; ++i) h(ix(i), pj) = dot(cols_[i], g.dlo, *gj[u], *gp[u]);
         for (std::size_t i = j; i < k; ++i) {
           const Column& o = cols_[free[i]];
           if (o.dlo >= g.dlo + g.d_onset.size()) break;  // sorted: later pulses start later

@@ -66,14 +66,24 @@ class PulseFit {
     double tail = 0.0;
     std::size_t end() const { return lo + value.size(); }
     std::size_t dlo = 0;
-    std::vector<double> d_onset, d_duration;
+    std::vector<double> d_onset, d_duration;  // filled on demand: a rejected trial needs none
+    // Prefix sums of the two (position steps only): a finished step's product with a derivative
+    // is the derivative's sum past the step's end.
+    std::vector<double> d_onset_prefix, d_duration_prefix;
+    bool has_derivatives = false;
+    std::array<double, 3> y_dot{};            // value . y per channel (y never changes)
     double onset_s = 0.0, duration_s = -1.0;  // the timing sampled (to skip resampling)
   };
+  // Columns are found again by timing, not by place: a pulse inserted or removed shifts the
+  // others' places but not their samples.
   void sample(const std::vector<Pulse>& pulses);
+  void sample_column(Column& col, double onset_s, double duration_s) const;
+  void sample_derivatives(Column& col) const;
   double solve_sampled(std::vector<Pulse>& pulses);
   void project(std::vector<Pulse>& pulses) const;
   double dot(const Column& a, const Column& b) const;
-  double dot(const Column& a, std::size_t lo, const std::vector<double>& g) const;
+  double dot(const Column& a, std::size_t lo, const std::vector<double>& g,
+             const std::vector<double>& g_prefix) const;
   double dot_y(const Column& a, int channel) const;
 
   double t0_s_, dt_s_;
@@ -83,7 +93,8 @@ class PulseFit {
   std::vector<double> y_prefix_;  // per channel, sample-major: sums of y over [0, i)
   double y_energy_ = 0.0;
   PulseFitConfig config_;
-  std::vector<Column> cols_;  // the pulses, then the constant column if any
+  std::vector<Column> cols_;   // the pulses, then the constant column if any
+  std::vector<Column> spare_;  // the last sample's columns, reused where a timing recurs
   Eigen::MatrixXd gram_;
   Eigen::MatrixXd rhs_;
   Eigen::MatrixXd coef_;  // one row per column, one column per channel

@@ -54,13 +54,27 @@ std::vector<StandardErrors> standard_errors(const Segment& seg,
     const double x = std::ceil((t - seg.t0_s) / seg.dt_s);
     return static_cast<std::size_t>(std::clamp(x, 0.0, static_cast<double>(seg.size())));
   };
+  // By onset, so each submovement's neighbours are found in the few whose onsets lie within the
+  // longest duration of its span (a scan of all of them made an hour's session quadratic).
+  std::vector<std::size_t> by_onset(subs.size());
+  double longest = 0.0;
+  for (std::size_t j = 0; j < subs.size(); ++j) {
+    by_onset[j] = j;
+    longest = std::max(longest, subs[j].duration_s);
+  }
+  std::stable_sort(by_onset.begin(), by_onset.end(),
+                   [&](std::size_t a, std::size_t b) { return subs[a].onset_s < subs[b].onset_s; });
+  std::vector<std::size_t> local;  // the submovements moving inside [from, to], in input order
   for (std::size_t k = 0; k < subs.size(); ++k) {
     const double from = subs[k].onset_s - pad_s, to = subs[k].end_s() + pad_s;
     const std::size_t lo = first_at(from), hi = first_at(to);
-    std::vector<std::size_t> local;  // the submovements moving inside [from, to]
-    for (std::size_t j = 0; j < subs.size(); ++j) {
-      if (subs[j].onset_s < to && subs[j].end_s() > from) local.push_back(j);
+    local.clear();
+    auto near = std::lower_bound(by_onset.begin(), by_onset.end(), from - 2.0 * longest,
+                                 [&](std::size_t i, double t) { return subs[i].onset_s < t; });
+    for (; near != by_onset.end() && subs[*near].onset_s < to; ++near) {
+      if (subs[*near].end_s() > from) local.push_back(*near);
     }
+    std::sort(local.begin(), local.end());
     if (hi <= lo + 8) {
       out[k] = {kInf, kInf, kInf};
       continue;
