@@ -31,6 +31,17 @@ struct PreprocessOptions {
   // Sample intervals off the median by more than this fraction count as jitter (warned about,
   // with their RMS; resampling onto the uniform grid interpolates at the true times).
   double jitter_fraction = 0.1;
+  // Slow drift (a tracker's origin wandering, a marker sliding on the finger): over the runs of
+  // samples where the hand is still (filtered speed below drift_quiet_mps) the positions should
+  // not move, so what they move over all of a drift_window_s block's runs, per second still, is
+  // the drift's velocity. A block where that is not ~4.5 standard errors from zero (from the
+  // runs' scatter) has none; when what is left carries a segment's positions drift_m or more
+  // from their start, it is subtracted from positions and velocities and warned about with its
+  // size. At 0.5 mm noise a chasing hand is still ~15 % of the time and a block's velocity is
+  // known to ~0.3 mm/s, so drifts of ~1.5 mm/s (9 cm a minute) and up are found. 0 disables.
+  double drift_m = 0.005;
+  double drift_window_s = 20.0;
+  double drift_quiet_mps = 0.02;
 };
 
 // One stretch of uniform samples without a long gap: sample i is at t0_s + i * dt_s.
@@ -57,6 +68,10 @@ struct Preprocessed {
 // time, unusable options) and std::runtime_error when no segment of usable length remains.
 // Non-finite positions are treated as missing samples and reported in `warnings`.
 Preprocessed preprocess(const RawTrajectory& raw, const PreprocessOptions& options = {});
+
+// The drift found in a segment and removed from it (see PreprocessOptions::drift_m): the largest
+// distance it carried the positions from where they were at the segment's start, or 0 for none.
+double remove_drift(Segment& segment, const PreprocessOptions& options);
 
 // Standard deviation of white position noise per axis, estimated robustly from third differences
 // (the median absolute deviation; motion at these rates hardly reaches a third difference).

@@ -118,5 +118,45 @@ TEST_F(Faults, SlowDriftDoesNotBecomeSubmovements) {
   expect_as_accurate(s);
 }
 
+// The size in the drift warning, or -1 when there is none.
+double drift_warned_m(const Decomposition& d) {
+  for (const std::string& w : d.warnings) {
+    if (w.rfind("slow drift of ", 0) == 0) return std::stod(w.substr(14));
+  }
+  return -1.0;
+}
+
+TEST_F(Faults, DriftOfCentimetresIsDetectedSizedAndSubtracted) {
+  // The marker slides along a line, 4 cm over the first 20 s, then 1 cm over the last 10 s.
+  RawTrajectory raw = clean_;
+  const Vec3 along{0.8, -0.6, 0.0};
+  for (std::size_t i = 0; i < raw.t_s.size(); ++i) {
+    const double t = raw.t_s[i];
+    const double slide = t < 20.0 ? 0.002 * t : 0.04 + 0.001 * (t - 20.0);
+    raw.position_m[i] = raw.position_m[i] + slide * along;
+  }
+  const Scored s = fit(raw);
+  // One 30 s block, so its mean velocity over the session: 5 cm from the start at the end.
+  EXPECT_NEAR(drift_warned_m(s.fit), 0.05, 0.01);
+  expect_as_accurate(s);
+  // Subtracted: the reach targets stay where the hand went, not where the marker slid to.
+  ASSERT_FALSE(s.fit.targets.empty());
+  const Vec3 last_raw = raw.position_m.back();
+  const Vec3 last_clean = clean_.position_m.back();
+  EXPECT_LT(norm(s.fit.targets.back().position_m - last_clean),
+            norm(s.fit.targets.back().position_m - last_raw));
+}
+
+TEST(Drift, SessionsWithoutDriftAreNotWarned) {
+  // Seeds 1-10 were seen while setting the test's 4.5 standard errors; 11-20 are held out.
+  for (std::uint64_t seed = 1; seed <= 20; ++seed) {
+    const auto session = synthetic::simulate_session(ModelParams{}, seed, {.duration_s = 60.0});
+    const RawTrajectory raw = synthetic::sample_trajectory(
+        session, 60.0, {.rate_hz = kRate_hz, .noise_m = 0.5e-3, .seed = seed});
+    const Preprocessed pre = preprocess(raw);
+    EXPECT_THAT(pre.warnings, Not(Contains(HasSubstr("drift")))) << "seed " << seed;
+  }
+}
+
 }  // namespace
 }  // namespace chaserig::fitting
