@@ -50,6 +50,18 @@ std::size_t drop_spikes(std::vector<Sample>& samples, double spike_m) {
   std::array<double, 2 * kHalf + 1> w{};
   for (std::size_t i = 0; i < n; ++i) {
     const std::size_t lo = std::min(i >= kHalf ? i - kHalf : 0, n - w.size());
+    // The median lies between the window's extremes, so a sample near all of them is no spike;
+    // only the rest (a hand moving fast, a spike) need the medians.
+    Vec3 far{};
+    for (int k = 0; k < 3; ++k) {
+      double least = samples[lo].p[k], most = least;
+      for (std::size_t j = 1; j < w.size(); ++j) {
+        least = std::min(least, samples[lo + j].p[k]);
+        most = std::max(most, samples[lo + j].p[k]);
+      }
+      far[k] = std::max(samples[i].p[k] - least, most - samples[i].p[k]);
+    }
+    if (norm(far) <= spike_m) continue;
     Vec3 dev{};
     for (int k = 0; k < 3; ++k) {
       for (std::size_t j = 0; j < w.size(); ++j) w[j] = samples[lo + j].p[k];

@@ -15,6 +15,27 @@ namespace {
 
 Eigen::Index ix(std::size_t i) { return static_cast<Eigen::Index>(i); }
 
+// a . b over n values in four partial sums: the additions of one sum wait on each other, so a
+// single one leaves the fits' products bound by the adder's latency.
+double dot_n(const double* a, const double* b, std::size_t n) {
+  double s0 = 0.0, s1 = 0.0, s2 = 0.0, s3 = 0.0;
+  std::size_t i = 0;
+  for (; i + 4 <= n; i += 4) {
+    s0 += a[i] * b[i];
+    s1 += a[i + 1] * b[i + 1];
+    s2 += a[i + 2] * b[i + 2];
+    s3 += a[i + 3] * b[i + 3];
+  }
+  for (; i < n; ++i) s0 += a[i] * b[i];
+  return (s0 + s1) + (s2 + s3);
+}
+
+// Both columns' values over samples [from, to) (empty when to <= from).
+double dot_over(const std::vector<double>& a, std::size_t a_lo, const std::vector<double>& b,
+                std::size_t b_lo, std::size_t from, std::size_t to) {
+  return to > from ? dot_n(a.data() + (from - a_lo), b.data() + (from - b_lo), to - from) : 0.0;
+}
+
 }  // namespace
 
 PulseFit::PulseFit(double t0_s, double dt_s, std::vector<double> y, const PulseFitConfig& config)
@@ -35,10 +56,7 @@ PulseFit::PulseFit(double t0_s, double dt_s, std::vector<double> y, const PulseF
 
 double PulseFit::dot(const Column& a, const Column& b) const {
   const std::size_t ea = a.end(), eb = b.end();
-  double s = 0.0;
-  for (std::size_t i = std::max(a.lo, b.lo); i < std::min(ea, eb); ++i) {
-    s += a.value[i - a.lo] * b.value[i - b.lo];
-  }
+  double s = dot_over(a.value, a.lo, b.value, b.lo, std::max(a.lo, b.lo), std::min(ea, eb));
   const auto part = [](const Column& x, std::size_t from, std::size_t to) {
     return from < to ? x.prefix[to - x.lo] - x.prefix[from - x.lo] : 0.0;
   };
@@ -54,10 +72,7 @@ double PulseFit::dot(const Column& a, const Column& b) const {
 double PulseFit::dot(const Column& a, std::size_t lo, const std::vector<double>& g,
                      const std::vector<double>& g_prefix) const {
   const std::size_t ea = a.end(), eg = lo + g.size();
-  double s = 0.0;
-  for (std::size_t i = std::max(a.lo, lo); i < std::min(ea, eg); ++i) {
-    s += a.value[i - a.lo] * g[i - lo];
-  }
+  double s = dot_over(a.value, a.lo, g, lo, std::max(a.lo, lo), std::min(ea, eg));
   if (a.tail != 0.0 && std::max(ea, lo) < eg) {
     s += a.tail * (g_prefix[g.size()] - g_prefix[std::max(ea, lo) - lo]);
   }
@@ -328,20 +343,19 @@ double PulseFit::refine(std::vector<Pulse>& pulses, double free_from_s, double f
           for (int w = 0; w < 2; ++w) {
             const std::size_t lo = std::max(g.dlo, o.dlo);
             const std::size_t hi = std::min(g.dlo + gj[u]->size(), o.dlo + gi[w]->size());
-            double v = 0.0;
-            for (std::size_t s = lo; s < hi; ++s) v += (*gj[u])[s - g.dlo] * (*gi[w])[s - o.dlo];
+            const double v = dot_over(*gj[u], g.dlo, *gi[w], o.dlo, lo, hi);
             q(pj, ix(2 * i) + w) = v;
             q(ix(2 * i) + w, pj) = v;
           }
         }
-        for (int c = 0; c < c_; ++c) {
-          double v = 0.0;
-          for (std::size_t s = 0; s < gj[u]->size(); ++s) {
-            v += (*gj[u])[s] *
-                 y_[(g.dlo + s) * static_cast<std::size_t>(c_) + static_cast<std::size_t>(c)];
-          }
-          gy(pj, c) = v;
+        const auto c = static_cast<std::size_t>(c_);
+        const double* y = y_.data() + g.dlo * c;
+        const double* d = gj[u]->data();
+        double v[3] = {0.0, 0.0, 0.0};  // the channels' sums are independent chains already
+        for (std::size_t s = 0; s < gj[u]->size(); ++s) {
+          for (std::size_t ch = 0; ch < c; ++ch) v[ch] += d[s] * y[s * c + ch];
         }
+        for (int ch = 0; ch < c_; ++ch) gy(pj, ch) = v[ch];
       }
     }
     // Kaufman's Jacobian J_j = -P_perp g_j a_k': J'J = (Q - H' G^-1 H) .* (a_k . a_l), and since
