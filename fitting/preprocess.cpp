@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <span>
 #include <sstream>
 #include <stdexcept>
 
@@ -78,8 +79,7 @@ std::size_t drop_spikes(std::vector<Sample>& samples, double spike_m) {
   return n - kept;
 }
 
-Segment make_segment(const std::vector<Sample>& run, double dt_s,
-                     const std::vector<Biquad>& filter) {
+Segment make_segment(std::span<const Sample> run, double dt_s, const std::vector<Biquad>& filter) {
   Segment seg;
   seg.t0_s = run.front().t_s;
   seg.dt_s = dt_s;
@@ -223,8 +223,8 @@ Preprocessed preprocess(const RawTrajectory& raw, const PreprocessOptions& optio
   std::size_t begin = 0, dropped = 0;
   for (std::size_t i = 1; i <= samples.size(); ++i) {
     if (i < samples.size() && samples[i].t_s - samples[i - 1].t_s <= options.max_gap_s) continue;
-    const std::vector<Sample> run(samples.begin() + static_cast<std::ptrdiff_t>(begin),
-                                  samples.begin() + static_cast<std::ptrdiff_t>(i));
+    // A view, not a copy: for an hour's session without gaps that is every sample again.
+    const std::span<const Sample> run(samples.data() + begin, i - begin);
     const double length = run.back().t_s - run.front().t_s;
     if (run.size() >= 8 && length >= options.min_segment_s) {
       out.segments.push_back(make_segment(run, 1.0 / rate, filter));
