@@ -1,5 +1,5 @@
-// Validation and resampling of raw trajectories, then filtering and differentiation per segment.
-// Errors name the sample index and value so a bad file can be fixed without a debugger.
+// Validation, spike rejection and resampling of raw trajectories, then filtering, differentiation
+// and drift removal per segment. Errors name the sample index and value, for fixing a bad file.
 #include "fitting/preprocess.hpp"
 
 #include <algorithm>

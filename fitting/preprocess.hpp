@@ -1,5 +1,5 @@
-// Preprocessing of a raw, irregularly sampled fingertip trajectory: validation, resampling to a
-// uniform grid, gap bridging or splitting, zero-phase low-pass, velocity and tangential speed.
+// Preprocessing of a raw fingertip trajectory: validation, spike rejection, resampling to a grid,
+// gap bridging or splitting, zero-phase low-pass, velocity and speed, slow drift removal.
 #pragma once
 
 #include <string>
