@@ -1,6 +1,6 @@
 // The decomposition on recordings with the faults real trackers have: spikes and marker swaps,
 // jitter in the sample times, slow drift. Each is injected into a synthetic session; the fit must
-// stay as accurate as on the clean recording and count spikes and jitter in `warnings`.
+// stay as accurate as on the clean recording and count spikes, jitter and drift in `warnings`.
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
