@@ -27,8 +27,8 @@ struct FitPulse {
 struct SegmentFit {
   std::vector<FitPulse> pulses;
   double error = 0.0;  // E of eq. 6 (integral of the squared error), this segment
-  // Pulses whose middle lies outside the recording: they explain its first or last samples (and
-  // count in the error) but their size is unknown, so they are not reported.
+  // Pulses of which less than kMinSeenFraction lies inside the recording: they explain its first
+  // or last samples (and count in the error) but their size is unknown, so they are not reported.
   std::vector<FitPulse> truncated;
   int oversized_dropped = 0;  // pulses dropped for being larger than the movement around them
   int oversized_kept = 0;     // windows that cannot be fitted to the threshold without one
@@ -44,6 +44,10 @@ std::string fmt(double v) {
 constexpr double kMaxSeedDuration_s = 0.6;
 // A pulse overlapping one this many times its amplitude may be a patch over a local minimum.
 constexpr double kNestedRatio = 2.0;
+// A pulse cut off by the recording's start or end is reported when at least this fraction of its
+// duration was recorded: a quarter shows the bell's curvature, which fixes its width and so its
+// size (synthetic sessions cut mid-reach: onset, duration and amplitude within a few per cent).
+constexpr double kMinSeenFraction = 0.25;
 // Rounds of dropping a pulse larger than the movement around it and refitting the rest.
 constexpr int kMaxOversizedDrops = 4;
 
@@ -404,11 +408,14 @@ class SegmentDecomposer {
       f.duration_s = p.duration_s;
       f.displacement_m = {p.coef[0], p.coef[1], p.coef[2]};
       f.speed_area_m = vector_ ? norm(f.displacement_m) : area[k];
-      // Only one flank of a bell cut off by the start or end of the recording is seen, so its
-      // size is unknown (it may fit as metres).
-      const double middle = p.onset_s + 0.5 * p.duration_s;
-      const bool cut_off = (last && middle > t1) || (first && middle < t0);
-      (cut_off ? out_.truncated : out_.pulses).push_back(f);
+      // A pulse cut off by the start or end of the recording is a partial pulse (onset before
+      // the first sample or end after the last), reported like any other. Only when less than
+      // kMinSeenFraction of its duration was recorded is its size unknown (such a sliver of a
+      // flank may fit as metres): then it explains the samples but is not reported.
+      const double seen = std::min(p.onset_s + p.duration_s, last ? t1 : 1e300) -
+                          std::max(p.onset_s, first ? t0 : -1e300);
+      const bool sliver = seen < kMinSeenFraction * p.duration_s;
+      (sliver ? out_.truncated : out_.pulses).push_back(f);
     }
   }
 
@@ -535,20 +542,28 @@ void check(const DecomposeOptions& o) {
 // A submovement starts at the previous reach target. Summing displacements from the segment's
 // start would let small errors in each accumulate over a session into centimetres of drift, so
 // the target is anchored to the measured hand instead: the position at its onset plus what the
-// submovements still running then have yet to travel.
-Vec3 anchored_start(const Segment& seg, const std::vector<Submovement>& earlier, std::size_t first,
-                    double t_s) {
+// submovements still running then have yet to travel. A partial pulse starting before the first
+// sample is anchored there, less what the segment's pulses travelled between its onset and then.
+Vec3 anchored_start(const Segment& seg, const std::vector<Submovement>& mine, std::size_t k) {
+  const double t_s = mine[k].onset_s;
+  const double t_hand = std::max(t_s, seg.t0_s);
   const double x =
-      std::clamp((t_s - seg.t0_s) / seg.dt_s, 0.0, static_cast<double>(seg.size() - 1));
+      std::clamp((t_hand - seg.t0_s) / seg.dt_s, 0.0, static_cast<double>(seg.size() - 1));
   const auto i = static_cast<std::size_t>(std::floor(x));
   const std::size_t j = std::min(i + 1, seg.size() - 1);
   const double w = x - static_cast<double>(i);
   Vec3 start = (1.0 - w) * seg.filtered_position_m[i] + w * seg.filtered_position_m[j];
-  for (std::size_t k = earlier.size(); k-- > first;) {
-    const Submovement& m = earlier[k];
+  const auto shape = [](const Submovement& m, double t) {
+    return min_jerk_position_shape((t - m.onset_s) / m.duration_s);
+  };
+  for (const Submovement& m : mine) {
+    if (m.onset_s >= t_hand) break;
+    if (t_hand > t_s) start = start - (shape(m, t_hand) - shape(m, t_s)) * m.displacement_m;
+  }
+  for (std::size_t e = k; e-- > 0;) {
+    const Submovement& m = mine[e];
     if (m.end_s() <= t_s) continue;
-    start = start +
-            (1.0 - min_jerk_position_shape((t_s - m.onset_s) / m.duration_s)) * m.displacement_m;
+    start = start + (1.0 - shape(m, t_s)) * m.displacement_m;
   }
   return start;
 }
@@ -588,7 +603,7 @@ Decomposition decompose_pass(const RawTrajectory& raw, const DecomposeOptions& o
     oversized += fit.oversized_dropped;
     oversized_kept += fit.oversized_kept;
     truncated += static_cast<int>(fit.truncated.size());
-    const std::size_t first = d.submovements.size();
+    std::vector<Submovement> mine;
     for (const FitPulse& p : fit.pulses) {
       Submovement m;
       m.onset_s = p.onset_s;
@@ -596,18 +611,18 @@ Decomposition decompose_pass(const RawTrajectory& raw, const DecomposeOptions& o
       m.displacement_m = p.displacement_m;
       m.amplitude_m = norm(p.displacement_m);
       m.peak_speed_mps = 1.875 * m.amplitude_m / m.duration_s;
-      m.start_m = anchored_start(s, d.submovements, first, m.onset_s);
-      d.submovements.push_back(m);
+      mine.push_back(m);
     }
-    const std::vector<Submovement> mine(d.submovements.begin() + static_cast<std::ptrdiff_t>(first),
-                                        d.submovements.end());
+    for (std::size_t k = 0; k < mine.size(); ++k) mine[k].start_m = anchored_start(s, mine, k);
     const std::vector<StandardErrors> se = standard_errors(s, mine, estimate_position_noise_m(s));
-    for (std::size_t k = 0; k < se.size(); ++k) d.submovements[first + k].se = se[k];
+    for (std::size_t k = 0; k < se.size(); ++k) mine[k].se = se[k];
+    d.submovements.insert(d.submovements.end(), mine.begin(), mine.end());
   }
   if (truncated > 0) {
     d.warnings.push_back(
         std::to_string(truncated) +
-        " submovements cut off by the start or end of a segment at their middle dropped");
+        " submovements cut off by the start or end of a segment dropped: less than a quarter of "
+        "each was recorded");
   }
   if (oversized > 0) {
     d.warnings.push_back(std::to_string(oversized) +

@@ -95,12 +95,23 @@ int main(int argc, char** argv) {
   const ModelParams fast = params(0.12, 0.30, 0.25, 0.06, 0.3, 0.03, 0.05);
   const ModelParams slow = params(0.22, 0.60, 0.45, 0.20, 0.6, 0.08, 0.10);
   const ModelParams precise = params(0.18, 0.45, 0.30, 0.10, 0.2, 0.02, 0.04);
+  // Corners of the range labs report (a 0.2-0.6 s/m, b 0.2-0.45 s, eps_reach 0.05-0.15 s):
+  // quick and sluggish subjects, and the two mixed corners.
+  const ModelParams quick = params(0.15, 0.20, 0.20, 0.05, 0.3, 0.03, 0.05);
+  const ModelParams sluggish = params(0.20, 0.60, 0.45, 0.15, 0.4, 0.05, 0.08);
+  const ModelParams steep = params(0.18, 0.60, 0.20, 0.05, 0.3, 0.03, 0.05);
+  const ModelParams flat = params(0.18, 0.20, 0.45, 0.15, 0.4, 0.05, 0.08);
   const std::vector<Condition> conditions = {
       {"paper 240Hz 0.5mm", paper, 240, 0.5e-3}, {"fast 240Hz 0.5mm", fast, 240, 0.5e-3},
       {"slow 240Hz 0.5mm", slow, 240, 0.5e-3},   {"precise 240Hz 0.5mm", precise, 240, 0.5e-3},
       {"paper 120Hz 1mm", paper, 120, 1e-3},     {"fast 120Hz 1mm", fast, 120, 1e-3},
       {"paper 250Hz 0.3mm", paper, 250, 0.3e-3}, {"slow 250Hz 0.3mm", slow, 250, 0.3e-3},
+      {"quick 240Hz 0.5mm", quick, 240, 0.5e-3}, {"sluggish 240Hz 0.5mm", sluggish, 240, 0.5e-3},
+      {"steep 240Hz 0.5mm", steep, 240, 0.5e-3}, {"flat 240Hz 0.5mm", flat, 240, 0.5e-3},
+      {"quick 360Hz 0.5mm", quick, 360, 0.5e-3}, {"sluggish 100Hz 0.5mm", sluggish, 100, 0.5e-3},
   };
+  // Only rows whose "condition method" contains this (e.g. "vector"), when given.
+  const std::string only = argc > 11 ? argv[11] : "";
   std::printf(
       "%d seeds (from %d) x %.0f s per condition; submovements >= 1 cm; match = onset within "
       "40 ms\n"
@@ -110,11 +121,13 @@ int main(int argc, char** argv) {
   std::printf(
       "pooled over seeds, then worst / median of the per-seed values; CRB: the duration R^2 of a "
       "fit at the Cramer-Rao bound (median over seeds)\n");
-  std::printf("%-20s %-6s %5s %5s %5s %6s %7s %7s %8s %8s %13s %13s %13s %15s %6s %6s\n",
+  std::printf("%-20s %-6s %5s %5s %5s %6s %7s %7s %8s %8s %13s %13s %13s %15s %6s %6s %s\n",
               "condition", "method", "TP", "FP", "FN", "F1", "R2 dur", "R2 amp", "R2 speed",
-              "E_norm", "F1 w/med", "dur w/med", "amp w/med", "speed w/med", "CRB", "ms/s");
+              "E_norm", "F1 w/med", "dur w/med", "amp w/med", "speed w/med", "CRB", "ms/s",
+              "worst dur seed");
   for (const Condition& c : conditions) {
     for (Method method : {Method::Vector, Method::Paper}) {
+      if ((c.name + " " + method_name(method)).find(only) == std::string::npos) continue;
       testing::ScoreTally tally;
       PerSeed per;
       double cpu = 0.0, e_norm = 0.0;
@@ -144,13 +157,15 @@ int main(int argc, char** argv) {
       }
       std::printf(
           "%-20s %-6s %5d %5d %5d %6.3f %7.3f %7.3f %8.4f %8.1e %6.3f/%6.3f %6.3f/%6.3f "
-          "%6.3f/%6.3f %7.4f/%7.4f %6.3f %6.3f\n",
+          "%6.3f/%6.3f %7.4f/%7.4f %6.3f %6.3f %d\n",
           c.name.c_str(), method_name(method), tally.true_pos, tally.false_pos, tally.false_neg,
           tally.f1(), testing::ScoreTally::r2(tally.duration),
           testing::ScoreTally::r2(tally.amplitude), testing::ScoreTally::r2(tally.speed), e_norm,
           worst(per.f1), median(per.f1), worst(per.duration), median(per.duration),
           worst(per.amplitude), median(per.amplitude), worst(per.speed), median(per.speed),
-          median(per.ceiling), 1e3 * cpu / (seeds * duration_s));
+          median(per.ceiling), 1e3 * cpu / (seeds * duration_s),
+          first_seed + static_cast<int>(std::min_element(per.duration.begin(), per.duration.end()) -
+                                        per.duration.begin()));
       std::fflush(stdout);
     }
   }
