@@ -44,6 +44,11 @@ std::string fmt(double v) {
 constexpr double kMaxSeedDuration_s = 0.6;
 // A pulse overlapping one this many times its amplitude may be a patch over a local minimum.
 constexpr double kNestedRatio = 2.0;
+// Runs of this many strongly overlapping pulses make a window be fitted again without the
+// cancellation term (see fit_window).
+constexpr int kMinRun = 3;
+// A window is explained to the noise when its squared error is within this of the noise's.
+constexpr double kNoiseLevel = 2.0;
 // A pulse cut off by the recording's start or end is reported when at least this fraction of its
 // duration was recorded: a quarter shows the bell's curvature, which fixes its width and so its
 // size (synthetic sessions cut mid-reach: onset, duration and amplitude within a few per cent).
@@ -58,14 +63,16 @@ double bell(double t_s, double onset_s, double duration_s) {
 class SegmentDecomposer {
  public:
   SegmentDecomposer(const Segment& seg, const DecomposeOptions& o, double peak_speed,
-                    double min_gain, double sigma)
+                    double min_gain, double sigma, double noise_var)
       : seg_(seg),
         o_(o),
         vector_(o.method == Method::Vector),
         channels_(vector_ ? 3 : 1),
         peak2_(peak_speed * peak_speed),
         min_gain_(min_gain),
-        sigma_(sigma) {}
+        sigma_(sigma),
+        noise_var_(noise_var),
+        cancellation_weight_(o.cancellation_weight) {}
 
   SegmentFit run() {
     const std::size_t n = seg_.size();
@@ -278,7 +285,7 @@ class SegmentDecomposer {
   }
 
   double objective(const PulseFit& fit, double sse) const {
-    return vector_ ? sse + o_.cancellation_weight * fit.cancellation() : sse;
+    return vector_ ? sse + cancellation_weight_ * fit.cancellation() : sse;
   }
 
   // The greedy search: pulses added one at a time where the residual is largest while each pays
@@ -336,6 +343,49 @@ class SegmentDecomposer {
     return simplify(fit, pulses, sse);
   }
 
+  // The window's velocity fit from the carried pulses: greedy growth, simplification, and a
+  // regrowth refusing cancelling pairs where the first fit needed one. Returns the error.
+  double fit_velocity(PulseFit& fit, std::vector<Pulse>& pulses, std::size_t n, double onset_min,
+                      double onset_max) {
+    double sse = fit.refine(pulses);
+    const int added = grow(fit, pulses, sse, n, onset_min, onset_max, false);
+    if (added == 0) return sse;
+    // The greedy steps moved neighbourhoods; now everything together.
+    sse = finish(fit, pulses, fit.refine(pulses));
+    // A fit that needed a cancelling pair grows again from what is left, refusing such pairs.
+    if (!vector_ || oversized(pulses) == pulses.size()) return sse;
+    std::vector<Pulse> bounded = pulses;
+    const int dropped = oversized_dropped_;
+    double bounded_sse = drop_oversized(fit, bounded, sse);
+    if (grow(fit, bounded, bounded_sse, n, onset_min, onset_max, true) > 0) {
+      bounded_sse = drop_oversized(fit, bounded, finish(fit, bounded, fit.refine(bounded)));
+    }
+    // The bounded fit stands if it explains the window nearly as well (within three times the
+    // error) and to the session's threshold; else the data need the pair (counted).
+    if (bounded_sse <= 3.0 * sse &&
+        bounded_sse / (static_cast<double>(n) * peak2_) <= o_.threshold) {
+      pulses = std::move(bounded);
+      return bounded_sse;
+    }
+    oversized_dropped_ = dropped;
+    ++oversized_kept_;
+    return fit.solve(pulses);
+  }
+
+  // Whether kMinRun consecutive pulses each overlap the next by more than half the shorter one:
+  // the patchwork a penalised fit puts where the data want a cancelling pair.
+  static bool has_overlapping_run(const std::vector<Pulse>& pulses) {
+    int run = 1;
+    for (std::size_t k = 1; k < pulses.size(); ++k) {
+      const Pulse& a = pulses[k - 1];
+      const Pulse& b = pulses[k];
+      const double overlap = a.onset_s + a.duration_s - b.onset_s;
+      run = overlap > 0.5 * std::min(a.duration_s, b.duration_s) ? run + 1 : 1;
+      if (run >= kMinRun) return true;
+    }
+    return false;
+  }
+
   void fit_window(std::size_t i0, std::size_t i1, bool first, bool last,
                   std::vector<Pulse>& carry) {
     const double t0 = seg_.time_at(i0), t1 = seg_.time_at(i1 - 1);
@@ -351,29 +401,32 @@ class SegmentDecomposer {
       p.onset_min_s = onset_min;
       p.onset_max_s = onset_max;
     }
-    double sse = fit.refine(pulses);
-    int added = grow(fit, pulses, sse, i1 - i0, onset_min, onset_max, false);
-    if (added > 0) {  // the greedy steps moved neighbourhoods; now everything together
-      sse = finish(fit, pulses, fit.refine(pulses));
-      // A fit that needed a cancelling pair grows again from what is left, refusing such pairs.
-      if (vector_ && oversized(pulses) < pulses.size()) {
-        std::vector<Pulse> bounded = pulses;
-        const int dropped = oversized_dropped_;
-        double bounded_sse = drop_oversized(fit, bounded, sse);
-        if (grow(fit, bounded, bounded_sse, i1 - i0, onset_min, onset_max, true) > 0) {
-          bounded_sse = drop_oversized(fit, bounded, finish(fit, bounded, fit.refine(bounded)));
-        }
-        // The bounded fit stands if it explains the window nearly as well (within three times the
-        // error) and to the session's threshold; else the data need the pair (counted).
-        if (bounded_sse <= 3.0 * sse &&
-            bounded_sse / (static_cast<double>(i1 - i0) * peak2_) <= o_.threshold) {
-          pulses = std::move(bounded);
-          sse = bounded_sse;
-        } else {
-          oversized_dropped_ = dropped;
-          ++oversized_kept_;
-          sse = fit.solve(pulses);
-        }
+    const std::vector<Pulse> start = pulses;
+    const double sse = fit_velocity(fit, pulses, i1 - i0, onset_min, onset_max);
+    // The cancellation term keeps spurious cancelling pairs out, but where a target jumps back
+    // mid-reach the true pulses are such a pair, and the penalised search patches them with a
+    // run of small, strongly overlapping pulses instead. There the window is fitted again without
+    // the term, and that fit stands if it has the lower noise-penalised error (the greedy's own
+    // acceptance test without the term), explains the window to the noise (where the movement is
+    // not minimum-jerk, as in real drawing, pairs would cancel to fit its shape) and has no pulse
+    // larger than the movement around it.
+    if (vector_ && o_.cancellation_weight > 0.0 && has_overlapping_run(pulses)) {
+      const int dropped = oversized_dropped_, kept = oversized_kept_;
+      std::vector<Pulse> plain = start;
+      cancellation_weight_ = 0.0;
+      const double plain_sse = fit_velocity(fit, plain, i1 - i0, onset_min, onset_max);
+      cancellation_weight_ = o_.cancellation_weight;
+      const auto penalised = [&](double e, std::size_t count) {
+        return e + min_gain_ * static_cast<double>(count);
+      };
+      const double noise_sse = static_cast<double>((i1 - i0) * channels_) * noise_var_;
+      if (penalised(plain_sse, plain.size()) < penalised(sse, pulses.size()) &&
+          plain_sse <= kNoiseLevel * noise_sse && oversized(plain) == plain.size()) {
+        pulses = std::move(plain);
+      } else {
+        oversized_dropped_ = dropped;
+        oversized_kept_ = kept;
+        fit.solve(pulses);  // the coefficients below are read from the fit's last solve
       }
     }
 
@@ -518,6 +571,8 @@ class SegmentDecomposer {
   double peak2_;
   double min_gain_;
   double sigma_;
+  double noise_var_;            // of the velocity per sample and channel
+  double cancellation_weight_;  // o_.cancellation_weight, or 0 for a fit without the term
   int oversized_dropped_ = 0;
   int oversized_kept_ = 0;  // windows whose fit needs a pulse larger than the movement
   double window_from_s_ = 0.0, window_to_s_ = 0.0;  // the window being fitted
@@ -598,7 +653,8 @@ Decomposition decompose_pass(const RawTrajectory& raw, const DecomposeOptions& o
     }
     ++moving;
     const double min_gain = options.noise_gain_factor * params * sigma * sigma * gain * correlation;
-    SegmentFit fit = SegmentDecomposer(s, options, peak, min_gain, sigma).run();
+    SegmentFit fit =
+        SegmentDecomposer(s, options, peak, min_gain, sigma, sigma * sigma * gain).run();
     error += fit.error;
     oversized += fit.oversized_dropped;
     oversized_kept += fit.oversized_kept;
