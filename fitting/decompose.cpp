@@ -45,8 +45,10 @@ constexpr double kMaxSeedDuration_s = 0.6;
 // A pulse overlapping one this many times its amplitude may be a patch over a local minimum.
 constexpr double kNestedRatio = 2.0;
 // Runs of this many strongly overlapping pulses make a window be fitted again without the
-// cancellation term (see fit_window).
-constexpr int kMinRun = 3;
+// cancellation term (see fit_window). Runs of 3 catch fewer (benchmark, seeds 1-10 at 240 Hz /
+// 0.5 mm: worst duration R^2 of the paper set 0.93 against 0.97 with pairs, slow 0.83 against
+// 0.92) for 10-30 % less CPU.
+constexpr int kMinRun = 2;
 // A window is explained to the noise when its squared error is within this of the noise's.
 constexpr double kNoiseLevel = 2.0;
 // A pulse cut off by the recording's start or end is reported when at least this fraction of its
@@ -408,20 +410,26 @@ class SegmentDecomposer {
     // run of small, strongly overlapping pulses instead. There the window is fitted again without
     // the term, and that fit stands if it has the lower noise-penalised error (the greedy's own
     // acceptance test without the term), explains the window to the noise (where the movement is
-    // not minimum-jerk, as in real drawing, pairs would cancel to fit its shape) and has no pulse
-    // larger than the movement around it.
+    // not minimum-jerk, as in real drawing, pairs would cancel to fit its shape), has no pulse
+    // larger than the movement around it and none cut by the recording's start or end.
     if (vector_ && o_.cancellation_weight > 0.0 && has_overlapping_run(pulses)) {
       const int dropped = oversized_dropped_, kept = oversized_kept_;
       std::vector<Pulse> plain = start;
       cancellation_weight_ = 0.0;
       const double plain_sse = fit_velocity(fit, plain, i1 - i0, onset_min, onset_max);
       cancellation_weight_ = o_.cancellation_weight;
+      // Of a pulse cut by the recording only part is seen, and a cancelling partner could
+      // inflate it unchecked (oversized() cannot judge it).
+      const auto partial = [&](const Pulse& p) {
+        return (first && p.onset_s < t0) || (last && p.onset_s + p.duration_s > t1);
+      };
       const auto penalised = [&](double e, std::size_t count) {
         return e + min_gain_ * static_cast<double>(count);
       };
       const double noise_sse = static_cast<double>((i1 - i0) * channels_) * noise_var_;
       if (penalised(plain_sse, plain.size()) < penalised(sse, pulses.size()) &&
-          plain_sse <= kNoiseLevel * noise_sse && oversized(plain) == plain.size()) {
+          plain_sse <= kNoiseLevel * noise_sse && oversized(plain) == plain.size() &&
+          std::none_of(plain.begin(), plain.end(), partial)) {
         pulses = std::move(plain);
       } else {
         oversized_dropped_ = dropped;
