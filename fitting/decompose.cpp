@@ -44,6 +44,8 @@ std::string fmt(double v) {
 constexpr double kMaxSeedDuration_s = 0.6;
 // A pulse overlapping one this many times its amplitude may be a patch over a local minimum.
 constexpr double kNestedRatio = 2.0;
+// A pulse overlapping its successor is tried this many times as long (see stretch_overlapping).
+constexpr double kStretch = 1.5;
 // Runs of this many strongly overlapping pulses make a window be fitted again without the
 // cancellation term (see fit_window). Runs of 3 catch fewer (benchmark, seeds 1-10 at 240 Hz /
 // 0.5 mm: worst duration R^2 of the paper set 0.93 against 0.97 with pairs, slow 0.83 against
@@ -342,7 +344,37 @@ class SegmentDecomposer {
   // After the greedy steps: speed bells that turned negative go, nested patches are simplified.
   double finish(PulseFit& fit, std::vector<Pulse>& pulses, double sse) const {
     if (!vector_) return drop_negative(fit, pulses, sse, -1e300, 1e300);
-    return simplify(fit, pulses, sse);
+    return stretch_overlapping(fit, pulses, simplify(fit, pulses, sse));
+  }
+
+  // A long reach overlapped by the next one seeds narrow (the residual's half-maximum span ends
+  // where the next begins) and can settle short, its tail patched by small pulses. Each pulse
+  // overlapping its successor by more than half the shorter is tried kStretch times as long,
+  // alone and without that successor, its neighbourhood refitted; the best stands when it lowers
+  // the penalised cost (the greedy's acceptance test).
+  double stretch_overlapping(PulseFit& fit, std::vector<Pulse>& pulses, double sse) const {
+    double cost = objective(fit, sse) + min_gain_ * static_cast<double>(pulses.size());
+    for (std::size_t k = 0; k + 1 < pulses.size(); ++k) {
+      const Pulse& a = pulses[k];
+      const Pulse& b = pulses[k + 1];
+      if (a.onset_s + a.duration_s - b.onset_s <= 0.5 * std::min(a.duration_s, b.duration_s) ||
+          a.duration_s * kStretch > o_.max_duration_s) {
+        continue;
+      }
+      const double from = a.onset_s - o_.local_refine_s;
+      const double to = a.onset_s + a.duration_s * kStretch + o_.local_refine_s;
+      std::vector<Pulse> best;
+      for (const bool drop_next : {false, true}) {
+        std::vector<Pulse> cand = pulses;
+        cand[k].duration_s *= kStretch;
+        if (drop_next) cand.erase(cand.begin() + static_cast<std::ptrdiff_t>(k) + 1);
+        const double c = objective(fit, fit.refine(cand, from, to)) +
+                         min_gain_ * static_cast<double>(cand.size());
+        if (c < cost) cost = c, best = std::move(cand);
+      }
+      if (!best.empty()) pulses = std::move(best);
+    }
+    return fit.solve(pulses);  // the fit last solved a candidate, perhaps a refused one
   }
 
   // The window's velocity fit from the carried pulses: greedy growth, simplification, and a

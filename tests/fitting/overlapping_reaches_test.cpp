@@ -32,8 +32,8 @@ TEST(OverlappingReaches, CancellingPairsFromTargetJumpsAreRecovered) {
     std::printf("seed %d: F1 %.3f duration R^2 %.3f amplitude R^2 %.3f\n", static_cast<int>(seed),
                 tally.f1(), duration, amplitude);
     EXPECT_GE(tally.f1(), 0.99) << "seed " << seed;
-    EXPECT_GE(duration, 0.95) << "seed " << seed;
-    EXPECT_GE(amplitude, 0.98) << "seed " << seed;
+    EXPECT_GE(duration, 0.98) << "seed " << seed;
+    EXPECT_GE(amplitude, 0.99) << "seed " << seed;
   }
 }
 
