@@ -344,7 +344,8 @@ class SegmentDecomposer {
   // After the greedy steps: speed bells that turned negative go, nested patches are simplified.
   double finish(PulseFit& fit, std::vector<Pulse>& pulses, double sse) const {
     if (!vector_) return drop_negative(fit, pulses, sse, -1e300, 1e300);
-    return stretch_overlapping(fit, pulses, simplify(fit, pulses, sse));
+    sse = simplify(fit, pulses, sse);
+    return o_.refit_overlaps ? stretch_overlapping(fit, pulses, sse) : sse;
   }
 
   // A long reach overlapped by the next one seeds narrow (the residual's half-maximum span ends
@@ -444,7 +445,8 @@ class SegmentDecomposer {
     // acceptance test without the term), explains the window to the noise (where the movement is
     // not minimum-jerk, as in real drawing, pairs would cancel to fit its shape), has no pulse
     // larger than the movement around it and none cut by the recording's start or end.
-    if (vector_ && o_.cancellation_weight > 0.0 && has_overlapping_run(pulses)) {
+    if (vector_ && o_.refit_overlaps && o_.cancellation_weight > 0.0 &&
+        has_overlapping_run(pulses)) {
       const int dropped = oversized_dropped_, kept = oversized_kept_;
       std::vector<Pulse> plain = start;
       cancellation_weight_ = 0.0;
