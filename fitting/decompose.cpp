@@ -44,6 +44,8 @@ std::string fmt(double v) {
 constexpr double kMaxSeedDuration_s = 0.6;
 // A pulse overlapping one this many times its amplitude may be a patch over a local minimum.
 constexpr double kNestedRatio = 2.0;
+// Onsets this close to min_onset_spacing apart are pressed against the bound (see unpin).
+constexpr double kPinned_s = 1e-3;
 // A pulse overlapping its successor is tried this many times as long (see stretch_overlapping).
 constexpr double kStretch = 1.5;
 // Runs of this many strongly overlapping pulses make a window be fitted again without the
@@ -345,7 +347,43 @@ class SegmentDecomposer {
   double finish(PulseFit& fit, std::vector<Pulse>& pulses, double sse) const {
     if (!vector_) return drop_negative(fit, pulses, sse, -1e300, 1e300);
     sse = simplify(fit, pulses, sse);
-    return o_.refit_overlaps ? stretch_overlapping(fit, pulses, sse) : sse;
+    if (!o_.refit_overlaps) return sse;
+    return stretch_overlapping(fit, pulses, unpin(fit, pulses, sse));
+  }
+
+  // Pulses pressed against each other at min_onset_spacing are a search stopped by the bound,
+  // not a fit (a run of them 80 ms apart patches two or three overlapping reaches). Of each such
+  // pair, removing either is tried, its neighbourhood refitted; the better stands when it lowers
+  // the penalised cost (the greedy's acceptance test).
+  double unpin(PulseFit& fit, std::vector<Pulse>& pulses, double sse) const {
+    double cost = objective(fit, sse) + min_gain_ * static_cast<double>(pulses.size());
+    bool tried = false;
+    for (std::size_t k = 1; k < pulses.size();) {
+      if (pulses[k].onset_s - pulses[k - 1].onset_s > o_.min_onset_spacing_s + kPinned_s) {
+        ++k;
+        continue;
+      }
+      const double from = pulses[k - 1].onset_s - o_.local_refine_s;
+      const double to = std::max(pulses[k - 1].onset_s + pulses[k - 1].duration_s,
+                                 pulses[k].onset_s + pulses[k].duration_s) +
+                        o_.local_refine_s;
+      std::vector<Pulse> best;
+      for (const std::size_t drop : {k - 1, k}) {
+        std::vector<Pulse> cand = pulses;
+        cand.erase(cand.begin() + static_cast<std::ptrdiff_t>(drop));
+        const double c = objective(fit, fit.refine(cand, from, to)) +
+                         min_gain_ * static_cast<double>(cand.size());
+        if (c < cost) cost = c, best = std::move(cand);
+      }
+      tried = true;
+      if (best.empty()) {
+        ++k;
+      } else {
+        pulses = std::move(best);
+        k = std::max<std::size_t>(1, k - 1);
+      }
+    }
+    return tried ? fit.solve(pulses) : sse;  // the fit last solved a candidate
   }
 
   // A long reach overlapped by the next one seeds narrow (the residual's half-maximum span ends
