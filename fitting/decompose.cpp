@@ -465,7 +465,16 @@ class SegmentDecomposer {
     window_from_s_ = t0;
     window_to_s_ = t1;
     commit_before_s_ = last ? std::numeric_limits<double>::infinity() : t0 + o_.commit_s;
-    const double onset_min = first ? t0 - 0.5 * o_.max_duration_s : t0 - 0.1;
+    // A window may start a pulse a little before its first sample (a reach the previous window
+    // left uncommitted), but no closer to a committed one than min_onset_spacing: else it fits
+    // again, in pieces, what that pulse explains (onsets 30 ms apart at window boundaries).
+    double onset_min = first ? t0 - 0.5 * o_.max_duration_s : t0 - 0.1;
+    if (!out_.pulses.empty()) {
+      double committed = -std::numeric_limits<double>::infinity();
+      for_recent(t0, [&](const FitPulse& p) { committed = std::max(committed, p.onset_s); });
+      onset_min = std::max(onset_min, committed + o_.min_onset_spacing_s);
+      for (const Pulse& p : carry) onset_min = std::min(onset_min, p.onset_s);
+    }
     const double onset_max = t1 - 0.05;
     PulseFit fit(t0, seg_.dt_s, velocity_data(i0, i1),
                  config(PulseBasis::Velocity, channels_, false));
