@@ -27,8 +27,8 @@ struct FitPulse {
 struct SegmentFit {
   std::vector<FitPulse> pulses;
   double error = 0.0;  // E of eq. 6 (integral of the squared error), this segment
-  // Pulses whose middle lies outside the recording: they explain its first or last samples (and
-  // count in the error) but their size is unknown, so they are not reported.
+  // Pulses of which less than kMinSeenFraction lies inside the recording: they explain its first
+  // or last samples (and count in the error) but their size is unknown, so they are not reported.
   std::vector<FitPulse> truncated;
   int oversized_dropped = 0;  // pulses dropped for being larger than the movement around them
   int oversized_kept = 0;     // windows that cannot be fitted to the threshold without one
@@ -44,6 +44,21 @@ std::string fmt(double v) {
 constexpr double kMaxSeedDuration_s = 0.6;
 // A pulse overlapping one this many times its amplitude may be a patch over a local minimum.
 constexpr double kNestedRatio = 2.0;
+// Onsets this close to min_onset_spacing apart are pressed against the bound (see unpin).
+constexpr double kPinned_s = 1e-3;
+// A pulse overlapping its successor is tried this many times as long (see stretch_overlapping).
+constexpr double kStretch = 1.5;
+// Runs of this many strongly overlapping pulses make a window be fitted again without the
+// cancellation term (see fit_window). Runs of 3 catch fewer (benchmark, seeds 1-10 at 240 Hz /
+// 0.5 mm: worst duration R^2 of the paper set 0.93 against 0.97 with pairs, slow 0.83 against
+// 0.92) for 10-30 % less CPU.
+constexpr int kMinRun = 2;
+// A window is explained to the noise when its squared error is within this of the noise's.
+constexpr double kNoiseLevel = 2.0;
+// A pulse cut off by the recording's start or end is reported when at least this fraction of its
+// duration was recorded: a quarter shows the bell's curvature, which fixes its width and so its
+// size (synthetic sessions cut mid-reach: onset, duration and amplitude within a few per cent).
+constexpr double kMinSeenFraction = 0.25;
 // Rounds of dropping a pulse larger than the movement around it and refitting the rest.
 constexpr int kMaxOversizedDrops = 4;
 
@@ -54,14 +69,16 @@ double bell(double t_s, double onset_s, double duration_s) {
 class SegmentDecomposer {
  public:
   SegmentDecomposer(const Segment& seg, const DecomposeOptions& o, double peak_speed,
-                    double min_gain, double sigma)
+                    double min_gain, double sigma, double noise_var)
       : seg_(seg),
         o_(o),
         vector_(o.method == Method::Vector),
         channels_(vector_ ? 3 : 1),
         peak2_(peak_speed * peak_speed),
         min_gain_(min_gain),
-        sigma_(sigma) {}
+        sigma_(sigma),
+        noise_var_(noise_var),
+        cancellation_weight_(o.cancellation_weight) {}
 
   SegmentFit run() {
     const std::size_t n = seg_.size();
@@ -274,7 +291,7 @@ class SegmentDecomposer {
   }
 
   double objective(const PulseFit& fit, double sse) const {
-    return vector_ ? sse + o_.cancellation_weight * fit.cancellation() : sse;
+    return vector_ ? sse + cancellation_weight_ * fit.cancellation() : sse;
   }
 
   // The greedy search: pulses added one at a time where the residual is largest while each pays
@@ -329,7 +346,117 @@ class SegmentDecomposer {
   // After the greedy steps: speed bells that turned negative go, nested patches are simplified.
   double finish(PulseFit& fit, std::vector<Pulse>& pulses, double sse) const {
     if (!vector_) return drop_negative(fit, pulses, sse, -1e300, 1e300);
-    return simplify(fit, pulses, sse);
+    sse = simplify(fit, pulses, sse);
+    if (!o_.refit_overlaps) return sse;
+    return stretch_overlapping(fit, pulses, unpin(fit, pulses, sse));
+  }
+
+  // Pulses pressed against each other at min_onset_spacing are a search stopped by the bound,
+  // not a fit (a run of them 80 ms apart patches two or three overlapping reaches). Of each such
+  // pair, removing either is tried, its neighbourhood refitted; the better stands when it lowers
+  // the penalised cost (the greedy's acceptance test).
+  double unpin(PulseFit& fit, std::vector<Pulse>& pulses, double sse) const {
+    double cost = objective(fit, sse) + min_gain_ * static_cast<double>(pulses.size());
+    bool tried = false;
+    for (std::size_t k = 1; k < pulses.size();) {
+      if (pulses[k].onset_s - pulses[k - 1].onset_s > o_.min_onset_spacing_s + kPinned_s) {
+        ++k;
+        continue;
+      }
+      const double from = pulses[k - 1].onset_s - o_.local_refine_s;
+      const double to = std::max(pulses[k - 1].onset_s + pulses[k - 1].duration_s,
+                                 pulses[k].onset_s + pulses[k].duration_s) +
+                        o_.local_refine_s;
+      std::vector<Pulse> best;
+      for (const std::size_t drop : {k - 1, k}) {
+        std::vector<Pulse> cand = pulses;
+        cand.erase(cand.begin() + static_cast<std::ptrdiff_t>(drop));
+        const double c = objective(fit, fit.refine(cand, from, to)) +
+                         min_gain_ * static_cast<double>(cand.size());
+        if (c < cost) cost = c, best = std::move(cand);
+      }
+      tried = true;
+      if (best.empty()) {
+        ++k;
+      } else {
+        pulses = std::move(best);
+        k = std::max<std::size_t>(1, k - 1);
+      }
+    }
+    return tried ? fit.solve(pulses) : sse;  // the fit last solved a candidate
+  }
+
+  // A long reach overlapped by the next one seeds narrow (the residual's half-maximum span ends
+  // where the next begins) and can settle short, its tail patched by small pulses. Each pulse
+  // overlapping its successor by more than half the shorter is tried kStretch times as long,
+  // alone and without that successor, its neighbourhood refitted; the best stands when it lowers
+  // the penalised cost (the greedy's acceptance test).
+  double stretch_overlapping(PulseFit& fit, std::vector<Pulse>& pulses, double sse) const {
+    double cost = objective(fit, sse) + min_gain_ * static_cast<double>(pulses.size());
+    for (std::size_t k = 0; k + 1 < pulses.size(); ++k) {
+      const Pulse& a = pulses[k];
+      const Pulse& b = pulses[k + 1];
+      if (a.onset_s + a.duration_s - b.onset_s <= 0.5 * std::min(a.duration_s, b.duration_s) ||
+          a.duration_s * kStretch > o_.max_duration_s) {
+        continue;
+      }
+      const double from = a.onset_s - o_.local_refine_s;
+      const double to = a.onset_s + a.duration_s * kStretch + o_.local_refine_s;
+      std::vector<Pulse> best;
+      for (const bool drop_next : {false, true}) {
+        std::vector<Pulse> cand = pulses;
+        cand[k].duration_s *= kStretch;
+        if (drop_next) cand.erase(cand.begin() + static_cast<std::ptrdiff_t>(k) + 1);
+        const double c = objective(fit, fit.refine(cand, from, to)) +
+                         min_gain_ * static_cast<double>(cand.size());
+        if (c < cost) cost = c, best = std::move(cand);
+      }
+      if (!best.empty()) pulses = std::move(best);
+    }
+    return fit.solve(pulses);  // the fit last solved a candidate, perhaps a refused one
+  }
+
+  // The window's velocity fit from the carried pulses: greedy growth, simplification, and a
+  // regrowth refusing cancelling pairs where the first fit needed one. Returns the error.
+  double fit_velocity(PulseFit& fit, std::vector<Pulse>& pulses, std::size_t n, double onset_min,
+                      double onset_max) {
+    double sse = fit.refine(pulses);
+    const int added = grow(fit, pulses, sse, n, onset_min, onset_max, false);
+    if (added == 0) return sse;
+    // The greedy steps moved neighbourhoods; now everything together.
+    sse = finish(fit, pulses, fit.refine(pulses));
+    // A fit that needed a cancelling pair grows again from what is left, refusing such pairs.
+    if (!vector_ || oversized(pulses) == pulses.size()) return sse;
+    std::vector<Pulse> bounded = pulses;
+    const int dropped = oversized_dropped_;
+    double bounded_sse = drop_oversized(fit, bounded, sse);
+    if (grow(fit, bounded, bounded_sse, n, onset_min, onset_max, true) > 0) {
+      bounded_sse = drop_oversized(fit, bounded, finish(fit, bounded, fit.refine(bounded)));
+    }
+    // The bounded fit stands if it explains the window nearly as well (within three times the
+    // error) and to the session's threshold; else the data need the pair (counted).
+    if (bounded_sse <= 3.0 * sse &&
+        bounded_sse / (static_cast<double>(n) * peak2_) <= o_.threshold) {
+      pulses = std::move(bounded);
+      return bounded_sse;
+    }
+    oversized_dropped_ = dropped;
+    ++oversized_kept_;
+    return fit.solve(pulses);
+  }
+
+  // Whether kMinRun consecutive pulses each overlap the next by more than half the shorter one:
+  // the patchwork a penalised fit puts where the data want a cancelling pair.
+  static bool has_overlapping_run(const std::vector<Pulse>& pulses) {
+    int run = 1;
+    for (std::size_t k = 1; k < pulses.size(); ++k) {
+      const Pulse& a = pulses[k - 1];
+      const Pulse& b = pulses[k];
+      const double overlap = a.onset_s + a.duration_s - b.onset_s;
+      run = overlap > 0.5 * std::min(a.duration_s, b.duration_s) ? run + 1 : 1;
+      if (run >= kMinRun) return true;
+    }
+    return false;
   }
 
   void fit_window(std::size_t i0, std::size_t i1, bool first, bool last,
@@ -338,7 +465,16 @@ class SegmentDecomposer {
     window_from_s_ = t0;
     window_to_s_ = t1;
     commit_before_s_ = last ? std::numeric_limits<double>::infinity() : t0 + o_.commit_s;
-    const double onset_min = first ? t0 - 0.5 * o_.max_duration_s : t0 - 0.1;
+    // A window may start a pulse a little before its first sample (a reach the previous window
+    // left uncommitted), but no closer to a committed one than min_onset_spacing: else it fits
+    // again, in pieces, what that pulse explains (onsets 30 ms apart at window boundaries).
+    double onset_min = first ? t0 - 0.5 * o_.max_duration_s : t0 - 0.1;
+    if (!out_.pulses.empty()) {
+      double committed = -std::numeric_limits<double>::infinity();
+      for_recent(t0, [&](const FitPulse& p) { committed = std::max(committed, p.onset_s); });
+      onset_min = std::max(onset_min, committed + o_.min_onset_spacing_s);
+      for (const Pulse& p : carry) onset_min = std::min(onset_min, p.onset_s);
+    }
     const double onset_max = t1 - 0.05;
     PulseFit fit(t0, seg_.dt_s, velocity_data(i0, i1),
                  config(PulseBasis::Velocity, channels_, false));
@@ -347,29 +483,39 @@ class SegmentDecomposer {
       p.onset_min_s = onset_min;
       p.onset_max_s = onset_max;
     }
-    double sse = fit.refine(pulses);
-    int added = grow(fit, pulses, sse, i1 - i0, onset_min, onset_max, false);
-    if (added > 0) {  // the greedy steps moved neighbourhoods; now everything together
-      sse = finish(fit, pulses, fit.refine(pulses));
-      // A fit that needed a cancelling pair grows again from what is left, refusing such pairs.
-      if (vector_ && oversized(pulses) < pulses.size()) {
-        std::vector<Pulse> bounded = pulses;
-        const int dropped = oversized_dropped_;
-        double bounded_sse = drop_oversized(fit, bounded, sse);
-        if (grow(fit, bounded, bounded_sse, i1 - i0, onset_min, onset_max, true) > 0) {
-          bounded_sse = drop_oversized(fit, bounded, finish(fit, bounded, fit.refine(bounded)));
-        }
-        // The bounded fit stands if it explains the window nearly as well (within three times the
-        // error) and to the session's threshold; else the data need the pair (counted).
-        if (bounded_sse <= 3.0 * sse &&
-            bounded_sse / (static_cast<double>(i1 - i0) * peak2_) <= o_.threshold) {
-          pulses = std::move(bounded);
-          sse = bounded_sse;
-        } else {
-          oversized_dropped_ = dropped;
-          ++oversized_kept_;
-          sse = fit.solve(pulses);
-        }
+    const std::vector<Pulse> start = pulses;
+    const double sse = fit_velocity(fit, pulses, i1 - i0, onset_min, onset_max);
+    // The cancellation term keeps spurious cancelling pairs out, but where a target jumps back
+    // mid-reach the true pulses are such a pair, and the penalised search patches them with a
+    // run of small, strongly overlapping pulses instead. There the window is fitted again without
+    // the term, and that fit stands if it has the lower noise-penalised error (the greedy's own
+    // acceptance test without the term), explains the window to the noise (where the movement is
+    // not minimum-jerk, as in real drawing, pairs would cancel to fit its shape), has no pulse
+    // larger than the movement around it and none cut by the recording's start or end.
+    if (vector_ && o_.refit_overlaps && o_.cancellation_weight > 0.0 &&
+        has_overlapping_run(pulses)) {
+      const int dropped = oversized_dropped_, kept = oversized_kept_;
+      std::vector<Pulse> plain = start;
+      cancellation_weight_ = 0.0;
+      const double plain_sse = fit_velocity(fit, plain, i1 - i0, onset_min, onset_max);
+      cancellation_weight_ = o_.cancellation_weight;
+      // Of a pulse cut by the recording only part is seen, and a cancelling partner could
+      // inflate it unchecked (oversized() cannot judge it).
+      const auto partial = [&](const Pulse& p) {
+        return (first && p.onset_s < t0) || (last && p.onset_s + p.duration_s > t1);
+      };
+      const auto penalised = [&](double e, std::size_t count) {
+        return e + min_gain_ * static_cast<double>(count);
+      };
+      const double noise_sse = static_cast<double>((i1 - i0) * channels_) * noise_var_;
+      if (penalised(plain_sse, plain.size()) < penalised(sse, pulses.size()) &&
+          plain_sse <= kNoiseLevel * noise_sse && oversized(plain) == plain.size() &&
+          std::none_of(plain.begin(), plain.end(), partial)) {
+        pulses = std::move(plain);
+      } else {
+        oversized_dropped_ = dropped;
+        oversized_kept_ = kept;
+        fit.solve(pulses);  // the coefficients below are read from the fit's last solve
       }
     }
 
@@ -404,11 +550,14 @@ class SegmentDecomposer {
       f.duration_s = p.duration_s;
       f.displacement_m = {p.coef[0], p.coef[1], p.coef[2]};
       f.speed_area_m = vector_ ? norm(f.displacement_m) : area[k];
-      // Only one flank of a bell cut off by the start or end of the recording is seen, so its
-      // size is unknown (it may fit as metres).
-      const double middle = p.onset_s + 0.5 * p.duration_s;
-      const bool cut_off = (last && middle > t1) || (first && middle < t0);
-      (cut_off ? out_.truncated : out_.pulses).push_back(f);
+      // A pulse cut off by the start or end of the recording is a partial pulse (onset before
+      // the first sample or end after the last), reported like any other. Only when less than
+      // kMinSeenFraction of its duration was recorded is its size unknown (such a sliver of a
+      // flank may fit as metres): then it explains the samples but is not reported.
+      const double seen = std::min(p.onset_s + p.duration_s, last ? t1 : 1e300) -
+                          std::max(p.onset_s, first ? t0 : -1e300);
+      const bool sliver = seen < kMinSeenFraction * p.duration_s;
+      (sliver ? out_.truncated : out_.pulses).push_back(f);
     }
   }
 
@@ -511,6 +660,8 @@ class SegmentDecomposer {
   double peak2_;
   double min_gain_;
   double sigma_;
+  double noise_var_;            // of the velocity per sample and channel
+  double cancellation_weight_;  // o_.cancellation_weight, or 0 for a fit without the term
   int oversized_dropped_ = 0;
   int oversized_kept_ = 0;  // windows whose fit needs a pulse larger than the movement
   double window_from_s_ = 0.0, window_to_s_ = 0.0;  // the window being fitted
@@ -535,20 +686,28 @@ void check(const DecomposeOptions& o) {
 // A submovement starts at the previous reach target. Summing displacements from the segment's
 // start would let small errors in each accumulate over a session into centimetres of drift, so
 // the target is anchored to the measured hand instead: the position at its onset plus what the
-// submovements still running then have yet to travel.
-Vec3 anchored_start(const Segment& seg, const std::vector<Submovement>& earlier, std::size_t first,
-                    double t_s) {
+// submovements still running then have yet to travel. A partial pulse starting before the first
+// sample is anchored there, less what the segment's pulses travelled between its onset and then.
+Vec3 anchored_start(const Segment& seg, const std::vector<Submovement>& mine, std::size_t k) {
+  const double t_s = mine[k].onset_s;
+  const double t_hand = std::max(t_s, seg.t0_s);
   const double x =
-      std::clamp((t_s - seg.t0_s) / seg.dt_s, 0.0, static_cast<double>(seg.size() - 1));
+      std::clamp((t_hand - seg.t0_s) / seg.dt_s, 0.0, static_cast<double>(seg.size() - 1));
   const auto i = static_cast<std::size_t>(std::floor(x));
   const std::size_t j = std::min(i + 1, seg.size() - 1);
   const double w = x - static_cast<double>(i);
   Vec3 start = (1.0 - w) * seg.filtered_position_m[i] + w * seg.filtered_position_m[j];
-  for (std::size_t k = earlier.size(); k-- > first;) {
-    const Submovement& m = earlier[k];
+  const auto shape = [](const Submovement& m, double t) {
+    return min_jerk_position_shape((t - m.onset_s) / m.duration_s);
+  };
+  for (const Submovement& m : mine) {
+    if (m.onset_s >= t_hand) break;
+    if (t_hand > t_s) start = start - (shape(m, t_hand) - shape(m, t_s)) * m.displacement_m;
+  }
+  for (std::size_t e = k; e-- > 0;) {
+    const Submovement& m = mine[e];
     if (m.end_s() <= t_s) continue;
-    start = start +
-            (1.0 - min_jerk_position_shape((t_s - m.onset_s) / m.duration_s)) * m.displacement_m;
+    start = start + (1.0 - shape(m, t_s)) * m.displacement_m;
   }
   return start;
 }
@@ -583,12 +742,13 @@ Decomposition decompose_pass(const RawTrajectory& raw, const DecomposeOptions& o
     }
     ++moving;
     const double min_gain = options.noise_gain_factor * params * sigma * sigma * gain * correlation;
-    SegmentFit fit = SegmentDecomposer(s, options, peak, min_gain, sigma).run();
+    SegmentFit fit =
+        SegmentDecomposer(s, options, peak, min_gain, sigma, sigma * sigma * gain).run();
     error += fit.error;
     oversized += fit.oversized_dropped;
     oversized_kept += fit.oversized_kept;
     truncated += static_cast<int>(fit.truncated.size());
-    const std::size_t first = d.submovements.size();
+    std::vector<Submovement> mine;
     for (const FitPulse& p : fit.pulses) {
       Submovement m;
       m.onset_s = p.onset_s;
@@ -596,18 +756,18 @@ Decomposition decompose_pass(const RawTrajectory& raw, const DecomposeOptions& o
       m.displacement_m = p.displacement_m;
       m.amplitude_m = norm(p.displacement_m);
       m.peak_speed_mps = 1.875 * m.amplitude_m / m.duration_s;
-      m.start_m = anchored_start(s, d.submovements, first, m.onset_s);
-      d.submovements.push_back(m);
+      mine.push_back(m);
     }
-    const std::vector<Submovement> mine(d.submovements.begin() + static_cast<std::ptrdiff_t>(first),
-                                        d.submovements.end());
+    for (std::size_t k = 0; k < mine.size(); ++k) mine[k].start_m = anchored_start(s, mine, k);
     const std::vector<StandardErrors> se = standard_errors(s, mine, estimate_position_noise_m(s));
-    for (std::size_t k = 0; k < se.size(); ++k) d.submovements[first + k].se = se[k];
+    for (std::size_t k = 0; k < se.size(); ++k) mine[k].se = se[k];
+    d.submovements.insert(d.submovements.end(), mine.begin(), mine.end());
   }
   if (truncated > 0) {
     d.warnings.push_back(
         std::to_string(truncated) +
-        " submovements cut off by the start or end of a segment at their middle dropped");
+        " submovements cut off by the start or end of a segment dropped: less than a quarter of "
+        "each was recorded");
   }
   if (oversized > 0) {
     d.warnings.push_back(std::to_string(oversized) +
