@@ -147,6 +147,34 @@ TEST_F(Faults, DriftOfCentimetresIsDetectedSizedAndSubtracted) {
             norm(s.fit.targets.back().position_m - last_raw));
 }
 
+// A hand moving at 2 m/s when the recording starts, across a 0.2 s gap and when it ends: the
+// samples at the runs' edges are 25 mm from their windows' medians, yet no spike.
+RawTrajectory fast_line_with_gap() {
+  RawTrajectory raw;
+  for (int i = 0; i < 240; ++i) {
+    const double t = i / kRate_hz + (i >= 120 ? 0.2 : 0.0);
+    raw.t_s.push_back(t);
+    raw.position_m.push_back({2.0 * t, 0.1, 0.0});
+    raw.valid.push_back(true);
+  }
+  return raw;
+}
+
+TEST(Spikes, AFastHandAtARunsEdgeIsNoSpike) {
+  const Preprocessed pre = preprocess(fast_line_with_gap());
+  EXPECT_THAT(pre.warnings, Not(Contains(HasSubstr("spikes"))))
+      << ::testing::PrintToString(pre.warnings);
+}
+
+TEST(Spikes, ASpikeAtARunsEdgeIsStillRejected) {
+  RawTrajectory raw = fast_line_with_gap();
+  raw.position_m.front()[1] += 0.03;
+  raw.position_m[119][1] -= 0.03;  // the last sample before the gap
+  const Preprocessed pre = preprocess(raw);
+  EXPECT_THAT(pre.warnings, Contains(HasSubstr("2 samples jumping more than")))
+      << ::testing::PrintToString(pre.warnings);
+}
+
 TEST(Drift, SessionsWithoutDriftAreNotWarned) {
   // Seeds 1-10 were seen while setting the test's 4.5 standard errors; 11-20 are held out.
   for (std::uint64_t seed = 1; seed <= 20; ++seed) {
