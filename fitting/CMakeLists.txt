@@ -18,6 +18,7 @@ add_library(chaserig_fitting
   preprocess.cpp
   pulse_fit.cpp
   decompose.cpp
+  segment_fit.cpp
   submovement_uncertainty.cpp
   stimulus_matching.cpp
   subject_features.cpp
