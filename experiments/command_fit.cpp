@@ -29,7 +29,7 @@ void add_fit_command(CLI::App& app) {
   struct Args {
     std::string input, events, method = "vector", out;
     double threshold = -1;
-    bool allow_capture_frame = false;
+    bool allow_capture_frame = false, no_overlap_moves = false;
     std::string shard;
   };
   auto a = std::make_shared<Args>();
@@ -47,6 +47,9 @@ void add_fit_command(CLI::App& app) {
                   "derivatives/chaserig-fit/sub-ID/ses-ID/..._fit.json)");
   cmd->add_flag("--allow-capture-frame", a->allow_capture_frame,
                 "Fit positions in a device's capture frame anyway (warned), instead of refusing");
+  cmd->add_flag("--no-overlap-moves", a->no_overlap_moves,
+                "Skip re-trying overlapping pulses (README: Overlapping reaches): about half the "
+                "CPU, at the worst-seed accuracy of the plain greedy fit");
   cmd->add_option("--shard", a->shard,
                   "K/N: fit only the K-th of N disjoint slices of the dataset's sessions "
                   "(1 <= K <= N; e.g. one Slurm array task each)")
@@ -61,6 +64,7 @@ void add_fit_command(CLI::App& app) {
     fitting::DecomposeOptions o;
     o.method = a->method == "paper" ? fitting::Method::Paper : fitting::Method::Vector;
     if (a->threshold >= 0) o.threshold = a->threshold;
+    o.refit_overlaps = !a->no_overlap_moves;
     if (fs::is_directory(a->input)) {
       const DatasetShard shard = a->shard.empty() ? DatasetShard{} : *parse_dataset_shard(a->shard);
       auto progress = Progress::on_stderr("fit", "sessions");

@@ -54,6 +54,7 @@ nlohmann::json fit_json(fitting::Decomposition& d, const std::vector<fitting::St
   return {
       {"method", fitting::method_name(d.method)},
       {"threshold", d.threshold},
+      {"overlap_moves", d.refit_overlaps},
       {"e_normalized", d.e_normalized},
       {"submovements", fitting::submovements_to_json(d.submovements)},
       {"targets", targets},

@@ -71,6 +71,7 @@ Decomposition decompose_pass(const RawTrajectory& raw, const DecomposeOptions& o
   Decomposition d;
   d.method = options.method;
   d.threshold = options.threshold;
+  d.refit_overlaps = options.refit_overlaps;
   d.warnings = std::move(pre.warnings);
   const double gain = velocity_noise_gain(options.preprocess, pre.sample_rate_hz);
   // Fitting m parameters to low-passed noise removes about m correlation lengths of its energy.

@@ -80,6 +80,7 @@ struct ReachTarget {
 struct Decomposition {
   Method method = Method::Vector;
   double threshold = 0.0;
+  bool refit_overlaps = true;  // the options' refit_overlaps, for the record
   // Eq. 7 made dimensionless: E / ((tf - t0) * max|v|^2), with E = integral of |v - v_model|^2 dt
   // (eq. 6) over all segments, tf - t0 their total length and max|v| the peak observed speed.
   // v is the tangential speed for Method::Paper and the velocity vector for Method::Vector (then

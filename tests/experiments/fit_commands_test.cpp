@@ -30,6 +30,7 @@ TEST(FitCommands, SessionToFitJsonToModel) {
     EXPECT_TRUE(fit.contains(key)) << key;
   }
   EXPECT_EQ(fit["method"], "vector");
+  EXPECT_EQ(fit["overlap_moves"], true);
   EXPECT_LE(fit["e_normalized"].get<double>(), fit["threshold"].get<double>());
   ASSERT_GT(fit["submovements"].size(), 100u);
   const auto& m = fit["submovements"][0];
@@ -58,6 +59,12 @@ TEST(FitCommands, SessionToFitJsonToModel) {
   r = run_command(kExe + " fit " + motion + " --method paper --out " + d + "/paper.json");
   ASSERT_EQ(r.exit_code, 0) << r.output;
   EXPECT_EQ(read_json_file(d + "/paper.json")["method"], "paper");
+
+  r = run_command(kExe + " fit " + motion + " --no-overlap-moves --out " + d + "/plain.json");
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  const auto plain = read_json_file(d + "/plain.json");
+  EXPECT_EQ(plain["overlap_moves"], false);
+  EXPECT_LE(plain["e_normalized"].get<double>(), plain["threshold"].get<double>());
 
   r = run_command(kExe + " fit " + d);  // the whole dataset, into derivatives
   ASSERT_EQ(r.exit_code, 0) << r.output;
