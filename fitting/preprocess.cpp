@@ -8,6 +8,7 @@
 #include <span>
 #include <sstream>
 #include <stdexcept>
+#include <utility>
 
 #include "fitting/butterworth.hpp"
 #include "fitting/core/statistics.hpp"
@@ -50,10 +51,7 @@ double median_slope(const std::vector<Sample>& samples, std::size_t lo, std::siz
       if (dt > 0.0) slopes.push_back((samples[b].p[k] - samples[a].p[k]) / dt);
     }
   }
-  if (slopes.empty()) return 0.0;
-  const auto mid = slopes.begin() + static_cast<std::ptrdiff_t>(slopes.size() / 2);
-  std::nth_element(slopes.begin(), mid, slopes.end());
-  return *mid;
+  return slopes.empty() ? 0.0 : median(std::move(slopes));
 }
 
 // Marks the samples of one run (no gap over max_gap_s inside) farther than spike_m from the
