@@ -16,6 +16,8 @@ target_link_libraries(chaserig_model PUBLIC chaserig_core nlohmann_json::nlohman
 add_library(chaserig_fitting
   butterworth.cpp
   preprocess.cpp
+  spike_filter.cpp
+  drift.cpp
   pulse_fit.cpp
   decompose.cpp
   segment_fit.cpp

@@ -3,15 +3,15 @@
 #include "fitting/preprocess.hpp"
 
 #include <algorithm>
-#include <array>
 #include <cmath>
 #include <span>
 #include <sstream>
 #include <stdexcept>
-#include <utility>
 
 #include "fitting/butterworth.hpp"
 #include "fitting/core/statistics.hpp"
+#include "fitting/drift.hpp"
+#include "fitting/spike_filter.hpp"
 
 namespace chaserig::fitting {
 namespace {
@@ -37,84 +37,8 @@ std::vector<double> derivative(const std::vector<double>& x, double dt_s) {
   return d;
 }
 
-struct Sample {
-  double t_s;
-  Vec3 p;
-};
-
-// The median over pairs of samples[lo, lo + count) of their slope along axis k.
-double median_slope(const std::vector<Sample>& samples, std::size_t lo, std::size_t count, int k) {
-  std::vector<double> slopes;
-  for (std::size_t a = lo; a < lo + count; ++a) {
-    for (std::size_t b = a + 1; b < lo + count; ++b) {
-      const double dt = samples[b].t_s - samples[a].t_s;
-      if (dt > 0.0) slopes.push_back((samples[b].p[k] - samples[a].p[k]) / dt);
-    }
-  }
-  return slopes.empty() ? 0.0 : median(std::move(slopes));
-}
-
-// Marks the samples of one run (no gap over max_gap_s inside) farther than spike_m from the
-// per-axis median of the 7 around them (a Hampel filter with a fixed threshold).
-void mark_spikes(const std::vector<Sample>& samples, std::size_t first, std::size_t n,
-                 double spike_m, std::vector<bool>& spike) {
-  constexpr std::size_t kHalf = 3;
-  if (n < 2 * kHalf + 1) return;
-  std::array<double, 2 * kHalf + 1> w{};
-  for (std::size_t r = 0; r < n; ++r) {
-    const std::size_t i = first + r;
-    const std::size_t lo = first + std::min(r >= kHalf ? r - kHalf : 0, n - w.size());
-    // The median lies between the window's extremes, so a sample near all of them is no spike;
-    // only the rest (a hand moving fast, a spike) need the medians.
-    Vec3 far{};
-    for (int k = 0; k < 3; ++k) {
-      double least = samples[lo].p[k], most = least;
-      for (std::size_t j = 1; j < w.size(); ++j) {
-        least = std::min(least, samples[lo + j].p[k]);
-        most = std::max(most, samples[lo + j].p[k]);
-      }
-      far[k] = std::max(samples[i].p[k] - least, most - samples[i].p[k]);
-    }
-    if (norm(far) <= spike_m) continue;
-    // Inside a run the window is centred and the median of a hand moving steadily is the sample
-    // itself; at a run's first and last samples it is not, and a hand moving fast there (a
-    // recording started or a gap cut mid-reach) would read as a spike: there the window's trend
-    // is taken out first, by the median of its pairwise slopes (Theil-Sen, robust to the spike).
-    const bool centred = r >= kHalf && r + kHalf < n;
-    Vec3 dev{};
-    for (int k = 0; k < 3; ++k) {
-      const double slope = centred ? 0.0 : median_slope(samples, lo, w.size(), k);
-      for (std::size_t j = 0; j < w.size(); ++j) {
-        w[j] = samples[lo + j].p[k] - slope * (samples[lo + j].t_s - samples[i].t_s);
-      }
-      std::nth_element(w.begin(), w.begin() + kHalf, w.end());
-      dev[k] = samples[i].p[k] - w[kHalf];
-    }
-    spike[i] = norm(dev) > spike_m;
-  }
-}
-
-// Drops the spikes of every run between gaps (a sample is judged by its own run only: across a
-// gap the hand has moved on); returns how many were dropped.
-std::size_t drop_spikes(std::vector<Sample>& samples, double spike_m, double max_gap_s) {
-  const std::size_t n = samples.size();
-  if (spike_m <= 0.0) return 0;
-  std::vector<bool> spike(n, false);
-  for (std::size_t first = 0; first < n;) {
-    std::size_t end = first + 1;
-    while (end < n && samples[end].t_s - samples[end - 1].t_s <= max_gap_s) ++end;
-    mark_spikes(samples, first, end - first, spike_m, spike);
-    first = end;
-  }
-  std::size_t kept = 0;
-  for (std::size_t i = 0; i < n; ++i) {
-    if (!spike[i]) samples[kept++] = samples[i];
-  }
-  samples.resize(kept);
-  return n - kept;
-}
-
-Segment make_segment(std::span<const Sample> run, double dt_s, const std::vector<Biquad>& filter) {
+Segment make_segment(std::span<const TimedPosition> run, double dt_s,
+                     const std::vector<Biquad>& filter) {
   Segment seg;
   seg.t0_s = run.front().t_s;
   seg.dt_s = dt_s;
@@ -124,8 +48,8 @@ Segment make_segment(std::span<const Sample> run, double dt_s, const std::vector
   for (std::size_t i = 0; i < n; ++i) {
     const double t = seg.time_at(i);
     while (j + 2 < run.size() && run[j + 1].t_s <= t) ++j;
-    const Sample& a = run[j];
-    const Sample& b = run[std::min(j + 1, run.size() - 1)];
+    const TimedPosition& a = run[j];
+    const TimedPosition& b = run[std::min(j + 1, run.size() - 1)];
     const double span = b.t_s - a.t_s;
     const double w = span > 0.0 ? std::clamp((t - a.t_s) / span, 0.0, 1.0) : 0.0;
     seg.position_m[i] = a.p + w * (b.p - a.p);
@@ -164,7 +88,7 @@ Preprocessed preprocess(const RawTrajectory& raw, const PreprocessOptions& optio
         "sample_rate_hz >= 0 and finite");
   }
   Preprocessed out;
-  std::vector<Sample> samples;
+  std::vector<TimedPosition> samples;
   samples.reserve(n);
   std::size_t non_finite = 0, duplicates = 0;
   for (std::size_t i = 0; i < n; ++i) {
@@ -248,9 +172,9 @@ Preprocessed preprocess(const RawTrajectory& raw, const PreprocessOptions& optio
 
   // A grid this large means a time base far finer than the samples (or wrong time units); refuse
   // it rather than allocate without bound.
-  constexpr double kMaxGridSamples = 1e8;
+  constexpr double kMaxGridTimedPositions = 1e8;
   const double grid = (samples.back().t_s - samples.front().t_s) * rate;
-  if (!(grid < kMaxGridSamples)) {
+  if (!(grid < kMaxGridTimedPositions)) {
     throw std::invalid_argument("preprocess: resampling " +
                                 fmt(samples.back().t_s - samples.front().t_s) + " s at " +
                                 fmt(rate) + " Hz needs " + fmt(grid) +
@@ -260,7 +184,7 @@ Preprocessed preprocess(const RawTrajectory& raw, const PreprocessOptions& optio
   for (std::size_t i = 1; i <= samples.size(); ++i) {
     if (i < samples.size() && samples[i].t_s - samples[i - 1].t_s <= options.max_gap_s) continue;
     // A view, not a copy: for an hour's session without gaps that is every sample again.
-    const std::span<const Sample> run(samples.data() + begin, i - begin);
+    const std::span<const TimedPosition> run(samples.data() + begin, i - begin);
     const double length = run.back().t_s - run.front().t_s;
     if (run.size() >= 8 && length >= options.min_segment_s) {
       out.segments.push_back(make_segment(run, 1.0 / rate, filter));
@@ -311,77 +235,6 @@ Preprocessed preprocess(const RawTrajectory& raw, const PreprocessOptions& optio
                            " m/s: are they in metres?");
   }
   return out;
-}
-
-double remove_drift(Segment& seg, const PreprocessOptions& options) {
-  const std::size_t n = seg.size();
-  if (options.drift_m <= 0.0 || n < 16) return 0.0;
-  const double rate = 1.0 / seg.dt_s;
-  const auto block = std::max<std::size_t>(
-      16, static_cast<std::size_t>(std::lround(options.drift_window_s * rate)));
-  const std::size_t blocks = std::max<std::size_t>(1, n / block);
-  std::vector<Vec3> velocity(blocks, Vec3{});  // the drift's, per block (0 = none found)
-  bool any = false;
-  for (std::size_t b = 0; b < blocks; ++b) {
-    const std::size_t from = b * block, to = b + 1 == blocks ? n : from + block;
-    // Runs of still samples: over each the positions should not move, so what they moved over
-    // all of them, per second still, is the drift's velocity (the filtered positions' noise
-    // enters twice per run, not once per sample as in a mean of velocities).
-    std::vector<std::pair<Vec3, double>> runs;  // displacement, duration
-    Vec3 moved{};
-    double still_s = 0.0;
-    for (std::size_t i = from; i < to;) {
-      if (seg.speed_mps[i] >= options.drift_quiet_mps) {
-        ++i;
-        continue;
-      }
-      std::size_t j = i;
-      while (j + 1 < to && seg.speed_mps[j + 1] < options.drift_quiet_mps) ++j;
-      if (j > i) {
-        const Vec3 dx = seg.filtered_position_m[j] - seg.filtered_position_m[i];
-        const double length = static_cast<double>(j - i) * seg.dt_s;
-        runs.push_back({dx, length});
-        moved = moved + dx;
-        still_s += length;
-      }
-      i = j + 1;
-    }
-    if (runs.size() < 4 || still_s < 0.5) continue;
-    const Vec3 w = (1.0 / still_s) * moved;
-    Vec3 spread{};  // the estimate's variance from the runs' scatter about it
-    for (const auto& [dx, length] : runs) {
-      for (int k = 0; k < 3; ++k) spread[k] += std::pow(dx[k] - w[k] * length, 2);
-    }
-    double chi2 = 0.0;
-    for (int k = 0; k < 3; ++k) {
-      const double var = spread[k] / (still_s * still_s);
-      chi2 += var > 0.0 ? w[k] * w[k] / var : 0.0;
-    }
-    // Within about 4.5 standard errors of no drift (chi-square of 3 axes below 20; the reaches'
-    // tails make clean sessions' scatter a little wider than normal).
-    if (chi2 < 20.0) continue;
-    velocity[b] = w;
-    any = true;
-  }
-  if (!any) return 0.0;
-  // Piecewise-constant velocity, so the drift is piecewise linear and 0 at the segment's start.
-  std::vector<Vec3> offset(n);
-  Vec3 d{};
-  double largest = 0.0;
-  for (std::size_t i = 0; i < n; ++i) {
-    offset[i] = d;
-    largest = std::max(largest, norm(d));
-    d = d + seg.dt_s * velocity[std::min(blocks - 1, i / block)];
-  }
-  if (largest < options.drift_m) return 0.0;
-  for (std::size_t i = 0; i < n; ++i) {
-    const Vec3& w = velocity[std::min(blocks - 1, i / block)];
-    seg.position_m[i] = seg.position_m[i] - offset[i];
-    seg.filtered_position_m[i] = seg.filtered_position_m[i] - offset[i];
-    seg.velocity_mps[i] = seg.velocity_mps[i] - w;
-    seg.speed_mps[i] = norm(seg.velocity_mps[i]);
-  }
-  return largest;
 }
 
 double estimate_position_noise_m(const Segment& segment) {

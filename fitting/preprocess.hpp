@@ -69,10 +69,6 @@ struct Preprocessed {
 // Non-finite positions are treated as missing samples and reported in `warnings`.
 Preprocessed preprocess(const RawTrajectory& raw, const PreprocessOptions& options = {});
 
-// The drift found in a segment and removed from it (see PreprocessOptions::drift_m): the largest
-// distance it carried the positions from where they were at the segment's start, or 0 for none.
-double remove_drift(Segment& segment, const PreprocessOptions& options);
-
 // Standard deviation of white position noise per axis, estimated robustly from third differences
 // (the median absolute deviation; motion at these rates hardly reaches a third difference).
 double estimate_position_noise_m(const Segment& segment);
