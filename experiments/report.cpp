@@ -5,7 +5,9 @@
 #include <unistd.h>
 
 #include <algorithm>
+#include <exception>
 #include <map>
+#include <optional>
 #include <sstream>
 
 #include "experiments/report_html.hpp"
@@ -14,6 +16,7 @@
 #include "experiments/session_input.hpp"
 #include "fitting/core/errors.hpp"
 #include "fitting/core/json_file.hpp"
+#include "fitting/core/parallel_for.hpp"
 
 namespace chaserig::experiments {
 
@@ -142,17 +145,32 @@ Built dataset_report(const fs::path& dataset, const ReportOptions& options) {
   const auto motions = dataset_motion_files(dataset);
   if (motions.empty()) throw InputError(dataset.string() + ": no sessions (_motion.tsv) in it");
   Built b;
-  std::vector<SessionAnalysis> sessions;
+  // Sessions without an up-to-date FIT_JSON are fitted here, on every core; the order of the
+  // sessions (and of their warnings) stays the dataset's.
+  std::vector<std::optional<SessionAnalysis>> analysed(motions.size());
+  std::vector<std::exception_ptr> errors(motions.size());
   if (options.progress) options.progress->start(motions.size());
-  for (const auto& m : motions) {
+  parallel_for(motions.size(), 0, [&](std::size_t i) {
     try {
-      sessions.push_back(analyse_session(m));
+      analysed[i] = analyse_session(motions[i]);
+    } catch (...) {
+      errors[i] = std::current_exception();
+    }
+    if (options.progress) options.progress->advance();
+  });
+  if (options.progress) options.progress->finish();
+  std::vector<SessionAnalysis> sessions;
+  for (std::size_t i = 0; i < motions.size(); ++i) {
+    if (analysed[i]) {
+      sessions.push_back(std::move(*analysed[i]));
+      continue;
+    }
+    try {
+      std::rethrow_exception(errors[i]);
     } catch (const InputError& e) {
       b.page.warnings.push_back(std::string("left out: ") + e.what());
     }
-    if (options.progress) options.progress->advance();
   }
-  if (options.progress) options.progress->finish();
 
   std::map<std::string, std::vector<const SessionAnalysis*>> by_subject;
   for (const auto& s : sessions) by_subject[s.subject].push_back(&s);
