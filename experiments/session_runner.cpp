@@ -110,8 +110,12 @@ RunResult run_session(const RunRequest& req) {
   if (req.window.manual && req.jumps) {
     throw std::invalid_argument("--schedule manual has no schedule: give --duration, not --jumps");
   }
-  std::unique_ptr<stimulus::GlWindow> window =
-      open_window(req.presenter, req.monitor, file_display);
+  std::unique_ptr<stimulus::GlWindow> window;
+  if (req.kept_window && *req.kept_window && !(*req.kept_window)->close_requested()) {
+    window = std::move(*req.kept_window);
+  } else {
+    window = open_window(req.presenter, req.monitor, file_display);
+  }
   if (!window && req.window.manual) {
     throw stimulus::DisplayUnavailable("--schedule manual needs a display for its window");
   }
@@ -444,6 +448,7 @@ RunResult run_session(const RunRequest& req) {
                           " (run chaserig recover on the session when there is space)";
     result.exit_code = kExitOutput;
   }
+  if (window_presenter && req.kept_window) *req.kept_window = window_presenter->release_window();
 
   result.totals = writer.totals();
   result.duration_s = acq::seconds_from_ns(stop_ns - t0);

@@ -5,6 +5,7 @@
 #include <cstdint>
 #include <filesystem>
 #include <iosfwd>
+#include <memory>
 #include <nlohmann/json.hpp>
 #include <optional>
 #include <string>
@@ -74,6 +75,9 @@ struct RunRequest {
   std::optional<int> monitor;               // window: fullscreen on this monitor; unset: windowed
   stimulus::WindowPresenterOptions window;  // target, colours, photodiode, manual mode, intro
   std::optional<BlockRun> block;            // a study's block: a run of the session
+  // A study's window, open from block to block: a window in it is presented on (none, or one
+  // the operator closed: a new one opens), and the run leaves its window there when it ends.
+  std::unique_ptr<stimulus::GlWindow>* kept_window = nullptr;
   RunObserver* observer = nullptr;
 };
 

@@ -9,6 +9,7 @@
 #include <chrono>
 #include <iostream>
 #include <map>
+#include <memory>
 #include <thread>
 
 #include "acquisition/dataset/bids_paths.hpp"
@@ -268,6 +269,7 @@ StudyResult run_study(const StudyRequest& req, std::ostream& out, std::ostream& 
   OperatorConsole operator_console(console, console_is_terminal, keys);
   bool quit = false;
   bool break_shown = false;  // the break after a run, held on that run's presenter
+  std::unique_ptr<stimulus::GlWindow> window;  // one for the whole study, not one per block
   for (int i = start; i < count && !quit; ++i) {
     const ProtocolBlock& b = protocol.blocks[i];
     if (b.kind == BlockKind::Break) {
@@ -288,6 +290,7 @@ StudyResult run_study(const StudyRequest& req, std::ostream& out, std::ostream& 
       }
     });
     r.observer = &operator_console;
+    r.kept_window = &window;
     operator_console.begin_block(b.name + (b.practice ? " (practice)" : ""), i + 1, count);
     const RunResult run = run_session(r);
     ++next_run;

@@ -61,6 +61,9 @@ class WindowPresenter final : public Presenter {
   const FrameLog& frame_log() const { return log_; }
   const calibration::DisplayGeometry& display() const { return display_; }
   GlWindow& window() { return *window_; }
+  // Hands the window on (a study keeps one open from block to block, so the subject never sees
+  // the desktop between them); the presenter must not be used after.
+  std::unique_ptr<GlWindow> release_window() { return std::move(window_); }
   // Tests: keep the back buffer of the last frame drawn, read just before its flip.
   void capture_frames(bool on) { capture_ = on; }
   const RgbImage& last_frame() const { return last_frame_; }

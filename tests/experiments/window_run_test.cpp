@@ -9,6 +9,7 @@
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <memory>
 #include <nlohmann/json.hpp>
 #include <string>
 #include <thread>
@@ -73,6 +74,35 @@ TEST(WindowRun, EventsCarryFramesAndTheSidecarTheFrameFacts) {
   EXPECT_FALSE(motion.contains("ScreenRefreshRate"));
   ASSERT_TRUE(result.frame_log);
   EXPECT_TRUE(fs::exists(*result.frame_log));
+}
+
+// A study's blocks share one window: the second run presents on the first run's window, which
+// stays open between them, and still stamps its own frames.
+TEST(WindowRun, AKeptWindowIsPresentedOnByTheNextRun) {
+  std::unique_ptr<stimulus::GlWindow> kept;
+  RunRequest r = window_request(fresh_dataset("window-kept"));
+  r.kept_window = &kept;
+  const RunResult first = run_session(r);
+  ASSERT_TRUE(kept);
+  const stimulus::GlWindow* window = kept.get();
+  r.session = "02";
+  const RunResult second = run_session(r);
+  EXPECT_EQ(second.presenter, "window");
+  EXPECT_EQ(second.stop_reason, "duration reached");
+  EXPECT_EQ(kept.get(), window);
+  const auto events = acquisition::read_events(second.paths.events_tsv());
+  ASSERT_GE(events.size(), 4u);
+  for (std::size_t k = 1; k < events.size(); ++k) {
+    ASSERT_TRUE(events[k].frame && events[k - 1].frame) << "event " << k;
+    EXPECT_GT(*events[k].frame, *events[k - 1].frame);
+  }
+  EXPECT_GT(read_json_file(second.paths.events_json())["ChaseRig"]["StimulusFrames"].get<int>(),
+            10);
+  // Without a place to keep it, a run's window closes with the run.
+  r.session = "03";
+  r.kept_window = nullptr;
+  run_session(r);
+  EXPECT_EQ(kept.get(), window);
 }
 
 TEST(WindowRun, FullscreenRunSaysWhereItsDisplaySizeCameFromAndDoubtsXvfbs) {
