@@ -321,7 +321,44 @@ class SegmentDecomposer {
     if (!vector_) return drop_negative(fit, pulses, sse, -1e300, 1e300);
     sse = simplify(fit, pulses, sse);
     if (!o_.refit_overlaps) return sse;
-    return stretch_overlapping(fit, pulses, unpin(fit, pulses, sse));
+    sse = stretch_overlapping(fit, pulses, unpin(fit, pulses, sse));
+    return merge_overlapping(fit, pulses, sse);
+  }
+
+  // A long reach overlapped by the next one can also settle as two pulses in its direction, the
+  // first cut short where the second takes over (its seed stopped at the neighbour's rise). Each
+  // pulse overlapping its successor by more than half the shorter, in a direction within 90
+  // degrees of it, is tried merged with it into one pulse over both spans, the neighbourhood
+  // refitted; it stands when it lowers the penalised cost (the greedy's acceptance test).
+  double merge_overlapping(PulseFit& fit, std::vector<Pulse>& pulses, double sse) const {
+    double cost = objective(fit, sse) + min_gain_ * static_cast<double>(pulses.size());
+    bool tried = false;
+    for (std::size_t k = 0; k + 1 < pulses.size();) {
+      const Pulse& a = pulses[k];
+      const Pulse& b = pulses[k + 1];
+      const double a_end = a.onset_s + a.duration_s, b_end = b.onset_s + b.duration_s;
+      const double along = a.coef[0] * b.coef[0] + a.coef[1] * b.coef[1] + a.coef[2] * b.coef[2];
+      if (a_end - b.onset_s <= 0.5 * std::min(a.duration_s, b.duration_s) || along <= 0.0) {
+        ++k;
+        continue;
+      }
+      std::vector<Pulse> cand = pulses;
+      cand[k].duration_s =
+          std::clamp(std::max(a_end, b_end) - a.onset_s, o_.min_duration_s, o_.max_duration_s);
+      cand.erase(cand.begin() + static_cast<std::ptrdiff_t>(k) + 1);
+      const double from = a.onset_s - o_.local_refine_s;
+      const double to = std::max(a_end, b_end) + o_.local_refine_s;
+      const double c =
+          objective(fit, fit.refine(cand, from, to)) + min_gain_ * static_cast<double>(cand.size());
+      tried = true;
+      if (c < cost) {
+        cost = c;
+        pulses = std::move(cand);
+      } else {
+        ++k;
+      }
+    }
+    return tried ? fit.solve(pulses) : sse;  // the fit last solved a candidate
   }
 
   // Pulses pressed against each other at min_onset_spacing are a search stopped by the bound,
