@@ -32,6 +32,9 @@ constexpr double kNoiseLevel = 2.0;
 // duration was recorded: a quarter shows the bell's curvature, which fixes its width and so its
 // size (synthetic sessions cut mid-reach: onset, duration and amplitude within a few per cent).
 constexpr double kMinSeenFraction = 0.25;
+// A reach reversed before it ends (its target jumped back) shows less than its amplitude: the
+// movement around a pulse may be this much smaller than it before it counts as larger.
+constexpr double kReversedReach = 1.2;
 // Rounds of dropping a pulse larger than the movement around it and refitting the rest.
 constexpr int kMaxOversizedDrops = 4;
 
@@ -195,7 +198,8 @@ class SegmentDecomposer {
   // amplitude that the data cannot tell from a smaller fit. (Its extent along its own direction
   // would be too strict: a reach reversed before it ends never shows its whole amplitude.)
   bool larger_than_movement(const Pulse& p) const {
-    const double bound = std::hypot(p.coef[0], p.coef[1], p.coef[2]) - 3.0 * sigma_;
+    const double bound =
+        std::hypot(p.coef[0], p.coef[1], p.coef[2]) / kReversedReach - 3.0 * sigma_;
     if (bound <= 0.0) return false;
     const std::size_t on = sample_index(p.onset_s), off = sample_index(p.onset_s + p.duration_s);
     const auto& x = seg_.filtered_position_m;

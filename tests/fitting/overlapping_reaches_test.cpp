@@ -38,29 +38,33 @@ TEST(OverlappingReaches, CancellingPairsFromTargetJumpsAreRecovered) {
   }
 }
 
-// A sluggish subject (a 0.6 s/m, b 0.45 s, eps_reach 0.15 s), seed 17 at 240 Hz and 0.5 mm: three
-// long reaches at 44.8-45.3 s (0.75, 0.65 and 0.88 s), each overlapping the next, in similar
-// directions. The greedy fit settled the first short (0.49 s) with the second split in two
-// pulses; merged into one over both spans, it fits them as the three reaches they are.
-TEST(OverlappingReaches, RunsOfLongReachesAreNotSplit) {
-  constexpr std::uint64_t kSeed = 17;
+ModelParams subject(double t_reaction, double a, double b, double eps_reach, double h, double c,
+                    double d) {
+  ModelParams m;
+  m.t_reaction_s = t_reaction;
+  m.reach_a_s_per_m = a;
+  m.reach_b_s = b;
+  m.eps_reach_s = eps_reach;
+  m.eps_target_h = h;
+  m.eps_target_c_m = c;
+  m.eps_target_d_m = d;
+  return m;
+}
+
+// Decomposes 60 s of the subject (240 Hz, 0.5 mm) and checks each reach of at least 1 cm with its
+// onset in [from, to]: the fitted submovement nearest in onset lies within 40 ms and has the
+// reach's duration and amplitude within the tolerances. Returns how many reaches were checked.
+int expect_reaches_recovered(const ModelParams& params, std::uint64_t seed, double from_s,
+                             double to_s, double duration_tol_s, double amplitude_tol_m) {
   constexpr double kDuration_s = 60.0;
-  ModelParams sluggish;
-  sluggish.t_reaction_s = 0.20;
-  sluggish.reach_a_s_per_m = 0.60;
-  sluggish.reach_b_s = 0.45;
-  sluggish.eps_reach_s = 0.15;
-  sluggish.eps_target_h = 0.4;
-  sluggish.eps_target_c_m = 0.05;
-  sluggish.eps_target_d_m = 0.08;
   const synthetic::SyntheticSession s =
-      synthetic::simulate_session(sluggish, kSeed, {.duration_s = kDuration_s});
+      synthetic::simulate_session(params, seed, {.duration_s = kDuration_s});
   const RawTrajectory raw = synthetic::sample_trajectory(
-      s, kDuration_s, {.rate_hz = 240, .noise_m = 0.5e-3, .seed = kSeed});
+      s, kDuration_s, {.rate_hz = 240, .noise_m = 0.5e-3, .seed = seed});
   const Decomposition d = decompose(raw);
   int checked = 0;
   for (const PlannedReach& r : s.reaches) {
-    if (r.onset_s < 44.5 || r.onset_s > 45.5 || norm(r.displacement) < 0.01) continue;
+    if (r.onset_s < from_s || r.onset_s > to_s || norm(r.displacement) < 0.01) continue;
     ++checked;
     const Submovement* nearest = nullptr;
     for (const Submovement& m : d.submovements) {
@@ -69,12 +73,35 @@ TEST(OverlappingReaches, RunsOfLongReachesAreNotSplit) {
         nearest = &m;
       }
     }
-    ASSERT_NE(nearest, nullptr);
+    if (nearest == nullptr) {
+      ADD_FAILURE() << "no submovements";
+      break;
+    }
     EXPECT_NEAR(nearest->onset_s, r.onset_s, 0.04) << "reach at " << r.onset_s;
-    EXPECT_NEAR(nearest->duration_s, r.duration_s, 0.03) << "reach at " << r.onset_s;
-    EXPECT_NEAR(nearest->amplitude_m, norm(r.displacement), 0.01) << "reach at " << r.onset_s;
+    EXPECT_NEAR(nearest->duration_s, r.duration_s, duration_tol_s) << "reach at " << r.onset_s;
+    EXPECT_NEAR(nearest->amplitude_m, norm(r.displacement), amplitude_tol_m)
+        << "reach at " << r.onset_s;
   }
-  EXPECT_EQ(checked, 3);
+  return checked;
+}
+
+// A sluggish subject (a 0.6 s/m, b 0.45 s, eps_reach 0.15 s), seed 17: three long reaches at
+// 44.8-45.3 s (0.75, 0.65 and 0.88 s), each overlapping the next. The greedy fit settled the
+// first short (0.49 s, a quarter of a second off) with the second split in two pulses in one
+// direction; merged into one over both spans, the run is fitted as its three reaches.
+TEST(OverlappingReaches, RunsOfLongReachesAreNotSplit) {
+  const ModelParams sluggish = subject(0.20, 0.60, 0.45, 0.15, 0.4, 0.05, 0.08);
+  EXPECT_EQ(expect_reaches_recovered(sluggish, 17, 44.5, 45.5, 0.05, 0.08), 3);
+}
+
+// A steep subject (a 0.6 s/m, b 0.2 s), seed 12: a 0.81 m reach at 45.44 s (0.72 s) whose target
+// jumps back 0.2 s later, so a 0.11 m correction reverses its end: the hand's whole movement
+// around it spans only 0.77 m. The bound on pulses larger than the movement refused it, and the
+// fit patched it with six pulses (0.33 s for the reach); the bound now allows what a reversed
+// reach hides.
+TEST(OverlappingReaches, AReachReversedBeforeItEndsKeepsItsAmplitude) {
+  const ModelParams steep = subject(0.18, 0.60, 0.20, 0.05, 0.3, 0.03, 0.05);
+  EXPECT_EQ(expect_reaches_recovered(steep, 12, 45.3, 46.0, 0.03, 0.01), 3);
 }
 
 }  // namespace
