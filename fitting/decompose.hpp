@@ -61,9 +61,10 @@ struct DecomposeOptions {
   // amplitude R^2 of fast reaches from 0.59 to 1.00 at 0.02 s spacing; at 0 F1 stays >= 0.98.
   double cancellation_weight = 0.05;
   // Vector method: where pulses overlap strongly (by more than half the shorter), a window is
-  // also fitted without the cancellation term, a long pulse is tried half as long again, and of
-  // two pulses pressed together at min_onset_spacing one is tried away; each stands only when it
-  // lowers the noise-penalised error. This recovers overlapping reaches after target jumps
+  // also fitted without the cancellation term, a long pulse is tried half as long again, of
+  // two pulses pressed together at min_onset_spacing one is tried away, and two in similar
+  // directions are tried merged into one; each stands only when it lowers the noise-penalised
+  // error. This recovers overlapping reaches after target jumps
   // (bench_decompose_accuracy 20 60 1, 240 Hz / 0.5 mm, worst of seeds 1-20: duration R^2 0.79 ->
   // 0.91 for the paper set, 0.74 -> 0.96 for quick subjects, 0.76 -> 0.96 for sluggish ones) for
   // 1.4-2.3x the CPU.

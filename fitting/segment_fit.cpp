@@ -192,11 +192,13 @@ class SegmentDecomposer {
     return static_cast<std::size_t>(x);
   }
 
-  // Whether a pulse is larger than the whole movement around it: the diameter of the low-passed
-  // positions over [onset - max_duration, end + max_duration] (every pulse overlapping this one
-  // runs inside it) plus three noise sigmas. Such a pulse is cancelled by others, a pair trading
-  // amplitude that the data cannot tell from a smaller fit. (Its extent along its own direction
-  // would be too strict: a reach reversed before it ends never shows its whole amplitude.)
+  // Whether a pulse is larger than the whole movement around it: kReversedReach times the
+  // diameter of the low-passed positions over [onset - max_duration, end + max_duration] (every
+  // pulse overlapping this one runs inside it) plus three noise sigmas. Such a pulse is cancelled
+  // by others, a pair trading amplitude that the data cannot tell from a smaller fit. (Its extent
+  // along its own direction would be too strict, and the diameter alone too: a reach reversed
+  // before it ends never shows its whole amplitude; the steep subject's seed 12 holds a 0.81 m
+  // reach in 0.77 m of movement.)
   bool larger_than_movement(const Pulse& p) const {
     const double bound =
         std::hypot(p.coef[0], p.coef[1], p.coef[2]) / kReversedReach - 3.0 * sigma_;
