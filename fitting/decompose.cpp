@@ -3,12 +3,11 @@
 #include "fitting/decompose.hpp"
 
 #include <algorithm>
-#include <atomic>
 #include <cmath>
 #include <sstream>
 #include <stdexcept>
-#include <thread>
 
+#include "fitting/core/parallel_for.hpp"
 #include "fitting/min_jerk.hpp"
 #include "fitting/segment_fit.hpp"
 #include "fitting/submovement_uncertainty.hpp"
@@ -170,24 +169,14 @@ std::vector<BatchItem> decompose_batch(const std::vector<RawTrajectory>& raws,
                                        const DecomposeOptions& options, unsigned threads,
                                        const std::function<void()>& on_done) {
   std::vector<BatchItem> out(raws.size());
-  if (threads == 0) threads = std::max(1u, std::thread::hardware_concurrency());
-  threads =
-      std::min<unsigned>(threads, static_cast<unsigned>(std::max<std::size_t>(1, raws.size())));
-  std::atomic<std::size_t> next{0};
-  const auto work = [&] {
-    for (std::size_t i; (i = next.fetch_add(1)) < raws.size();) {
-      try {
-        out[i].result = decompose(raws[i], options);
-      } catch (const std::exception& e) {
-        out[i].error = e.what();
-      }
-      if (on_done) on_done();
+  parallel_for(raws.size(), threads, [&](std::size_t i) {
+    try {
+      out[i].result = decompose(raws[i], options);
+    } catch (const std::exception& e) {
+      out[i].error = e.what();
     }
-  };
-  std::vector<std::thread> pool;
-  for (unsigned t = 1; t < threads; ++t) pool.emplace_back(work);
-  work();
-  for (std::thread& t : pool) t.join();
+    if (on_done) on_done();
+  });
   return out;
 }
 
