@@ -7,7 +7,6 @@
 namespace chaserig::fitting {
 
 namespace {
-double dot(const Vec3& a, const Vec3& b) { return a[0] * b[0] + a[1] * b[1] + a[2] * b[2]; }
 Vec3 unit(const Vec3& a) { return (1.0 / norm(a)) * a; }
 }  // namespace
 

@@ -4,6 +4,7 @@
 #include "fitting/segment_fit.hpp"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <limits>
 
@@ -42,6 +43,39 @@ double bell(double t_s, double onset_s, double duration_s) {
   return min_jerk_velocity_shape((t_s - onset_s) / duration_s) / duration_s;
 }
 
+// A lower bound of the diameter of the segment's low-passed positions, within a few per cent of
+// it: their widest extent along 13 directions (axes, face and body diagonals), then the farthest
+// sample from an end of that widest extent. O(n) where the exact diameter is O(n^2).
+double movement_diameter(const std::vector<Vec3>& x) {
+  if (x.empty()) return 0.0;
+  constexpr double r2 = 0.70710678118654752, r3 = 0.57735026918962576;
+  const std::array<Vec3, 13> dirs{{{1, 0, 0},
+                                   {0, 1, 0},
+                                   {0, 0, 1},
+                                   {r2, r2, 0},
+                                   {r2, -r2, 0},
+                                   {r2, 0, r2},
+                                   {r2, 0, -r2},
+                                   {0, r2, r2},
+                                   {0, r2, -r2},
+                                   {r3, r3, r3},
+                                   {r3, r3, -r3},
+                                   {r3, -r3, r3},
+                                   {-r3, r3, r3}}};
+  double widest = 0.0;
+  std::size_t end = 0;
+  for (const Vec3& u : dirs) {
+    std::size_t lo = 0, hi = 0;
+    for (std::size_t i = 1; i < x.size(); ++i) {
+      if (dot(x[i], u) < dot(x[lo], u)) lo = i;
+      if (dot(x[i], u) > dot(x[hi], u)) hi = i;
+    }
+    if (const double w = dot(x[hi] - x[lo], u); w > widest) widest = w, end = lo;
+  }
+  for (const Vec3& q : x) widest = std::max(widest, norm(q - x[end]));
+  return widest;
+}
+
 class SegmentDecomposer {
  public:
   SegmentDecomposer(const Segment& seg, const DecomposeOptions& o, double peak_speed,
@@ -54,7 +88,8 @@ class SegmentDecomposer {
         min_gain_(min_gain),
         sigma_(sigma),
         noise_var_(noise_var),
-        cancellation_weight_(o.cancellation_weight) {}
+        cancellation_weight_(o.cancellation_weight),
+        movement_diameter_(movement_diameter(seg.filtered_position_m)) {}
 
   SegmentFit run() {
     const std::size_t n = seg_.size();
@@ -200,8 +235,10 @@ class SegmentDecomposer {
   // before it ends never shows its whole amplitude; the steep subject's seed 12 holds a 0.81 m
   // reach in 0.77 m of movement.)
   bool larger_than_movement(const Pulse& p) const {
-    const double bound =
-        std::hypot(p.coef[0], p.coef[1], p.coef[2]) / kReversedReach - 3.0 * sigma_;
+    const double amplitude = std::hypot(p.coef[0], p.coef[1], p.coef[2]);
+    // Whatever the reversal, no reach is larger than everything the hand did in the segment.
+    if (amplitude - 3.0 * sigma_ > movement_diameter_) return true;
+    const double bound = amplitude / kReversedReach - 3.0 * sigma_;
     if (bound <= 0.0) return false;
     const std::size_t on = sample_index(p.onset_s), off = sample_index(p.onset_s + p.duration_s);
     const auto& x = seg_.filtered_position_m;
@@ -678,6 +715,7 @@ class SegmentDecomposer {
   double sigma_;
   double noise_var_;            // of the velocity per sample and channel
   double cancellation_weight_;  // o_.cancellation_weight, or 0 for a fit without the term
+  double movement_diameter_;    // of the whole segment's low-passed positions (a lower bound)
   int oversized_dropped_ = 0;
   int oversized_kept_ = 0;  // windows whose fit needs a pulse larger than the movement
   double window_from_s_ = 0.0, window_to_s_ = 0.0;  // the window being fitted

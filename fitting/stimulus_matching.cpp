@@ -17,8 +17,6 @@ bool finite(const Vec3& v) {
   return std::isfinite(v[0]) && std::isfinite(v[1]) && std::isfinite(v[2]);
 }
 
-double dot(const Vec3& a, const Vec3& b) { return a[0] * b[0] + a[1] * b[1] + a[2] * b[2]; }
-
 void validate(const std::vector<Submovement>& subs, const std::vector<Stimulus>& stimuli,
               const MatchOptions& o) {
   for (std::size_t i = 0; i < subs.size(); ++i) {

@@ -7,8 +7,6 @@
 namespace chaserig::fitting {
 namespace {
 
-double dot(const Vec3& a, const Vec3& b) { return a[0] * b[0] + a[1] * b[1] + a[2] * b[2]; }
-
 TEST(ArmIk, KeepsLengthsReachesTheTargetAndBendsTowardThePole) {
   const ArmLengths len;
   const Vec3 shoulder = default_shoulder(0.885, 0.498);
