@@ -36,6 +36,40 @@ double dot_over(const std::vector<double>& a, std::size_t a_lo, const std::vecto
   return to > from ? dot_n(a.data() + (from - a_lo), b.data() + (from - b_lo), to - from) : 0.0;
 }
 
+// In-place Cholesky A = L L' of the n x n column-major a (lower triangle read and written);
+// false where a pivot is not positive (then a is spoilt). The fits' systems have tens of rows at
+// most, where a plain loop beats a general library's blocking and pivoting several times over.
+bool cholesky(double* a, std::size_t n) {
+  for (std::size_t j = 0; j < n; ++j) {
+    double* col = a + j * n;
+    for (std::size_t k = 0; k < j; ++k) {
+      const double ljk = a[k * n + j];
+      const double* lk = a + k * n;
+      for (std::size_t i = j; i < n; ++i) col[i] -= ljk * lk[i];
+    }
+    if (!(col[j] > 0.0)) return false;
+    const double d = std::sqrt(col[j]);
+    col[j] = d;
+    const double inv = 1.0 / d;
+    for (std::size_t i = j + 1; i < n; ++i) col[i] *= inv;
+  }
+  return true;
+}
+
+// x <- L^-1 x for the m right-hand sides in the columns of x (n x m, column-major).
+void forward(const double* l, std::size_t n, double* x, std::size_t m) {
+  for (std::size_t r = 0; r < m; ++r) {
+    double* v = x + r * n;
+    for (std::size_t j = 0; j < n; ++j) {
+      const double* lj = l + j * n;
+      const double vj = v[j] /= lj[j];
+      if (vj != 0.0) {
+        for (std::size_t i = j + 1; i < n; ++i) v[i] -= vj * lj[i];
+      }
+    }
+  }
+}
+
 }  // namespace
 
 PulseFit::PulseFit(double t0_s, double dt_s, std::vector<double> y, const PulseFitConfig& config)
@@ -121,9 +155,12 @@ void PulseFit::sample_column(Column& col, double t, double d) const {
       value[j] = 30.0 * u * u * inv_d;
     }
   }
-  col.prefix.resize(m + 1);
-  col.prefix[0] = 0.0;
-  for (std::size_t j = 0; j < m; ++j) col.prefix[j + 1] = col.prefix[j] + value[j];
+  // Prefix sums serve only products with a constant tail (position steps, the constant term).
+  col.prefix.clear();
+  if (position || config_.constant_term) {
+    col.prefix.resize(m + 1);
+    for (std::size_t j = 0; j < m; ++j) col.prefix[j + 1] = col.prefix[j] + value[j];
+  }
   col.y_dot = {};
   const auto c = static_cast<std::size_t>(c_);
   const double* y = y_.data() + lo * c;
@@ -247,6 +284,8 @@ double PulseFit::solve_sampled(std::vector<Pulse>& pulses) {
   } else {
     coef_ = rhs_;
   }
+  gram_chol_ = gram_;
+  gram_is_cholesky_ = cholesky(gram_chol_.data(), b);
   for (std::size_t i = 0; i < pulses.size(); ++i) {
     for (int c = 0; c < c_; ++c) pulses[i].coef[static_cast<std::size_t>(c)] = coef_(ix(i), c);
   }
@@ -361,7 +400,16 @@ double PulseFit::refine(std::vector<Pulse>& pulses, double free_from_s, double f
     // Kaufman's Jacobian J_j = -P_perp g_j a_k': J'J = (Q - H' G^-1 H) .* (a_k . a_l), and since
     // the residual is orthogonal to the columns, J'r_j = -a_k . (g_j' y - H_j' coef).
     const Eigen::MatrixXd gr = gy - h.transpose() * coef_;
-    Eigen::MatrixXd jtj = q - h.transpose() * gram_ldlt_.solve(h);
+    Eigen::MatrixXd jtj;
+    if (gram_is_cholesky_) {  // H' G^-1 H = W'W with W = L^-1 H
+      Eigen::MatrixXd w = h;
+      forward(gram_chol_.data(), b, w.data(), static_cast<std::size_t>(np));
+      jtj = q;
+      jtj.selfadjointView<Eigen::Lower>().rankUpdate(w.transpose(), -1.0);
+      jtj.triangularView<Eigen::StrictlyUpper>() = jtj.transpose();
+    } else {
+      jtj = q - h.transpose() * gram_ldlt_.solve(h);
+    }
     Eigen::VectorXd jtr(np);
     const auto row = [&](Eigen::Index i) {
       return coef_.row(ix(free[static_cast<std::size_t>(i / 2)]));

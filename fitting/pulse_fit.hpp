@@ -97,8 +97,10 @@ class PulseFit {
   std::vector<Column> spare_;  // the last sample's columns, reused where a timing recurs
   Eigen::MatrixXd gram_;
   Eigen::MatrixXd rhs_;
-  Eigen::MatrixXd coef_;  // one row per column, one column per channel
-  Eigen::LDLT<Eigen::MatrixXd> gram_ldlt_;
+  Eigen::MatrixXd coef_;       // one row per column, one column per channel
+  Eigen::MatrixXd gram_chol_;  // the Cholesky factor L of gram_ (lower), when it has one
+  bool gram_is_cholesky_ = false;
+  Eigen::LDLT<Eigen::MatrixXd> gram_ldlt_;  // else this
   std::array<double, 3> constant_{};
 };
 
