@@ -403,11 +403,24 @@ double PulseFit::refine(std::vector<Pulse>& pulses, double free_from_s, double f
         const auto c = static_cast<std::size_t>(c_);
         const double* y = y_.data() + g.dlo * c;
         const double* d = gj[u]->data();
-        double v[3] = {0.0, 0.0, 0.0};  // the channels' sums are independent chains already
-        for (std::size_t s = 0; s < gj[u]->size(); ++s) {
-          for (std::size_t ch = 0; ch < c; ++ch) v[ch] += d[s] * y[s * c + ch];
+        const std::size_t m = gj[u]->size();
+        if (c == 3) {  // in registers: sums kept in an array wait on the store of each addition
+          double v0 = 0.0, v1 = 0.0, v2 = 0.0;
+          for (std::size_t s = 0; s < m; ++s) {
+            v0 += d[s] * y[3 * s];
+            v1 += d[s] * y[3 * s + 1];
+            v2 += d[s] * y[3 * s + 2];
+          }
+          gy(pj, 0) = v0;
+          gy(pj, 1) = v1;
+          gy(pj, 2) = v2;
+        } else {
+          for (std::size_t ch = 0; ch < c; ++ch) {
+            double v = 0.0;
+            for (std::size_t s = 0; s < m; ++s) v += d[s] * y[s * c + ch];
+            gy(pj, ix(ch)) = v;
+          }
         }
-        for (int ch = 0; ch < c_; ++ch) gy(pj, ch) = v[ch];
       }
     }
     // Kaufman's Jacobian J_j = -P_perp g_j a_k': J'J = (Q - H' G^-1 H) .* (a_k . a_l), and since
