@@ -297,8 +297,6 @@ double PulseFit::solve_sampled(std::vector<Pulse>& pulses) {
   } else {
     coef_ = rhs_;
   }
-  gram_chol_ = gram_;
-  gram_is_cholesky_ = cholesky(gram_chol_.data(), b);
   for (std::size_t i = 0; i < pulses.size(); ++i) {
     for (int c = 0; c < c_; ++c) pulses[i].coef[static_cast<std::size_t>(c)] = coef_(ix(i), c);
   }
@@ -426,8 +424,11 @@ double PulseFit::refine(std::vector<Pulse>& pulses, double free_from_s, double f
     // Kaufman's Jacobian J_j = -P_perp g_j a_k': J'J = (Q - H' G^-1 H) .* (a_k . a_l), and since
     // the residual is orthogonal to the columns, J'r_j = -a_k . (g_j' y - H_j' coef).
     const Eigen::MatrixXd gr = gy - h.transpose() * coef_;
+    // The Gram matrix's factor only here: a rejected trial's solve needs none.
+    gram_chol_ = gram_;
+    const bool gram_is_cholesky = cholesky(gram_chol_.data(), b);
     Eigen::MatrixXd jtj;
-    if (gram_is_cholesky_) {  // H' G^-1 H = W'W with W = L^-1 H
+    if (gram_is_cholesky) {  // H' G^-1 H = W'W with W = L^-1 H
       Eigen::MatrixXd w = h;
       forward(gram_chol_.data(), b, w.data(), static_cast<std::size_t>(np));
       jtj = q;
@@ -440,9 +441,13 @@ double PulseFit::refine(std::vector<Pulse>& pulses, double free_from_s, double f
     const auto row = [&](Eigen::Index i) {
       return coef_.row(ix(free[static_cast<std::size_t>(i / 2)]));
     };
+    Eigen::MatrixXd ab(ix(k), ix(k));  // a_k . a_l, once per pair of pulses
+    for (Eigen::Index i = 0; i < ix(k); ++i) {
+      for (Eigen::Index j = 0; j <= i; ++j) ab(i, j) = ab(j, i) = row(2 * i).dot(row(2 * j));
+    }
     for (Eigen::Index i = 0; i < np; ++i) {
       jtr(i) = -row(i).dot(gr.row(i));
-      for (Eigen::Index j = 0; j < np; ++j) jtj(i, j) *= row(i).dot(row(j));
+      for (Eigen::Index j = 0; j < np; ++j) jtj(i, j) *= ab(i / 2, j / 2);
     }
     const std::vector<Pulse> current = pulses;
     bool accepted = false;

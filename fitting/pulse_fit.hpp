@@ -97,10 +97,9 @@ class PulseFit {
   std::vector<Column> spare_;  // the last sample's columns, reused where a timing recurs
   Eigen::MatrixXd gram_;
   Eigen::MatrixXd rhs_;
-  Eigen::MatrixXd coef_;       // one row per column, one column per channel
-  Eigen::MatrixXd gram_chol_;  // the Cholesky factor L of gram_ (lower), when it has one
-  bool gram_is_cholesky_ = false;
-  Eigen::LDLT<Eigen::MatrixXd> gram_ldlt_;  // else this
+  Eigen::MatrixXd coef_;  // one row per column, one column per channel
+  Eigen::LDLT<Eigen::MatrixXd> gram_ldlt_;
+  Eigen::MatrixXd gram_chol_;  // refine's Cholesky factor L of gram_ (lower)
   std::array<double, 3> constant_{};
 };
 
