@@ -156,13 +156,16 @@ void PulseFit::sample_column(Column& col, double t, double d) const {
   const double inv_d = 1.0 / d, tau0 = (time_at(lo) - t) * inv_d, step = dt_s_ * inv_d;
   double* value = col.value.data();
   const std::size_t m = hi - lo;
+  // An int counter: SSE2 converts int32 lanes to double, not 64-bit ones, so a size_t counter
+  // keeps these loops scalar. A pulse spans far fewer than 2^31 samples.
+  const int mi = static_cast<int>(m);
   if (position) {
-    for (std::size_t j = 0; j < m; ++j) {
+    for (int j = 0; j < mi; ++j) {
       const double tau = std::clamp(tau0 + static_cast<double>(j) * step, 0.0, 1.0);
       value[j] = tau * tau * tau * (10.0 + tau * (-15.0 + 6.0 * tau));
     }
   } else {
-    for (std::size_t j = 0; j < m; ++j) {
+    for (int j = 0; j < mi; ++j) {
       const double tau = tau0 + static_cast<double>(j) * step;
       const double u = tau * (1.0 - tau);
       value[j] = 30.0 * u * u * inv_d;
@@ -207,14 +210,20 @@ void PulseFit::sample_derivatives(Column& col) const {
   const double tau0 = (time_at(col.lo) - col.onset_s) * inv_d, step = dt_s_ * inv_d;
   double* d_onset = col.d_onset.data();
   double* d_duration = col.d_duration.data();
-  for (std::size_t j = 0; j < m; ++j) {
-    const double tau = tau0 + static_cast<double>(j) * step;
-    const double u = tau * (1.0 - tau);
-    const double s = 30.0 * u * u;
-    if (position) {
+  const int mi = static_cast<int>(m);  // an int counter vectorises (see sample_column)
+  if (position) {
+    for (int j = 0; j < mi; ++j) {
+      const double tau = tau0 + static_cast<double>(j) * step;
+      const double u = tau * (1.0 - tau);
+      const double s = 30.0 * u * u;
       d_onset[j] = -s * inv_d;
       d_duration[j] = -tau * s * inv_d;
-    } else {
+    }
+  } else {
+    for (int j = 0; j < mi; ++j) {
+      const double tau = tau0 + static_cast<double>(j) * step;
+      const double u = tau * (1.0 - tau);
+      const double s = 30.0 * u * u;
       const double ds = tau * (60.0 + tau * (-180.0 + 120.0 * tau));
       d_onset[j] = -ds * inv_d2;
       d_duration[j] = -(s + tau * ds) * inv_d2;
