@@ -518,6 +518,16 @@ double PulseFit::cancellation() const {
     }
   }
   double total = 0.0;
+  if (c == 3) {  // the channels unrolled: the square roots then vectorise
+    const double* v = sum_vec.data();
+    for (std::size_t i = 0; i < n_; ++i) {
+      const double v2 =
+          (0.0 + v[3 * i] * v[3 * i]) + v[3 * i + 1] * v[3 * i + 1] + v[3 * i + 2] * v[3 * i + 2];
+      const double excess = sum_abs[i] - std::sqrt(v2);
+      total += excess * excess;
+    }
+    return total;
+  }
   for (std::size_t i = 0; i < n_; ++i) {
     double v2 = 0.0;
     for (std::size_t ch = 0; ch < c; ++ch) v2 += sum_vec[i * c + ch] * sum_vec[i * c + ch];
