@@ -57,11 +57,13 @@ bool cholesky(double* a, std::size_t n) {
 }
 
 // x <- L^-1 x for the m right-hand sides in the columns of x (n x m, column-major).
+// The right-hand sides interleave: each one's divisions wait on its previous updates, and
+// another's fill that wait (every value sees the same operations in the same order).
 void forward(const double* l, std::size_t n, double* x, std::size_t m) {
-  for (std::size_t r = 0; r < m; ++r) {
-    double* v = x + r * n;
-    for (std::size_t j = 0; j < n; ++j) {
-      const double* lj = l + j * n;
+  for (std::size_t j = 0; j < n; ++j) {
+    const double* lj = l + j * n;
+    for (std::size_t r = 0; r < m; ++r) {
+      double* v = x + r * n;
       const double vj = v[j] /= lj[j];
       if (vj != 0.0) {
         for (std::size_t i = j + 1; i < n; ++i) v[i] -= vj * lj[i];
