@@ -409,26 +409,37 @@ double PulseFit::refine(std::vector<Pulse>& pulses, double free_from_s, double f
             q(ix(2 * i) + w, pj) = v;
           }
         }
-        const auto c = static_cast<std::size_t>(c_);
-        const double* y = y_.data() + g.dlo * c;
-        const double* d = gj[u]->data();
-        const std::size_t m = gj[u]->size();
-        if (c == 3) {  // in registers: sums kept in an array wait on the store of each addition
-          double v0 = 0.0, v1 = 0.0, v2 = 0.0;
+      }
+      const auto c = static_cast<std::size_t>(c_);
+      const double* y = y_.data() + g.dlo * c;
+      const double *d0 = g.d_onset.data(), *d1 = g.d_duration.data();
+      const std::size_t m = g.d_onset.size();
+      const Eigen::Index pj = ix(2 * j);
+      if (c == 3) {  // both derivatives in one pass: six independent sums, in registers
+        double v0 = 0.0, v1 = 0.0, v2 = 0.0, w0 = 0.0, w1 = 0.0, w2 = 0.0;
+        for (std::size_t s = 0; s < m; ++s) {
+          v0 += d0[s] * y[3 * s];
+          v1 += d0[s] * y[3 * s + 1];
+          v2 += d0[s] * y[3 * s + 2];
+          w0 += d1[s] * y[3 * s];
+          w1 += d1[s] * y[3 * s + 1];
+          w2 += d1[s] * y[3 * s + 2];
+        }
+        gy(pj, 0) = v0;
+        gy(pj, 1) = v1;
+        gy(pj, 2) = v2;
+        gy(pj + 1, 0) = w0;
+        gy(pj + 1, 1) = w1;
+        gy(pj + 1, 2) = w2;
+      } else {
+        for (std::size_t ch = 0; ch < c; ++ch) {
+          double v = 0.0, w = 0.0;
           for (std::size_t s = 0; s < m; ++s) {
-            v0 += d[s] * y[3 * s];
-            v1 += d[s] * y[3 * s + 1];
-            v2 += d[s] * y[3 * s + 2];
+            v += d0[s] * y[s * c + ch];
+            w += d1[s] * y[s * c + ch];
           }
-          gy(pj, 0) = v0;
-          gy(pj, 1) = v1;
-          gy(pj, 2) = v2;
-        } else {
-          for (std::size_t ch = 0; ch < c; ++ch) {
-            double v = 0.0;
-            for (std::size_t s = 0; s < m; ++s) v += d[s] * y[s * c + ch];
-            gy(pj, ix(ch)) = v;
-          }
+          gy(pj, ix(ch)) = v;
+          gy(pj + 1, ix(ch)) = w;
         }
       }
     }
