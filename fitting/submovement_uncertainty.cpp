@@ -22,6 +22,9 @@ struct Shapes {
 
 Shapes shapes(const Segment& seg, std::size_t lo, std::size_t hi, const Submovement& m) {
   Shapes s;
+  s.p.reserve(hi - lo);
+  s.u.reserve(hi - lo);
+  s.w.reserve(hi - lo);
   for (std::size_t i = lo; i < hi; ++i) {
     const double tau = (seg.time_at(i) - m.onset_s) / m.duration_s;
     const double u = min_jerk_velocity_shape(tau) / m.duration_s;
@@ -32,10 +35,26 @@ Shapes shapes(const Segment& seg, std::size_t lo, std::size_t hi, const Submovem
   return s;
 }
 
-double dot(const std::vector<double>& a, const std::vector<double>& b) {
-  double s = 0.0;
-  for (std::size_t i = 0; i < a.size(); ++i) s += a[i] * b[i];
-  return s;
+// The nine products of two pulses' shapes in one pass: nine independent sums, where one at a
+// time waits on each addition (each sum still runs in sample order).
+struct ShapeProducts {
+  double uu = 0.0, uw = 0.0, wu = 0.0, ww = 0.0, pp = 0.0, up = 0.0, wp = 0.0, pu = 0.0, pw = 0.0;
+};
+
+ShapeProducts products(const Shapes& a, const Shapes& b) {
+  ShapeProducts r;
+  for (std::size_t i = 0; i < a.p.size(); ++i) {
+    r.uu += a.u[i] * b.u[i];
+    r.uw += a.u[i] * b.w[i];
+    r.wu += a.w[i] * b.u[i];
+    r.ww += a.w[i] * b.w[i];
+    r.pp += a.p[i] * b.p[i];
+    r.up += a.u[i] * b.p[i];
+    r.wp += a.w[i] * b.p[i];
+    r.pu += a.p[i] * b.u[i];
+    r.pw += a.p[i] * b.w[i];
+  }
+  return r;
 }
 
 double sum(const std::vector<double>& a) {
@@ -93,15 +112,11 @@ std::vector<StandardErrors> standard_errors(const Segment& seg,
         const Vec3& db = subs[local[b]].displacement_m;
         const auto ib = static_cast<Eigen::Index>(5 * b);
         const double aa = da[0] * db[0] + da[1] * db[1] + da[2] * db[2];
-        const double uu = dot(sh[a].u, sh[b].u), uw = dot(sh[a].u, sh[b].w);
-        const double wu = dot(sh[a].w, sh[b].u), ww = dot(sh[a].w, sh[b].w);
+        const auto [uu, uw, wu, ww, pp, up, wp, pu, pw] = products(sh[a], sh[b]);
         info(ia, ib) = aa * uu;
         info(ia, ib + 1) = aa * uw;
         info(ia + 1, ib) = aa * wu;
         info(ia + 1, ib + 1) = aa * ww;
-        const double pp = dot(sh[a].p, sh[b].p);
-        const double up = dot(sh[a].u, sh[b].p), wp = dot(sh[a].w, sh[b].p);
-        const double pu = dot(sh[a].p, sh[b].u), pw = dot(sh[a].p, sh[b].w);
         for (int c = 0; c < 3; ++c) {
           info(ia + 2 + c, ib + 2 + c) = pp;
           info(ia, ib + 2 + c) = -da[static_cast<std::size_t>(c)] * up;
