@@ -518,15 +518,29 @@ double PulseFit::refine(std::vector<Pulse>& pulses, double free_from_s, double f
 double PulseFit::cancellation() const {
   if (config_.basis != PulseBasis::Velocity) return 0.0;
   const auto c = static_cast<std::size_t>(c_);
-  std::vector<double> sum_abs(n_, 0.0);
-  std::vector<double> sum_vec(n_ * c, 0.0);
+  std::vector<double>& sum_abs = scratch_abs_;  // kept between calls: no allocation per trial
+  std::vector<double>& sum_vec = scratch_vec_;
+  sum_abs.assign(n_, 0.0);
+  sum_vec.assign(n_ * c, 0.0);
   for (std::size_t k = 0; k < cols_.size(); ++k) {
     const double mag = coef_.row(ix(k)).norm();
     const Column& a = cols_[k];
-    for (std::size_t s = 0; s < a.value.size(); ++s) {
-      sum_abs[a.lo + s] += mag * a.value[s];
+    const double* value = a.value.data();
+    const std::size_t m = a.value.size();
+    for (std::size_t s = 0; s < m; ++s) sum_abs[a.lo + s] += mag * value[s];
+    if (c == 3) {
+      const double c0 = coef_(ix(k), 0), c1 = coef_(ix(k), 1), c2 = coef_(ix(k), 2);
+      double* v = sum_vec.data() + a.lo * 3;
+      for (std::size_t s = 0; s < m; ++s) {
+        v[3 * s] += c0 * value[s];
+        v[3 * s + 1] += c1 * value[s];
+        v[3 * s + 2] += c2 * value[s];
+      }
+      continue;
+    }
+    for (std::size_t s = 0; s < m; ++s) {
       for (std::size_t ch = 0; ch < c; ++ch) {
-        sum_vec[(a.lo + s) * c + ch] += coef_(ix(k), ix(ch)) * a.value[s];
+        sum_vec[(a.lo + s) * c + ch] += coef_(ix(k), ix(ch)) * value[s];
       }
     }
   }

@@ -101,6 +101,7 @@ class PulseFit {
   Eigen::LDLT<Eigen::MatrixXd> gram_ldlt_;
   Eigen::MatrixXd gram_chol_;  // refine's Cholesky factor L of gram_ (lower)
   std::array<double, 3> constant_{};
+  mutable std::vector<double> scratch_abs_, scratch_vec_;  // cancellation()'s sums per sample
 };
 
 }  // namespace chaserig::fitting
