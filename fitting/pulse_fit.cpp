@@ -72,19 +72,6 @@ void forward(const double* l, std::size_t n, double* x, std::size_t m) {
   }
 }
 
-// x <- L'^-1 x likewise.
-void backward(const double* l, std::size_t n, double* x, std::size_t m) {
-  for (std::size_t r = 0; r < m; ++r) {
-    double* v = x + r * n;
-    for (std::size_t j = n; j-- > 0;) {
-      const double* lj = l + j * n;
-      double s = v[j];
-      for (std::size_t i = j + 1; i < n; ++i) s -= lj[i] * v[i];
-      v[j] = s / lj[j];
-    }
-  }
-}
-
 }  // namespace
 
 PulseFit::PulseFit(double t0_s, double dt_s, std::vector<double> y, const PulseFitConfig& config)
@@ -478,15 +465,7 @@ double PulseFit::refine(std::vector<Pulse>& pulses, double free_from_s, double f
     while (mu < 1e10) {
       Eigen::MatrixXd aug = jtj;
       for (Eigen::Index i = 0; i < np; ++i) aug(i, i) += mu * std::max(jtj(i, i), floor);
-      Eigen::VectorXd delta = -jtr;
-      if (cholesky(aug.data(), static_cast<std::size_t>(np))) {
-        forward(aug.data(), static_cast<std::size_t>(np), delta.data(), 1);
-        backward(aug.data(), static_cast<std::size_t>(np), delta.data(), 1);
-      } else {  // indefinite by rounding at a tiny damping: the pivoting factorisation copes
-        aug = jtj;
-        for (Eigen::Index i = 0; i < np; ++i) aug(i, i) += mu * std::max(jtj(i, i), floor);
-        delta = aug.ldlt().solve(-jtr);
-      }
+      const Eigen::VectorXd delta = aug.ldlt().solve(-jtr);
       std::vector<Pulse> trial = current;
       for (std::size_t j = 0; j < k; ++j) {
         trial[free[j]].onset_s += delta(ix(2 * j));
