@@ -36,6 +36,42 @@ double dot_over(const std::vector<double>& a, std::size_t a_lo, const std::vecto
   return to > from ? dot_n(a.data() + (from - a_lo), b.data() + (from - b_lo), to - from) : 0.0;
 }
 
+// In-place Cholesky A = L L' of the n x n column-major a (lower triangle read and written);
+// false where a pivot is not positive (then a is spoilt). The fits' systems have tens of rows at
+// most, where a plain loop beats a general library's blocking and pivoting several times over.
+bool cholesky(double* a, std::size_t n) {
+  for (std::size_t j = 0; j < n; ++j) {
+    double* col = a + j * n;
+    for (std::size_t k = 0; k < j; ++k) {
+      const double ljk = a[k * n + j];
+      const double* lk = a + k * n;
+      for (std::size_t i = j; i < n; ++i) col[i] -= ljk * lk[i];
+    }
+    if (!(col[j] > 0.0)) return false;
+    const double d = std::sqrt(col[j]);
+    col[j] = d;
+    const double inv = 1.0 / d;
+    for (std::size_t i = j + 1; i < n; ++i) col[i] *= inv;
+  }
+  return true;
+}
+
+// x <- L^-1 x for the m right-hand sides in the columns of x (n x m, column-major).
+// The right-hand sides interleave: each one's divisions wait on its previous updates, and
+// another's fill that wait (every value sees the same operations in the same order).
+void forward(const double* l, std::size_t n, double* x, std::size_t m) {
+  for (std::size_t j = 0; j < n; ++j) {
+    const double* lj = l + j * n;
+    for (std::size_t r = 0; r < m; ++r) {
+      double* v = x + r * n;
+      const double vj = v[j] /= lj[j];
+      if (vj != 0.0) {
+        for (std::size_t i = j + 1; i < n; ++i) v[i] -= vj * lj[i];
+      }
+    }
+  }
+}
+
 }  // namespace
 
 PulseFit::PulseFit(double t0_s, double dt_s, std::vector<double> y, const PulseFitConfig& config)
@@ -109,21 +145,27 @@ void PulseFit::sample_column(Column& col, double t, double d) const {
   const double inv_d = 1.0 / d, tau0 = (time_at(lo) - t) * inv_d, step = dt_s_ * inv_d;
   double* value = col.value.data();
   const std::size_t m = hi - lo;
+  // An int counter: SSE2 converts int32 lanes to double, not 64-bit ones, so a size_t counter
+  // keeps these loops scalar. A pulse spans far fewer than 2^31 samples.
+  const int mi = static_cast<int>(m);
   if (position) {
-    for (std::size_t j = 0; j < m; ++j) {
+    for (int j = 0; j < mi; ++j) {
       const double tau = std::clamp(tau0 + static_cast<double>(j) * step, 0.0, 1.0);
       value[j] = tau * tau * tau * (10.0 + tau * (-15.0 + 6.0 * tau));
     }
   } else {
-    for (std::size_t j = 0; j < m; ++j) {
+    for (int j = 0; j < mi; ++j) {
       const double tau = tau0 + static_cast<double>(j) * step;
       const double u = tau * (1.0 - tau);
       value[j] = 30.0 * u * u * inv_d;
     }
   }
-  col.prefix.resize(m + 1);
-  col.prefix[0] = 0.0;
-  for (std::size_t j = 0; j < m; ++j) col.prefix[j + 1] = col.prefix[j] + value[j];
+  // Prefix sums serve only products with a constant tail (position steps, the constant term).
+  col.prefix.clear();
+  if (position || config_.constant_term) {
+    col.prefix.resize(m + 1);
+    for (std::size_t j = 0; j < m; ++j) col.prefix[j + 1] = col.prefix[j] + value[j];
+  }
   col.y_dot = {};
   const auto c = static_cast<std::size_t>(c_);
   const double* y = y_.data() + lo * c;
@@ -157,14 +199,20 @@ void PulseFit::sample_derivatives(Column& col) const {
   const double tau0 = (time_at(col.lo) - col.onset_s) * inv_d, step = dt_s_ * inv_d;
   double* d_onset = col.d_onset.data();
   double* d_duration = col.d_duration.data();
-  for (std::size_t j = 0; j < m; ++j) {
-    const double tau = tau0 + static_cast<double>(j) * step;
-    const double u = tau * (1.0 - tau);
-    const double s = 30.0 * u * u;
-    if (position) {
+  const int mi = static_cast<int>(m);  // an int counter vectorises (see sample_column)
+  if (position) {
+    for (int j = 0; j < mi; ++j) {
+      const double tau = tau0 + static_cast<double>(j) * step;
+      const double u = tau * (1.0 - tau);
+      const double s = 30.0 * u * u;
       d_onset[j] = -s * inv_d;
       d_duration[j] = -tau * s * inv_d;
-    } else {
+    }
+  } else {
+    for (int j = 0; j < mi; ++j) {
+      const double tau = tau0 + static_cast<double>(j) * step;
+      const double u = tau * (1.0 - tau);
+      const double s = 30.0 * u * u;
       const double ds = tau * (60.0 + tau * (-180.0 + 120.0 * tau));
       d_onset[j] = -ds * inv_d2;
       d_duration[j] = -(s + tau * ds) * inv_d2;
@@ -348,27 +396,67 @@ double PulseFit::refine(std::vector<Pulse>& pulses, double free_from_s, double f
             q(ix(2 * i) + w, pj) = v;
           }
         }
-        const auto c = static_cast<std::size_t>(c_);
-        const double* y = y_.data() + g.dlo * c;
-        const double* d = gj[u]->data();
-        double v[3] = {0.0, 0.0, 0.0};  // the channels' sums are independent chains already
-        for (std::size_t s = 0; s < gj[u]->size(); ++s) {
-          for (std::size_t ch = 0; ch < c; ++ch) v[ch] += d[s] * y[s * c + ch];
+      }
+      const auto c = static_cast<std::size_t>(c_);
+      const double* y = y_.data() + g.dlo * c;
+      const double *d0 = g.d_onset.data(), *d1 = g.d_duration.data();
+      const std::size_t m = g.d_onset.size();
+      const Eigen::Index pj = ix(2 * j);
+      if (c == 3) {  // both derivatives in one pass: six independent sums, in registers
+        double v0 = 0.0, v1 = 0.0, v2 = 0.0, w0 = 0.0, w1 = 0.0, w2 = 0.0;
+        for (std::size_t s = 0; s < m; ++s) {
+          v0 += d0[s] * y[3 * s];
+          v1 += d0[s] * y[3 * s + 1];
+          v2 += d0[s] * y[3 * s + 2];
+          w0 += d1[s] * y[3 * s];
+          w1 += d1[s] * y[3 * s + 1];
+          w2 += d1[s] * y[3 * s + 2];
         }
-        for (int ch = 0; ch < c_; ++ch) gy(pj, ch) = v[ch];
+        gy(pj, 0) = v0;
+        gy(pj, 1) = v1;
+        gy(pj, 2) = v2;
+        gy(pj + 1, 0) = w0;
+        gy(pj + 1, 1) = w1;
+        gy(pj + 1, 2) = w2;
+      } else {
+        for (std::size_t ch = 0; ch < c; ++ch) {
+          double v = 0.0, w = 0.0;
+          for (std::size_t s = 0; s < m; ++s) {
+            v += d0[s] * y[s * c + ch];
+            w += d1[s] * y[s * c + ch];
+          }
+          gy(pj, ix(ch)) = v;
+          gy(pj + 1, ix(ch)) = w;
+        }
       }
     }
     // Kaufman's Jacobian J_j = -P_perp g_j a_k': J'J = (Q - H' G^-1 H) .* (a_k . a_l), and since
     // the residual is orthogonal to the columns, J'r_j = -a_k . (g_j' y - H_j' coef).
     const Eigen::MatrixXd gr = gy - h.transpose() * coef_;
-    Eigen::MatrixXd jtj = q - h.transpose() * gram_ldlt_.solve(h);
+    // The Gram matrix's factor only here: a rejected trial's solve needs none.
+    gram_chol_ = gram_;
+    const bool gram_is_cholesky = cholesky(gram_chol_.data(), b);
+    Eigen::MatrixXd jtj;
+    if (gram_is_cholesky) {  // H' G^-1 H = W'W with W = L^-1 H
+      Eigen::MatrixXd w = h;
+      forward(gram_chol_.data(), b, w.data(), static_cast<std::size_t>(np));
+      jtj = q;
+      jtj.selfadjointView<Eigen::Lower>().rankUpdate(w.transpose(), -1.0);
+      jtj.triangularView<Eigen::StrictlyUpper>() = jtj.transpose();
+    } else {
+      jtj = q - h.transpose() * gram_ldlt_.solve(h);
+    }
     Eigen::VectorXd jtr(np);
     const auto row = [&](Eigen::Index i) {
       return coef_.row(ix(free[static_cast<std::size_t>(i / 2)]));
     };
+    Eigen::MatrixXd ab(ix(k), ix(k));  // a_k . a_l, once per pair of pulses
+    for (Eigen::Index i = 0; i < ix(k); ++i) {
+      for (Eigen::Index j = 0; j <= i; ++j) ab(i, j) = ab(j, i) = row(2 * i).dot(row(2 * j));
+    }
     for (Eigen::Index i = 0; i < np; ++i) {
       jtr(i) = -row(i).dot(gr.row(i));
-      for (Eigen::Index j = 0; j < np; ++j) jtj(i, j) *= row(i).dot(row(j));
+      for (Eigen::Index j = 0; j < np; ++j) jtj(i, j) *= ab(i / 2, j / 2);
     }
     const std::vector<Pulse> current = pulses;
     bool accepted = false;
@@ -409,19 +497,43 @@ double PulseFit::refine(std::vector<Pulse>& pulses, double free_from_s, double f
 double PulseFit::cancellation() const {
   if (config_.basis != PulseBasis::Velocity) return 0.0;
   const auto c = static_cast<std::size_t>(c_);
-  std::vector<double> sum_abs(n_, 0.0);
-  std::vector<double> sum_vec(n_ * c, 0.0);
+  std::vector<double>& sum_abs = scratch_abs_;  // kept between calls: no allocation per trial
+  std::vector<double>& sum_vec = scratch_vec_;
+  sum_abs.assign(n_, 0.0);
+  sum_vec.assign(n_ * c, 0.0);
   for (std::size_t k = 0; k < cols_.size(); ++k) {
     const double mag = coef_.row(ix(k)).norm();
     const Column& a = cols_[k];
-    for (std::size_t s = 0; s < a.value.size(); ++s) {
-      sum_abs[a.lo + s] += mag * a.value[s];
+    const double* value = a.value.data();
+    const std::size_t m = a.value.size();
+    for (std::size_t s = 0; s < m; ++s) sum_abs[a.lo + s] += mag * value[s];
+    if (c == 3) {
+      const double c0 = coef_(ix(k), 0), c1 = coef_(ix(k), 1), c2 = coef_(ix(k), 2);
+      double* v = sum_vec.data() + a.lo * 3;
+      for (std::size_t s = 0; s < m; ++s) {
+        v[3 * s] += c0 * value[s];
+        v[3 * s + 1] += c1 * value[s];
+        v[3 * s + 2] += c2 * value[s];
+      }
+      continue;
+    }
+    for (std::size_t s = 0; s < m; ++s) {
       for (std::size_t ch = 0; ch < c; ++ch) {
-        sum_vec[(a.lo + s) * c + ch] += coef_(ix(k), ix(ch)) * a.value[s];
+        sum_vec[(a.lo + s) * c + ch] += coef_(ix(k), ix(ch)) * value[s];
       }
     }
   }
   double total = 0.0;
+  if (c == 3) {  // the channels unrolled: the square roots then vectorise
+    const double* v = sum_vec.data();
+    for (std::size_t i = 0; i < n_; ++i) {
+      const double v2 =
+          (0.0 + v[3 * i] * v[3 * i]) + v[3 * i + 1] * v[3 * i + 1] + v[3 * i + 2] * v[3 * i + 2];
+      const double excess = sum_abs[i] - std::sqrt(v2);
+      total += excess * excess;
+    }
+    return total;
+  }
   for (std::size_t i = 0; i < n_; ++i) {
     double v2 = 0.0;
     for (std::size_t ch = 0; ch < c; ++ch) v2 += sum_vec[i * c + ch] * sum_vec[i * c + ch];

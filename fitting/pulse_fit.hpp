@@ -99,7 +99,9 @@ class PulseFit {
   Eigen::MatrixXd rhs_;
   Eigen::MatrixXd coef_;  // one row per column, one column per channel
   Eigen::LDLT<Eigen::MatrixXd> gram_ldlt_;
+  Eigen::MatrixXd gram_chol_;  // refine's Cholesky factor L of gram_ (lower)
   std::array<double, 3> constant_{};
+  mutable std::vector<double> scratch_abs_, scratch_vec_;  // cancellation()'s sums per sample
 };
 
 }  // namespace chaserig::fitting
