@@ -13,6 +13,7 @@
 #include "fitting/decompose.hpp"
 #include "fitting/submovement_uncertainty.hpp"
 #include "tests/fitting/decomposition_score.hpp"
+#include "tests/fitting/parameter_sets.hpp"
 #include "tests/fitting/synthetic_chasing.hpp"
 
 namespace {
@@ -24,19 +25,6 @@ struct Condition {
   ModelParams params;
   double rate_hz, noise_m;
 };
-
-ModelParams params(double t_reaction, double a, double b, double eps_reach, double h, double c,
-                   double d) {
-  ModelParams m;
-  m.t_reaction_s = t_reaction;
-  m.reach_a_s_per_m = a;
-  m.reach_b_s = b;
-  m.eps_reach_s = eps_reach;
-  m.eps_target_h = h;
-  m.eps_target_c_m = c;
-  m.eps_target_d_m = d;
-  return m;
-}
 
 double cpu_s() { return static_cast<double>(std::clock()) / CLOCKS_PER_SEC; }
 
@@ -92,15 +80,15 @@ int main(int argc, char** argv) {
   if (argc > 9) base.window_s = std::stod(argv[9]);
   if (argc > 10) base.commit_s = std::stod(argv[10]);
   const ModelParams paper;
-  const ModelParams fast = params(0.12, 0.30, 0.25, 0.06, 0.3, 0.03, 0.05);
-  const ModelParams slow = params(0.22, 0.60, 0.45, 0.20, 0.6, 0.08, 0.10);
-  const ModelParams precise = params(0.18, 0.45, 0.30, 0.10, 0.2, 0.02, 0.04);
+  const ModelParams fast = synthetic::model_params(0.12, 0.30, 0.25, 0.06, 0.3, 0.03, 0.05);
+  const ModelParams slow = synthetic::model_params(0.22, 0.60, 0.45, 0.20, 0.6, 0.08, 0.10);
+  const ModelParams precise = synthetic::model_params(0.18, 0.45, 0.30, 0.10, 0.2, 0.02, 0.04);
   // Corners of the range labs report (a 0.2-0.6 s/m, b 0.2-0.45 s, eps_reach 0.05-0.15 s):
   // quick and sluggish subjects, and the two mixed corners.
-  const ModelParams quick = params(0.15, 0.20, 0.20, 0.05, 0.3, 0.03, 0.05);
-  const ModelParams sluggish = params(0.20, 0.60, 0.45, 0.15, 0.4, 0.05, 0.08);
-  const ModelParams steep = params(0.18, 0.60, 0.20, 0.05, 0.3, 0.03, 0.05);
-  const ModelParams flat = params(0.18, 0.20, 0.45, 0.15, 0.4, 0.05, 0.08);
+  const ModelParams quick = synthetic::model_params(0.15, 0.20, 0.20, 0.05, 0.3, 0.03, 0.05);
+  const ModelParams sluggish = synthetic::model_params(0.20, 0.60, 0.45, 0.15, 0.4, 0.05, 0.08);
+  const ModelParams steep = synthetic::model_params(0.18, 0.60, 0.20, 0.05, 0.3, 0.03, 0.05);
+  const ModelParams flat = synthetic::model_params(0.18, 0.20, 0.45, 0.15, 0.4, 0.05, 0.08);
   const std::vector<Condition> conditions = {
       {"paper 240Hz 0.5mm", paper, 240, 0.5e-3}, {"fast 240Hz 0.5mm", fast, 240, 0.5e-3},
       {"slow 240Hz 0.5mm", slow, 240, 0.5e-3},   {"precise 240Hz 0.5mm", precise, 240, 0.5e-3},

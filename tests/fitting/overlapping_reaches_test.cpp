@@ -7,6 +7,7 @@
 
 #include "fitting/decompose.hpp"
 #include "tests/fitting/decomposition_score.hpp"
+#include "tests/fitting/parameter_sets.hpp"
 #include "tests/fitting/synthetic_chasing.hpp"
 
 namespace chaserig::fitting {
@@ -36,19 +37,6 @@ TEST(OverlappingReaches, CancellingPairsFromTargetJumpsAreRecovered) {
     EXPECT_GE(duration, 0.98) << "seed " << seed;
     EXPECT_GE(amplitude, 0.99) << "seed " << seed;
   }
-}
-
-ModelParams subject(double t_reaction, double a, double b, double eps_reach, double h, double c,
-                    double d) {
-  ModelParams m;
-  m.t_reaction_s = t_reaction;
-  m.reach_a_s_per_m = a;
-  m.reach_b_s = b;
-  m.eps_reach_s = eps_reach;
-  m.eps_target_h = h;
-  m.eps_target_c_m = c;
-  m.eps_target_d_m = d;
-  return m;
 }
 
 // Decomposes 60 s of the subject (240 Hz, 0.5 mm) and checks each reach of at least 1 cm with its
@@ -90,7 +78,7 @@ int expect_reaches_recovered(const ModelParams& params, std::uint64_t seed, doub
 // first short (0.49 s, a quarter of a second off) with the second split in two pulses in one
 // direction; merged into one over both spans, the run is fitted as its three reaches.
 TEST(OverlappingReaches, RunsOfLongReachesAreNotSplit) {
-  const ModelParams sluggish = subject(0.20, 0.60, 0.45, 0.15, 0.4, 0.05, 0.08);
+  const ModelParams sluggish = synthetic::model_params(0.20, 0.60, 0.45, 0.15, 0.4, 0.05, 0.08);
   EXPECT_EQ(expect_reaches_recovered(sluggish, 17, 44.5, 45.5, 0.05, 0.08), 3);
 }
 
@@ -100,7 +88,7 @@ TEST(OverlappingReaches, RunsOfLongReachesAreNotSplit) {
 // fit patched it with six pulses (0.33 s for the reach); the bound now allows what a reversed
 // reach hides.
 TEST(OverlappingReaches, AReachReversedBeforeItEndsKeepsItsAmplitude) {
-  const ModelParams steep = subject(0.18, 0.60, 0.20, 0.05, 0.3, 0.03, 0.05);
+  const ModelParams steep = synthetic::model_params(0.18, 0.60, 0.20, 0.05, 0.3, 0.03, 0.05);
   EXPECT_EQ(expect_reaches_recovered(steep, 12, 45.3, 46.0, 0.03, 0.01), 3);
 }
 

@@ -9,6 +9,21 @@
 
 namespace chaserig::fitting::synthetic {
 
+// A subject given as the paper's table gives one: t_reaction, a, b, eps_reach (s, s/m, s, s) and
+// eps_target's h, c, d (-, m, m).
+inline ModelParams model_params(double t_reaction, double a, double b, double eps_reach, double h,
+                                double c, double d) {
+  ModelParams m;
+  m.t_reaction_s = t_reaction;
+  m.reach_a_s_per_m = a;
+  m.reach_b_s = b;
+  m.eps_reach_s = eps_reach;
+  m.eps_target_h = h;
+  m.eps_target_c_m = c;
+  m.eps_target_d_m = d;
+  return m;
+}
+
 struct NamedParams {
   std::string name;
   ModelParams params;
