@@ -528,7 +528,7 @@ double PulseFit::cancellation() const {
     const double* v = sum_vec.data();
     for (std::size_t i = 0; i < n_; ++i) {
       const double v2 =
-          (0.0 + v[3 * i] * v[3 * i]) + v[3 * i + 1] * v[3 * i + 1] + v[3 * i + 2] * v[3 * i + 2];
+          v[3 * i] * v[3 * i] + v[3 * i + 1] * v[3 * i + 1] + v[3 * i + 2] * v[3 * i + 2];
       const double excess = sum_abs[i] - std::sqrt(v2);
       total += excess * excess;
     }

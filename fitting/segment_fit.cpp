@@ -65,12 +65,14 @@ double movement_diameter(const std::vector<Vec3>& x) {
   double widest = 0.0;
   std::size_t end = 0;
   for (const Vec3& u : dirs) {
-    std::size_t lo = 0, hi = 0;
+    std::size_t lo = 0;
+    double least = dot(x[0], u), most = least;
     for (std::size_t i = 1; i < x.size(); ++i) {
-      if (dot(x[i], u) < dot(x[lo], u)) lo = i;
-      if (dot(x[i], u) > dot(x[hi], u)) hi = i;
+      const double along = dot(x[i], u);
+      if (along < least) least = along, lo = i;
+      most = std::max(most, along);
     }
-    if (const double w = dot(x[hi] - x[lo], u); w > widest) widest = w, end = lo;
+    if (most - least > widest) widest = most - least, end = lo;
   }
   for (const Vec3& q : x) widest = std::max(widest, norm(q - x[end]));
   return widest;
@@ -252,7 +254,7 @@ class SegmentDecomposer {
       double best_d = -1.0;
       for (std::size_t i = from; i <= to; ++i) {
         const Vec3 d = x[i] - q;
-        const double d2 = d[0] * d[0] + d[1] * d[1] + d[2] * d[2];
+        const double d2 = dot(d, d);
         if (d2 > best_d) best_d = d2, best = i;
       }
       return best;
@@ -264,7 +266,7 @@ class SegmentDecomposer {
     for (std::size_t i = from; i <= to; i += 4) {
       for (std::size_t j = i + 4; j <= to; j += 4) {
         const Vec3 d = x[j] - x[i];
-        if (d[0] * d[0] + d[1] * d[1] + d[2] * d[2] >= bound2) return false;
+        if (dot(d, d) >= bound2) return false;
       }
     }
     return true;

@@ -111,7 +111,7 @@ std::vector<StandardErrors> standard_errors(const Segment& seg,
       for (std::size_t b = a; b < local.size(); ++b) {
         const Vec3& db = subs[local[b]].displacement_m;
         const auto ib = static_cast<Eigen::Index>(5 * b);
-        const double aa = da[0] * db[0] + da[1] * db[1] + da[2] * db[2];
+        const double aa = dot(da, db);
         const auto [uu, uw, wu, ww, pp, up, wp, pu, pw] = products(sh[a], sh[b]);
         info(ia, ib) = aa * uu;
         info(ia, ib + 1) = aa * uw;
