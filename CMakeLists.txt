@@ -16,6 +16,9 @@ endif()
 option(CHASERIG_WERROR "Treat warnings as errors" OFF)
 option(CHASERIG_BENCHMARKS "Build the benchmark programs" ON)
 option(CHASERIG_FUZZ "Build the libFuzzer targets (clang only; see scripts/fuzz)" OFF)
+# Test programs build their files several to a compilation unit (about half the build time of
+# the suite). Off to compile each test file on its own, as an editor's code model expects.
+option(CHASERIG_UNITY_TESTS "Build each test program's files together, a few to a unit" ON)
 set(CHASERIG_SANITIZE "" CACHE STRING
   "Build everything under sanitizers: address (ASan + UBSan) or thread (see scripts/sanitize)")
 
@@ -30,9 +33,11 @@ elseif(CHASERIG_SANITIZE STREQUAL "thread")
 elseif(NOT CHASERIG_SANITIZE STREQUAL "")
   message(FATAL_ERROR "CHASERIG_SANITIZE must be address, thread or empty, not '${CHASERIG_SANITIZE}'")
 endif()
-# Fuzzers need coverage feedback from the parsers in our libraries, not only from the harness.
+# Fuzzers need coverage feedback from the parsers in our libraries, not only from the harness;
+# the ignore list keeps the counters out of code no fuzzer's input reaches.
 if(CHASERIG_FUZZ)
-  add_compile_options(-fsanitize=fuzzer-no-link)
+  add_compile_options(-fsanitize=fuzzer-no-link
+    -fsanitize-coverage-ignorelist=${CMAKE_CURRENT_SOURCE_DIR}/tests/fuzz/coverage_ignorelist.txt)
   add_link_options(-fsanitize=fuzzer-no-link)
 endif()
 
@@ -44,19 +49,20 @@ if(CHASERIG_HAVE_LLD)
   add_link_options(-fuse-ld=lld)
 endif()
 
-# chaserig_cold_code(SOURCES...): code that runs once per process or only checks results (option
-# parsing, test bodies) builds at -O1 (-O0 under a sanitizer) whatever the build type asks; the
-# code it calls keeps its optimisation. That code is most of the build: CLI11 is header-only, so
-# each command file compiles its own copy of the parser (80 % of command_run.o), and a test file
-# is mostly gtest macros; at -O1 they compile in 0.7x the time of -O3, at -O0 in 0.5x of -O1.
+# Code that runs once per process or only checks results (option parsing, test bodies) builds at
+# -O1 (-O0 under a sanitizer) whatever the build type asks; the code it calls keeps its
+# optimisation. That code is most of the build: CLI11 is header-only, so each command file
+# compiles its own copy of the parser (80 % of command_run.o), and a test file is mostly gtest
+# macros; at -O1 they compile in 0.7x the time of -O3, at -O0 in 0.5x of -O1.
+if(CHASERIG_SANITIZE STREQUAL "")
+  set(CHASERIG_COLD_LEVEL $<$<NOT:$<CONFIG:Debug>>:-O1>)
+else()
+  set(CHASERIG_COLD_LEVEL -O0)
+endif()
+# chaserig_cold_code(SOURCES...): those files of a target at the cold level.
 function(chaserig_cold_code)
-  if(CHASERIG_SANITIZE STREQUAL "")
-    set(level $<$<NOT:$<CONFIG:Debug>>:-O1>)
-  else()
-    set(level -O0)
-  endif()
   set_source_files_properties(${ARGN} DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR}
-    PROPERTIES COMPILE_OPTIONS ${level})
+    PROPERTIES COMPILE_OPTIONS ${CHASERIG_COLD_LEVEL})
 endfunction()
 
 # Every target of ours gets the same warnings through this interface library.

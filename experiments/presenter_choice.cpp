@@ -1,6 +1,8 @@
 // Presenter options and the window they open.
 #include "experiments/presenter_choice.hpp"
 
+#include <CLI/CLI.hpp>
+
 #include "stimulus/window_display.hpp"
 
 namespace chaserig::experiments {

@@ -2,13 +2,17 @@
 // shared by the commands that show something, and opening the stimulus window they choose.
 #pragma once
 
-#include <CLI/CLI.hpp>
 #include <memory>
 #include <optional>
 #include <string>
 
 #include "calibration/display_geometry.hpp"
 #include "stimulus/gl_window.hpp"
+
+// Declared, not included: this header reaches the session and study code, which need no parser.
+namespace CLI {
+class App;
+}  // namespace CLI
 
 namespace chaserig::experiments {
 

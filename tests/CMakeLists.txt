@@ -16,9 +16,12 @@ function(chaserig_test name)
     set(timeout_property TIMEOUT ${T_TIMEOUT})
   endif()
   add_executable(test_${name} ${T_SOURCES})
-  # Test bodies are cold; what they drive (our libraries, the renderers in support libraries) is not.
-  list(FILTER T_SOURCES INCLUDE REGEX "_test\\.cpp$")
-  chaserig_cold_code(${T_SOURCES})
+  # A test program holds only test bodies, which are cold; what they drive (our libraries, the
+  # renderers in support libraries) is not. Its files compile a few to a unit: each unit parses
+  # gtest and our headers, and instantiates their templates, once for all of them.
+  target_compile_options(test_${name} PRIVATE ${CHASERIG_COLD_LEVEL})
+  set_target_properties(test_${name} PROPERTIES UNITY_BUILD ${CHASERIG_UNITY_TESTS}
+    UNITY_BUILD_BATCH_SIZE 8)
   target_link_libraries(test_${name} PRIVATE ${T_LIBS} GTest::gtest_main GTest::gmock
     chaserig_warnings)
   target_compile_definitions(test_${name} PRIVATE

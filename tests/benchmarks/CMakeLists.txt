@@ -11,8 +11,8 @@ chaserig_benchmark(model_recovery
 chaserig_benchmark(soak SOURCES soak_bench.cpp LIBS chaserig_experiments)
 # Calibration: AprilTag detection time and screen-pose accuracy against noise.
 chaserig_benchmark(calibration
-  SOURCES calibration_benchmark.cpp ../calibration/synthetic_camera.cpp
-  LIBS chaserig_calibration)
+  SOURCES calibration_benchmark.cpp
+  LIBS chaserig_synthetic_camera)
 # The window presenter: CPU per frame and a real-time run's refresh rate and drops (Xvfb).
 chaserig_benchmark(presenter_window SOURCES presenter_window_bench.cpp LIBS chaserig_stimulus)
 # The HID report parser: reports per second on real pen and touch descriptors.

@@ -12,7 +12,7 @@
 namespace chaserig::calibration {
 namespace {
 
-std::string temp_path(const std::string& name) {
+std::string calibration_path(const std::string& name) {
   return (std::filesystem::temp_directory_path() / ("chaserig_calib_" + name)).string();
 }
 
@@ -30,7 +30,7 @@ CalibrationFile sample() {
 }
 
 TEST(CalibrationFile, RoundTrips) {
-  const std::string path = temp_path("ok.json");
+  const std::string path = calibration_path("ok.json");
   write_calibration(path, sample());
   const CalibrationFile back = read_calibration(path);
   EXPECT_EQ(back.kind, "points");
@@ -42,7 +42,7 @@ TEST(CalibrationFile, RoundTrips) {
 
 void expect_error_naming(const std::function<void(nlohmann::json&)>& damage,
                          const std::string& field) {
-  const std::string path = temp_path("bad.json");
+  const std::string path = calibration_path("bad.json");
   write_calibration(path, sample());
   nlohmann::json json = nlohmann::json::parse(std::ifstream(path));
   damage(json);
@@ -75,10 +75,10 @@ TEST(CalibrationFile, NamesTheDamagedField) {
 }
 
 TEST(CalibrationFile, NamesTruncatedAndMissingFiles) {
-  const std::string path = temp_path("truncated.json");
+  const std::string path = calibration_path("truncated.json");
   std::ofstream(path) << R"({"version": 1, "kind": "scr)";
   EXPECT_THROW(read_calibration(path), std::runtime_error);
-  EXPECT_THROW(read_calibration(temp_path("missing.json")), std::runtime_error);
+  EXPECT_THROW(read_calibration(calibration_path("missing.json")), std::runtime_error);
 }
 
 }  // namespace

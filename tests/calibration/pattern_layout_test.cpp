@@ -13,7 +13,7 @@ namespace {
 
 const DisplayGeometry kDisplay{1920, 1080, 0.96, 0.54};  // 0.5 mm pixels
 
-std::string temp_path(const std::string& name) {
+std::string layout_path(const std::string& name) {
   return (std::filesystem::temp_directory_path() / ("chaserig_layout_" + name)).string();
 }
 
@@ -88,7 +88,7 @@ TEST(LayoutJson, RoundTripsTheIssueFourFormat) {
   grid.cols = 2;
   grid.tag_px = 160;
   const PatternLayout layout = layout_grid(kDisplay, family, grid);
-  const std::string path = temp_path("roundtrip.json");
+  const std::string path = layout_path("roundtrip.json");
   write_layout(path, layout);
   const auto json = nlohmann::json::parse(std::ifstream(path));
   EXPECT_EQ(json["display"]["width_px"], 1920);
@@ -102,7 +102,7 @@ TEST(LayoutJson, RoundTripsTheIssueFourFormat) {
 }
 
 void expect_error_naming(const std::string& text, const std::string& field) {
-  const std::string path = temp_path("bad.json");
+  const std::string path = layout_path("bad.json");
   write_text(path, text);
   try {
     read_layout(path);

@@ -1,9 +1,9 @@
 # camera: the detectors, tracker, plane and raw video on rendered frames, then whole sessions from
 # rendered videos through the program (accuracy against the simulated fingertip, occlusions, a
 # distractor, the raw capture and its replay, bad input).
-add_library(chaserig_camera_scene STATIC camera_scene.cpp ../calibration/synthetic_camera.cpp)
+add_library(chaserig_camera_scene STATIC camera_scene.cpp)
 target_include_directories(chaserig_camera_scene PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(chaserig_camera_scene PUBLIC chaserig_calibration Eigen3::Eigen
+target_link_libraries(chaserig_camera_scene PUBLIC chaserig_synthetic_camera Eigen3::Eigen
   PRIVATE chaserig_warnings)
 chaserig_test(camera
   SOURCES camera_parts_test.cpp

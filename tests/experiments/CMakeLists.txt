@@ -36,6 +36,7 @@ target_compile_definitions(test_experiments_realtime PRIVATE
 # and the window flags that choose it.
 chaserig_test(experiments_window WINDOW SERIAL
   SOURCES window_run_test.cpp window_calibration_test.cpp presenter_choice_test.cpp
+    ../stimulus/xvfb_environment.cpp
   LIBS chaserig_experiments chaserig_window_test_support)
 # Study protocols: the parser in-process, and `chaserig run --protocol` end to end (files, a
 # kill and --resume, the BIDS validator, the console under a pseudo terminal).

@@ -13,7 +13,7 @@ namespace {
 
 using testing_support::run_command;
 
-const std::string kExe = CHASERIG_EXE;
+using testing_support::kExe;
 
 void expect_error(const std::string& args, int code, const std::string& needle) {
   const auto r = run_command(kExe + " " + args);

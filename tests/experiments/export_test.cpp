@@ -17,7 +17,7 @@ namespace {
 namespace fs = std::filesystem;
 using testing_support::run_command;
 
-const std::string kExe = CHASERIG_EXE;
+using testing_support::kExe;
 
 std::string three_dir() {
   for (std::string dir : {std::string(CHASERIG_TOOLS), std::string("/opt/chaserig-tools")}) {

@@ -11,7 +11,7 @@ namespace {
 namespace fs = std::filesystem;
 using testing_support::run_command;
 
-const std::string kExe = CHASERIG_EXE;
+using testing_support::kExe;
 
 TEST(FitCommands, SessionToFitJsonToModel) {
   testing_support::TempDir dir("fit_cmd");

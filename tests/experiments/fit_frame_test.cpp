@@ -23,7 +23,7 @@ namespace fs = std::filesystem;
 namespace acq = acquisition;
 using testing_support::run_command;
 
-const std::string kExe = CHASERIG_EXE;
+using testing_support::kExe;
 
 // A 6 s session at 240 Hz: a target every 1.2 s, each reached 0.2 s after it appears by one
 // minimum-jerk reach of 0.5 s. `frame` is the reference_frame column's value, none: no column.

@@ -21,7 +21,7 @@ using experiments::sessions_of_shard;
 using testing::HasSubstr;
 using testing_support::run_command;
 
-const std::string kExe = CHASERIG_EXE;
+using testing_support::kExe;
 
 TEST(FitShard, ParsesKOfNAndNothingElse) {
   const auto s = parse_dataset_shard("3/10");

@@ -13,7 +13,7 @@ namespace {
 using testing_support::run_command;
 namespace fs = std::filesystem;
 
-const std::string kExe = CHASERIG_EXE;
+using testing_support::kExe;
 const fs::path kLiSquare = fs::path(CHASERIG_SHARED_DATA) / "real" / "li-square";
 
 TEST(ImportCsv, RealTrackerRecordingBecomesASession) {

@@ -18,7 +18,7 @@ namespace {
 namespace fs = std::filesystem;
 using testing_support::run_command;
 
-const std::string kExe = CHASERIG_EXE;
+using testing_support::kExe;
 
 // The tracker: 0.3 m right, 0.2 m down and 0.7 m in front of the screen's origin, turned.
 constexpr double kFrameMm[3] = {300.0, -200.0, 700.0};

@@ -17,7 +17,7 @@ namespace {
 namespace fs = std::filesystem;
 using testing_support::run_command;
 
-const std::string kExe = CHASERIG_EXE;
+using testing_support::kExe;
 const std::vector<std::string> kSessionFigures = {
     "speed",          "path",        "timing", "reaction_time", "duration_distance",
     "endpoint_error", "reproduction"};

@@ -20,7 +20,7 @@ namespace fs = std::filesystem;
 using experiments::GenerateRequest;
 using testing_support::run_command;
 
-const std::string kExe = CHASERIG_EXE;
+using testing_support::kExe;
 
 // The paper's subject, every field given; and one that reacts twice as late, reaches slower per
 // metre but faster at short distance, with a quarter of the duration jitter and a fraction of

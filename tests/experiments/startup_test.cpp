@@ -19,7 +19,7 @@ using testing::HasSubstr;
 using testing::Not;
 using testing_support::run_command;
 
-const std::string kExe = CHASERIG_EXE;
+using testing_support::kExe;
 
 TEST(Startup, FileCommandsLoadNoCameraWindowOrDriverLibrary) {
   const auto r = run_command("ldd " + kExe);

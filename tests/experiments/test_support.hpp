@@ -14,6 +14,11 @@
 
 namespace chaserig::testing_support {
 
+#ifdef CHASERIG_EXE
+// The chaserig program under test: each test program that runs it defines CHASERIG_EXE.
+inline const std::string kExe = CHASERIG_EXE;
+#endif
+
 class TempDir {
  public:
   explicit TempDir(const std::string& name)

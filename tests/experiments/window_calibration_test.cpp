@@ -9,15 +9,11 @@
 #include "acquisition/registry.hpp"
 #include "experiments/point_capture.hpp"
 #include "stimulus/window_display.hpp"
-#include "tests/stimulus/xvfb_display.hpp"
 
 namespace chaserig::experiments {
 namespace {
 
 namespace fs = std::filesystem;
-
-[[maybe_unused]] ::testing::Environment* const kXvfb =
-    ::testing::AddGlobalTestEnvironment(new chaserig::testing::XvfbDisplay);
 
 const calibration::DisplayGeometry kDisplay{640, 360, 0.40, 0.225};
 

@@ -19,15 +19,11 @@
 #include "experiments/session_runner.hpp"
 #include "fitting/core/json_file.hpp"
 #include "stimulus/gl_window.hpp"
-#include "tests/stimulus/xvfb_display.hpp"
 
 namespace chaserig::experiments {
 namespace {
 
 namespace fs = std::filesystem;
-
-[[maybe_unused]] ::testing::Environment* const kXvfb =
-    ::testing::AddGlobalTestEnvironment(new chaserig::testing::XvfbDisplay);
 
 fs::path fresh_dataset(const std::string& name) {
   const fs::path p = fs::path(CHASERIG_BINARY_DIR) / "tests-tmp" / name;
