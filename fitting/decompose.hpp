@@ -61,7 +61,8 @@ struct DecomposeOptions {
   // amplitude R^2 of fast reaches from 0.59 to 1.00 at 0.02 s spacing; at 0 F1 stays >= 0.98.
   double cancellation_weight = 0.05;
   // Vector method: where pulses overlap strongly (by more than half the shorter), a window is
-  // also fitted without the cancellation term, a long pulse is tried half as long again, of
+  // also fitted without the cancellation term, a long pulse is tried half as long again, one
+  // running under a larger or opposite successor two thirds as long, of
   // two pulses pressed together at min_onset_spacing one is tried away, and two in similar
   // directions are tried merged into one; each stands only when it lowers the noise-penalised
   // error. This recovers overlapping reaches after target jumps

@@ -367,6 +367,7 @@ class SegmentDecomposer {
     sse = simplify(fit, pulses, sse);
     if (!o_.refit_overlaps) return sse;
     sse = stretch_overlapping(fit, pulses, unpin(fit, pulses, sse));
+    sse = shrink_overlapping(fit, pulses, sse);
     return merge_overlapping(fit, pulses, sse);
   }
 
@@ -471,6 +472,44 @@ class SegmentDecomposer {
     return fit.solve(pulses);  // the fit last solved a candidate, perhaps a refused one
   }
 
+  // A correction just before a larger reach, or before one in the opposite direction, can settle
+  // too long: its tail runs under the successor and trades displacement with it, an equally good
+  // fit (or a local minimum: sluggish seed 10 at 100 Hz, a 1.5 cm correction of 0.45 s fitted as
+  // 3.7 cm over 0.8 s against an opposite pulse). Each pulse longer than its successor and
+  // covering more than half of it, smaller than it or opposed to it, is tried 1 / kStretch as
+  // long, its neighbourhood refitted. It stands when it lowers the penalised cost without raising
+  // the error by more than one pulse's noise gain: the shorter fit explains the data as well and
+  // cancels less; one that only trades error for less cancellation would break up true reversals.
+  double shrink_overlapping(PulseFit& fit, std::vector<Pulse>& pulses, double sse) const {
+    double cost = objective(fit, sse) + min_gain_ * static_cast<double>(pulses.size());
+    bool tried = false;
+    for (std::size_t k = 0; k + 1 < pulses.size(); ++k) {
+      const Pulse& a = pulses[k];
+      const Pulse& b = pulses[k + 1];
+      const double along = a.coef[0] * b.coef[0] + a.coef[1] * b.coef[1] + a.coef[2] * b.coef[2];
+      const double a2 = a.coef[0] * a.coef[0] + a.coef[1] * a.coef[1] + a.coef[2] * a.coef[2];
+      const double b2 = b.coef[0] * b.coef[0] + b.coef[1] * b.coef[1] + b.coef[2] * b.coef[2];
+      if (a.onset_s + a.duration_s - b.onset_s <= 0.5 * b.duration_s ||
+          a.duration_s <= b.duration_s || a.duration_s / kStretch < o_.min_duration_s ||
+          (a2 >= b2 && along >= 0.0)) {
+        continue;
+      }
+      const double from = a.onset_s - o_.local_refine_s;
+      const double to = a.onset_s + a.duration_s + o_.local_refine_s;
+      std::vector<Pulse> cand = pulses;
+      cand[k].duration_s /= kStretch;
+      const double cand_sse = fit.refine(cand, from, to);
+      const double c = objective(fit, cand_sse) + min_gain_ * static_cast<double>(cand.size());
+      tried = true;
+      if (c < cost && cand_sse <= sse + min_gain_) {
+        cost = c;
+        sse = cand_sse;
+        pulses = std::move(cand);
+      }
+    }
+    return tried ? fit.solve(pulses) : sse;  // the fit last solved a candidate
+  }
+
   // The window's velocity fit from the carried pulses: greedy growth, simplification, and a
   // regrowth refusing cancelling pairs where the first fit needed one. Returns the error.
   double fit_velocity(PulseFit& fit, std::vector<Pulse>& pulses, std::size_t n, double onset_min,
@@ -544,9 +583,10 @@ class SegmentDecomposer {
     // mid-reach the true pulses are such a pair, and the penalised search patches them with a
     // run of small, strongly overlapping pulses instead. There the window is fitted again without
     // the term, and that fit stands if it has the lower noise-penalised error (the greedy's own
-    // acceptance test without the term), explains the window to the noise (where the movement is
-    // not minimum-jerk, as in real drawing, pairs would cancel to fit its shape), has no pulse
-    // larger than the movement around it and none cut by the recording's start or end.
+    // acceptance test without the term, and a margin below), explains the window to the noise
+    // (where the movement is not minimum-jerk, as in real drawing, pairs would cancel to fit its
+    // shape), has no pulse larger than the movement around it and none cut by the recording's start
+    // or end.
     if (vector_ && o_.refit_overlaps && o_.cancellation_weight > 0.0 &&
         has_overlapping_run(pulses)) {
       const int dropped = oversized_dropped_, kept = oversized_kept_;
@@ -563,7 +603,12 @@ class SegmentDecomposer {
         return e + min_gain_ * static_cast<double>(count);
       };
       const double noise_sse = static_cast<double>((i1 - i0) * channels_) * noise_var_;
-      if (penalised(plain_sse, plain.size()) < penalised(sse, pulses.size()) &&
+      // With no fewer pulses, the fit without the term must win by one pulse's noise gain: errors
+      // closer than fitting noise gives are the same fit to the data, and then the one that
+      // cancels less stands (flat seed 18: a 1.5 cm correction of 0.55 s before a 29 cm reach
+      // fitted as 0.82 s and 2.7 cm, 4e-5 lower in error where min_gain is 5e-3).
+      const double margin = plain.size() < pulses.size() ? 0.0 : min_gain_;
+      if (penalised(plain_sse, plain.size()) + margin < penalised(sse, pulses.size()) &&
           plain_sse <= kNoiseLevel * noise_sse && oversized(plain) == plain.size() &&
           std::none_of(plain.begin(), plain.end(), partial)) {
         pulses = std::move(plain);

@@ -39,16 +39,17 @@ TEST(OverlappingReaches, CancellingPairsFromTargetJumpsAreRecovered) {
   }
 }
 
-// Decomposes 60 s of the subject (240 Hz, 0.5 mm) and checks each reach of at least 1 cm with its
-// onset in [from, to]: the fitted submovement nearest in onset lies within 40 ms and has the
-// reach's duration and amplitude within the tolerances. Returns how many reaches were checked.
+// Decomposes 60 s of the subject (0.5 mm, 240 Hz unless given) and checks each reach of at least
+// 1 cm with its onset in [from, to]: the fitted submovement nearest in onset lies within 40 ms and
+// has the reach's duration and amplitude within the tolerances. Returns how many were checked.
 int expect_reaches_recovered(const ModelParams& params, std::uint64_t seed, double from_s,
-                             double to_s, double duration_tol_s, double amplitude_tol_m) {
+                             double to_s, double duration_tol_s, double amplitude_tol_m,
+                             double rate_hz = 240.0) {
   constexpr double kDuration_s = 60.0;
   const synthetic::SyntheticSession s =
       synthetic::simulate_session(params, seed, {.duration_s = kDuration_s});
   const RawTrajectory raw = synthetic::sample_trajectory(
-      s, kDuration_s, {.rate_hz = 240, .noise_m = 0.5e-3, .seed = seed});
+      s, kDuration_s, {.rate_hz = rate_hz, .noise_m = 0.5e-3, .seed = seed});
   const Decomposition d = decompose(raw);
   int checked = 0;
   for (const PlannedReach& r : s.reaches) {
@@ -90,6 +91,19 @@ TEST(OverlappingReaches, RunsOfLongReachesAreNotSplit) {
 TEST(OverlappingReaches, AReachReversedBeforeItEndsKeepsItsAmplitude) {
   const ModelParams steep = synthetic::model_params(0.18, 0.60, 0.20, 0.05, 0.3, 0.03, 0.05);
   EXPECT_EQ(expect_reaches_recovered(steep, 12, 45.3, 46.0, 0.03, 0.01), 3);
+}
+
+// A correction whose tail runs under the next, larger reach can be fitted too long, trading
+// displacement with that reach for the same error. A flat subject (b 0.45 s, a 0.2 s/m), seed 18:
+// a 1.5 cm correction of 0.55 s at 31.16 s, 0.26 s before a 0.29 m reach, was fitted as 0.82 s and
+// 2.7 cm by the refit without the cancellation term, 4e-5 lower in error where a pulse must gain
+// 5e-3. A sluggish subject at 100 Hz, seed 10: a 1.5 cm correction of 0.45 s at 4.23 s, followed
+// by a 0.8 cm one, was fitted as 3.7 cm over 0.8 s against a pulse in the opposite direction.
+TEST(OverlappingReaches, CorrectionsBeforeALargerOrOppositeReachAreNotStretched) {
+  const ModelParams flat = synthetic::model_params(0.18, 0.20, 0.45, 0.15, 0.4, 0.05, 0.08);
+  EXPECT_EQ(expect_reaches_recovered(flat, 18, 31.0, 31.5, 0.05, 0.003), 2);
+  const ModelParams sluggish = synthetic::model_params(0.20, 0.60, 0.45, 0.15, 0.4, 0.05, 0.08);
+  EXPECT_EQ(expect_reaches_recovered(sluggish, 10, 4.1, 4.3, 0.08, 0.003, 100.0), 1);
 }
 
 }  // namespace
