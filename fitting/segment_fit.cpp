@@ -29,6 +29,9 @@ constexpr double kStretch = 1.5;
 constexpr int kMinRun = 2;
 // A window is explained to the noise when its squared error is within this of the noise's.
 constexpr double kNoiseLevel = 2.0;
+// A fit without the cancellation term that leaves at most this share of the penalised fit's error
+// above the noise is the better fit even short of the noise (see fit_window).
+constexpr double kMisfitLeft = 0.1;
 // A pulse cut off by the recording's start or end is reported when at least this fraction of its
 // duration was recorded: a quarter shows the bell's curvature, which fixes its width and so its
 // size (synthetic sessions cut mid-reach: onset, duration and amplitude within a few per cent).
@@ -585,8 +588,10 @@ class SegmentDecomposer {
     // the term, and that fit stands if it has the lower noise-penalised error (the greedy's own
     // acceptance test without the term, and a margin below), explains the window to the noise
     // (where the movement is not minimum-jerk, as in real drawing, pairs would cancel to fit its
-    // shape), has no pulse larger than the movement around it and none cut by the recording's start
-    // or end.
+    // shape) or removes all but kMisfitLeft of the penalised fit's error above it (where the
+    // penalised search stopped far from the data: quick subject at 360 Hz, seed 34, a run of
+    // reversals at 26.5-27.3 s left at 220 times the noise, the fit without the term at 3.8), has
+    // no pulse larger than the movement around it and none cut by the recording's start or end.
     if (vector_ && o_.refit_overlaps && o_.cancellation_weight > 0.0 &&
         has_overlapping_run(pulses)) {
       const int dropped = oversized_dropped_, kept = oversized_kept_;
@@ -609,8 +614,9 @@ class SegmentDecomposer {
       // fitted as 0.82 s and 2.7 cm, 4e-5 lower in error where min_gain is 5e-3).
       const double margin = plain.size() < pulses.size() ? 0.0 : min_gain_;
       if (penalised(plain_sse, plain.size()) + margin < penalised(sse, pulses.size()) &&
-          plain_sse <= kNoiseLevel * noise_sse && oversized(plain) == plain.size() &&
-          std::none_of(plain.begin(), plain.end(), partial)) {
+          (plain_sse <= kNoiseLevel * noise_sse ||
+           plain_sse - noise_sse <= kMisfitLeft * (sse - noise_sse)) &&
+          oversized(plain) == plain.size() && std::none_of(plain.begin(), plain.end(), partial)) {
         pulses = std::move(plain);
       } else {
         oversized_dropped_ = dropped;

@@ -106,5 +106,14 @@ TEST(OverlappingReaches, CorrectionsBeforeALargerOrOppositeReachAreNotStretched)
   EXPECT_EQ(expect_reaches_recovered(sluggish, 10, 4.1, 4.3, 0.08, 0.003, 100.0), 1);
 }
 
+// A quick subject (a 0.2 s/m, b 0.2 s) at 360 Hz, seed 34: reaches of 0.22-0.31 s reversing one
+// another at 26.55-27.31 s. The search with the cancellation term stopped there at 220 times the
+// noise's error (a 0.14 m pulse of 0.72 s patching three reaches); the fit without the term, at
+// 3.8 times the noise, was refused for not reaching twice the noise.
+TEST(OverlappingReaches, ARunOfReversalsFarFromTheNoiseIsRefitted) {
+  const ModelParams quick = synthetic::model_params(0.15, 0.20, 0.20, 0.05, 0.3, 0.03, 0.05);
+  EXPECT_EQ(expect_reaches_recovered(quick, 34, 26.5, 27.0, 0.02, 0.003, 360.0), 3);
+}
+
 }  // namespace
 }  // namespace chaserig::fitting
