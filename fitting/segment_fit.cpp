@@ -315,6 +315,19 @@ class SegmentDecomposer {
     return vector_ ? sse + cancellation_weight_ * fit.cancellation() : sse;
   }
 
+  // The cost a move's candidate is judged by: the objective plus min_gain per pulse (the greedy's
+  // acceptance test), for the fit's last solve, of `cand`. A candidate of the search with the
+  // cancellation term is also kept when it is the best so far without the term: a true reversal
+  // the term refuses may be found by a move there, never by the refit without it (see fit_window).
+  double penalised_cost(const PulseFit& fit, const std::vector<Pulse>& cand, double sse) {
+    const double count_cost = min_gain_ * static_cast<double>(cand.size());
+    if (vector_ && cancellation_weight_ > 0.0 && sse + count_cost < unpenalised_best_cost_) {
+      unpenalised_best_cost_ = sse + count_cost;
+      unpenalised_best_ = cand;
+    }
+    return objective(fit, sse) + count_cost;
+  }
+
   // The greedy search: pulses added one at a time where the residual is largest while each pays
   // its noise penalty. `bounded`: a candidate needing a pulse larger than the movement around it
   // loses that pulse (so it does not grow, and counts as a miss). Returns the number added.
@@ -365,7 +378,7 @@ class SegmentDecomposer {
   }
 
   // After the greedy steps: speed bells that turned negative go, nested patches are simplified.
-  double finish(PulseFit& fit, std::vector<Pulse>& pulses, double sse) const {
+  double finish(PulseFit& fit, std::vector<Pulse>& pulses, double sse) {
     if (!vector_) return drop_negative(fit, pulses, sse, -1e300, 1e300);
     sse = simplify(fit, pulses, sse);
     if (!o_.refit_overlaps) return sse;
@@ -379,7 +392,7 @@ class SegmentDecomposer {
   // pulse overlapping its successor by more than half the shorter, in a direction within 90
   // degrees of it, is tried merged with it into one pulse over both spans, the neighbourhood
   // refitted; it stands when it lowers the penalised cost (the greedy's acceptance test).
-  double merge_overlapping(PulseFit& fit, std::vector<Pulse>& pulses, double sse) const {
+  double merge_overlapping(PulseFit& fit, std::vector<Pulse>& pulses, double sse) {
     double cost = objective(fit, sse) + min_gain_ * static_cast<double>(pulses.size());
     bool tried = false;
     for (std::size_t k = 0; k + 1 < pulses.size();) {
@@ -397,8 +410,7 @@ class SegmentDecomposer {
       cand.erase(cand.begin() + static_cast<std::ptrdiff_t>(k) + 1);
       const double from = a.onset_s - o_.local_refine_s;
       const double to = std::max(a_end, b_end) + o_.local_refine_s;
-      const double c =
-          objective(fit, fit.refine(cand, from, to)) + min_gain_ * static_cast<double>(cand.size());
+      const double c = penalised_cost(fit, cand, fit.refine(cand, from, to));
       tried = true;
       if (c < cost) {
         cost = c;
@@ -414,7 +426,7 @@ class SegmentDecomposer {
   // not a fit (a run of them 80 ms apart patches two or three overlapping reaches). Of each such
   // pair, removing either is tried, its neighbourhood refitted; the better stands when it lowers
   // the penalised cost (the greedy's acceptance test).
-  double unpin(PulseFit& fit, std::vector<Pulse>& pulses, double sse) const {
+  double unpin(PulseFit& fit, std::vector<Pulse>& pulses, double sse) {
     double cost = objective(fit, sse) + min_gain_ * static_cast<double>(pulses.size());
     bool tried = false;
     for (std::size_t k = 1; k < pulses.size();) {
@@ -430,8 +442,7 @@ class SegmentDecomposer {
       for (const std::size_t drop : {k - 1, k}) {
         std::vector<Pulse> cand = pulses;
         cand.erase(cand.begin() + static_cast<std::ptrdiff_t>(drop));
-        const double c = objective(fit, fit.refine(cand, from, to)) +
-                         min_gain_ * static_cast<double>(cand.size());
+        const double c = penalised_cost(fit, cand, fit.refine(cand, from, to));
         if (c < cost) cost = c, best = std::move(cand);
       }
       tried = true;
@@ -450,7 +461,7 @@ class SegmentDecomposer {
   // overlapping its successor by more than half the shorter is tried kStretch times as long,
   // alone and without that successor, its neighbourhood refitted; the best stands when it lowers
   // the penalised cost (the greedy's acceptance test).
-  double stretch_overlapping(PulseFit& fit, std::vector<Pulse>& pulses, double sse) const {
+  double stretch_overlapping(PulseFit& fit, std::vector<Pulse>& pulses, double sse) {
     double cost = objective(fit, sse) + min_gain_ * static_cast<double>(pulses.size());
     for (std::size_t k = 0; k + 1 < pulses.size(); ++k) {
       const Pulse& a = pulses[k];
@@ -466,8 +477,7 @@ class SegmentDecomposer {
         std::vector<Pulse> cand = pulses;
         cand[k].duration_s *= kStretch;
         if (drop_next) cand.erase(cand.begin() + static_cast<std::ptrdiff_t>(k) + 1);
-        const double c = objective(fit, fit.refine(cand, from, to)) +
-                         min_gain_ * static_cast<double>(cand.size());
+        const double c = penalised_cost(fit, cand, fit.refine(cand, from, to));
         if (c < cost) cost = c, best = std::move(cand);
       }
       if (!best.empty()) pulses = std::move(best);
@@ -483,7 +493,7 @@ class SegmentDecomposer {
   // long, its neighbourhood refitted. It stands when it lowers the penalised cost without raising
   // the error by more than one pulse's noise gain: the shorter fit explains the data as well and
   // cancels less; one that only trades error for less cancellation would break up true reversals.
-  double shrink_overlapping(PulseFit& fit, std::vector<Pulse>& pulses, double sse) const {
+  double shrink_overlapping(PulseFit& fit, std::vector<Pulse>& pulses, double sse) {
     double cost = objective(fit, sse) + min_gain_ * static_cast<double>(pulses.size());
     bool tried = false;
     for (std::size_t k = 0; k + 1 < pulses.size(); ++k) {
@@ -502,7 +512,7 @@ class SegmentDecomposer {
       std::vector<Pulse> cand = pulses;
       cand[k].duration_s /= kStretch;
       const double cand_sse = fit.refine(cand, from, to);
-      const double c = objective(fit, cand_sse) + min_gain_ * static_cast<double>(cand.size());
+      const double c = penalised_cost(fit, cand, cand_sse);
       tried = true;
       if (c < cost && cand_sse <= sse + min_gain_) {
         cost = c;
@@ -581,6 +591,8 @@ class SegmentDecomposer {
       p.onset_max_s = onset_max;
     }
     const std::vector<Pulse> start = pulses;
+    unpenalised_best_.clear();
+    unpenalised_best_cost_ = std::numeric_limits<double>::infinity();
     const double sse = fit_velocity(fit, pulses, i1 - i0, onset_min, onset_max);
     // The cancellation term keeps spurious cancelling pairs out, but where a target jumps back
     // mid-reach the true pulses are such a pair, and the penalised search patches them with a
@@ -597,15 +609,26 @@ class SegmentDecomposer {
       const int dropped = oversized_dropped_, kept = oversized_kept_;
       std::vector<Pulse> plain = start;
       cancellation_weight_ = 0.0;
-      const double plain_sse = fit_velocity(fit, plain, i1 - i0, onset_min, onset_max);
+      double plain_sse = fit_velocity(fit, plain, i1 - i0, onset_min, onset_max);
       cancellation_weight_ = o_.cancellation_weight;
+      // A move of the search with the term may have found what the refit without it misses: a
+      // reversal whose pair the term refused (paper seed 13: reaches of 0.32 m out and back 0.18 s
+      // apart at 20.3 s, found by stretching the first, refitted as a patchwork of four without
+      // the term). The best such candidate stands in for that refit where it has the lower cost
+      // and no more pulses than either fit: with more, it may be a patchwork the term kept out.
+      const auto penalised = [&](double e, std::size_t count) {
+        return e + min_gain_ * static_cast<double>(count);
+      };
+      if (!unpenalised_best_.empty() &&
+          unpenalised_best_.size() <= std::min(pulses.size(), plain.size()) &&
+          unpenalised_best_cost_ < penalised(plain_sse, plain.size())) {
+        plain = unpenalised_best_;
+        plain_sse = fit.solve(plain);
+      }
       // Of a pulse cut by the recording only part is seen, and a cancelling partner could
       // inflate it unchecked (oversized() cannot judge it).
       const auto partial = [&](const Pulse& p) {
         return (first && p.onset_s < t0) || (last && p.onset_s + p.duration_s > t1);
-      };
-      const auto penalised = [&](double e, std::size_t count) {
-        return e + min_gain_ * static_cast<double>(count);
       };
       const double noise_sse = static_cast<double>((i1 - i0) * channels_) * noise_var_;
       // With no fewer pulses, the fit without the term must win by one pulse's noise gain: errors
@@ -672,7 +695,7 @@ class SegmentDecomposer {
   // patches. Each nested pulse, smallest first, is removed and its neighbourhood refitted when
   // that does not raise the penalised cost: the objective plus min_gain per pulse, which is the
   // greedy's own acceptance test.
-  double simplify(PulseFit& fit, std::vector<Pulse>& pulses, double sse) const {
+  double simplify(PulseFit& fit, std::vector<Pulse>& pulses, double sse) {
     const auto amplitude = [](const Pulse& p) {
       return std::hypot(p.coef[0], p.coef[1], p.coef[2]);
     };
@@ -710,8 +733,7 @@ class SegmentDecomposer {
       const double to = std::max(small.onset_s + small.duration_s,
                                  pulses[host].onset_s + pulses[host].duration_s) +
                         o_.local_refine_s;
-      const double removed_cost = objective(fit, fit.refine(removed, from, to)) +
-                                  min_gain_ * static_cast<double>(removed.size());
+      const double removed_cost = penalised_cost(fit, removed, fit.refine(removed, from, to));
       if (removed_cost >= cost) continue;
       cost = removed_cost;
       pulses = std::move(removed);
@@ -773,6 +795,9 @@ class SegmentDecomposer {
   int oversized_kept_ = 0;  // windows whose fit needs a pulse larger than the movement
   double window_from_s_ = 0.0, window_to_s_ = 0.0;  // the window being fitted
   double commit_before_s_ = 0.0;                    // and the onsets it commits
+  // The best candidate of the window's moves by their cost without the cancellation term.
+  std::vector<Pulse> unpenalised_best_;
+  double unpenalised_best_cost_ = std::numeric_limits<double>::infinity();
   SegmentFit out_;
 };
 

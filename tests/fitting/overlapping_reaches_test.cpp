@@ -115,5 +115,13 @@ TEST(OverlappingReaches, ARunOfReversalsFarFromTheNoiseIsRefitted) {
   EXPECT_EQ(expect_reaches_recovered(quick, 34, 26.5, 27.0, 0.02, 0.003, 360.0), 3);
 }
 
+// The paper's subject, seed 13: reaches of 0.32 m out and straight back 0.18 s apart at 20.29 s.
+// A move of the search with the cancellation term found the pair (stretching the first) and the
+// term refused it; the refit without the term settled in a patchwork of four pulses (the first
+// reach 0.32 s long, the second missed). That move's candidate now stands in for the refit.
+TEST(OverlappingReaches, AReversalFoundUnderTheCancellationTermIsKept) {
+  EXPECT_EQ(expect_reaches_recovered(ModelParams{}, 13, 20.2, 20.5, 0.02, 0.02), 2);
+}
+
 }  // namespace
 }  // namespace chaserig::fitting
