@@ -490,9 +490,12 @@ class SegmentDecomposer {
   // fit (or a local minimum: sluggish seed 10 at 100 Hz, a 1.5 cm correction of 0.45 s fitted as
   // 3.7 cm over 0.8 s against an opposite pulse). Each pulse longer than its successor and
   // covering more than half of it, smaller than it or opposed to it, is tried 1 / kStretch as
-  // long, its neighbourhood refitted. It stands when it lowers the penalised cost without raising
-  // the error by more than one pulse's noise gain: the shorter fit explains the data as well and
-  // cancels less; one that only trades error for less cancellation would break up true reversals.
+  // long, its neighbourhood refitted, and where they are opposed also without the successor (flat
+  // seed 7: reaches of 0.6 and 0.5 s at 10.41 and 10.75 s fitted as a 0.87 s pulse of twice the
+  // first's amplitude, cancelled by an opposite one between them). The better stands when it
+  // lowers the penalised cost without raising the error by more than one pulse's noise gain: the
+  // shorter fit explains the data as well and cancels less; one that only trades error for less
+  // cancellation would break up true reversals.
   double shrink_overlapping(PulseFit& fit, std::vector<Pulse>& pulses, double sse) {
     double cost = objective(fit, sse) + min_gain_ * static_cast<double>(pulses.size());
     bool tried = false;
@@ -509,15 +512,25 @@ class SegmentDecomposer {
       }
       const double from = a.onset_s - o_.local_refine_s;
       const double to = a.onset_s + a.duration_s + o_.local_refine_s;
-      std::vector<Pulse> cand = pulses;
-      cand[k].duration_s /= kStretch;
-      const double cand_sse = fit.refine(cand, from, to);
-      const double c = penalised_cost(fit, cand, cand_sse);
-      tried = true;
-      if (c < cost && cand_sse <= sse + min_gain_) {
-        cost = c;
-        sse = cand_sse;
-        pulses = std::move(cand);
+      std::vector<Pulse> best;
+      double best_sse = sse;
+      for (const bool drop_next : {false, true}) {
+        if (drop_next && along >= 0.0) break;
+        std::vector<Pulse> cand = pulses;
+        cand[k].duration_s /= kStretch;
+        if (drop_next) cand.erase(cand.begin() + static_cast<std::ptrdiff_t>(k) + 1);
+        const double cand_sse = fit.refine(cand, from, to);
+        const double c = penalised_cost(fit, cand, cand_sse);
+        tried = true;
+        if (c < cost && cand_sse <= sse + min_gain_) {
+          cost = c;
+          best_sse = cand_sse;
+          best = std::move(cand);
+        }
+      }
+      if (!best.empty()) {
+        sse = best_sse;
+        pulses = std::move(best);
       }
     }
     return tried ? fit.solve(pulses) : sse;  // the fit last solved a candidate

@@ -104,6 +104,9 @@ TEST(OverlappingReaches, CorrectionsBeforeALargerOrOppositeReachAreNotStretched)
   EXPECT_EQ(expect_reaches_recovered(flat, 18, 31.0, 31.5, 0.05, 0.003), 2);
   const ModelParams sluggish = synthetic::model_params(0.20, 0.60, 0.45, 0.15, 0.4, 0.05, 0.08);
   EXPECT_EQ(expect_reaches_recovered(sluggish, 10, 4.1, 4.3, 0.08, 0.003, 100.0), 1);
+  // Seed 7: reaches of 0.6 and 0.5 s at 10.41 and 10.75 s, the first fitted as 0.87 s and twice
+  // its amplitude, cancelled by an opposite pulse between them.
+  EXPECT_EQ(expect_reaches_recovered(flat, 7, 10.3, 10.8, 0.03, 0.005), 2);
 }
 
 // A quick subject (a 0.2 s/m, b 0.2 s) at 360 Hz, seed 34: reaches of 0.22-0.31 s reversing one
