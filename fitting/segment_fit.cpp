@@ -232,6 +232,12 @@ class SegmentDecomposer {
     return static_cast<std::size_t>(x);
   }
 
+  // Whether a pulse is larger than everything the hand did in the segment: no reach is, whatever
+  // its reversal.
+  bool larger_than_segment(const Pulse& p) const {
+    return std::hypot(p.coef[0], p.coef[1], p.coef[2]) - 3.0 * sigma_ > movement_diameter_;
+  }
+
   // Whether a pulse is larger than the whole movement around it: kReversedReach times the
   // diameter of the low-passed positions over [onset - max_duration, end + max_duration] (every
   // pulse overlapping this one runs inside it) plus three noise sigmas. Such a pulse is cancelled
@@ -241,8 +247,7 @@ class SegmentDecomposer {
   // reach in 0.77 m of movement.)
   bool larger_than_movement(const Pulse& p) const {
     const double amplitude = std::hypot(p.coef[0], p.coef[1], p.coef[2]);
-    // Whatever the reversal, no reach is larger than everything the hand did in the segment.
-    if (amplitude - 3.0 * sigma_ > movement_diameter_) return true;
+    if (larger_than_segment(p)) return true;
     const double bound = amplitude / kReversedReach - 3.0 * sigma_;
     if (bound <= 0.0) return false;
     const std::size_t on = sample_index(p.onset_s), off = sample_index(p.onset_s + p.duration_s);
@@ -617,6 +622,10 @@ class SegmentDecomposer {
     // penalised search stopped far from the data: quick subject at 360 Hz, seed 34, a run of
     // reversals at 26.5-27.3 s left at 220 times the noise, the fit without the term at 3.8), has
     // no pulse larger than the movement around it and none cut by the recording's start or end.
+    // A pulse larger than the movement around it (but not than the segment's) is allowed when
+    // that fit explains the window to the noise and the penalised one does not: the data then
+    // need the pair (sluggish seed 20: reaches of 0.47 m and 0.62 m out and back at 37.4 s, left
+    // by the penalised fit at twice the noise, refitted at 1.08 times it, refused by the bound).
     if (vector_ && o_.refit_overlaps && o_.cancellation_weight > 0.0 &&
         has_overlapping_run(pulses)) {
       const int dropped = oversized_dropped_, kept = oversized_kept_;
@@ -652,7 +661,11 @@ class SegmentDecomposer {
       if (penalised(plain_sse, plain.size()) + margin < penalised(sse, pulses.size()) &&
           (plain_sse <= kNoiseLevel * noise_sse ||
            plain_sse - noise_sse <= kMisfitLeft * (sse - noise_sse)) &&
-          oversized(plain) == plain.size() && std::none_of(plain.begin(), plain.end(), partial)) {
+          (oversized(plain) == plain.size() ||
+           (plain_sse <= kNoiseLevel * noise_sse && sse > kNoiseLevel * noise_sse &&
+            std::none_of(plain.begin(), plain.end(),
+                         [&](const Pulse& p) { return larger_than_segment(p); }))) &&
+          std::none_of(plain.begin(), plain.end(), partial)) {
         pulses = std::move(plain);
       } else {
         oversized_dropped_ = dropped;

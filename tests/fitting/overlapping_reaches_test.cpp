@@ -126,5 +126,14 @@ TEST(OverlappingReaches, AReversalFoundUnderTheCancellationTermIsKept) {
   EXPECT_EQ(expect_reaches_recovered(ModelParams{}, 13, 20.2, 20.5, 0.02, 0.02), 2);
 }
 
+// A sluggish subject, seed 20: reaches of 0.47 m and 0.62 m out and back at 37.40 and 37.75 s. The
+// fit without the cancellation term explains the window to the noise, but the second reach is
+// larger than the movement around it and the bound refused it; the penalised fit, at twice the
+// noise, split the first. The bound now gives way to a fit at the noise where the other is not.
+TEST(OverlappingReaches, ABoundedFitFarFromTheNoiseGivesWayToOneAtIt) {
+  const ModelParams sluggish = synthetic::model_params(0.20, 0.60, 0.45, 0.15, 0.4, 0.05, 0.08);
+  EXPECT_EQ(expect_reaches_recovered(sluggish, 20, 37.3, 37.8, 0.02, 0.01), 2);
+}
+
 }  // namespace
 }  // namespace chaserig::fitting
