@@ -29,6 +29,9 @@ constexpr double kStretch = 1.5;
 constexpr int kMinRun = 2;
 // A window is explained to the noise when its squared error is within this of the noise's.
 constexpr double kNoiseLevel = 2.0;
+// A fit without the cancellation term that leaves at most this share of the penalised fit's error
+// above the noise is the better fit even short of the noise (see fit_window).
+constexpr double kMisfitLeft = 0.1;
 // A pulse cut off by the recording's start or end is reported when at least this fraction of its
 // duration was recorded: a quarter shows the bell's curvature, which fixes its width and so its
 // size (synthetic sessions cut mid-reach: onset, duration and amplitude within a few per cent).
@@ -229,6 +232,12 @@ class SegmentDecomposer {
     return static_cast<std::size_t>(x);
   }
 
+  // Whether a pulse is larger than everything the hand did in the segment: no reach is, whatever
+  // its reversal.
+  bool larger_than_segment(const Pulse& p) const {
+    return std::hypot(p.coef[0], p.coef[1], p.coef[2]) - 3.0 * sigma_ > movement_diameter_;
+  }
+
   // Whether a pulse is larger than the whole movement around it: kReversedReach times the
   // diameter of the low-passed positions over [onset - max_duration, end + max_duration] (every
   // pulse overlapping this one runs inside it) plus three noise sigmas. Such a pulse is cancelled
@@ -238,8 +247,7 @@ class SegmentDecomposer {
   // reach in 0.77 m of movement.)
   bool larger_than_movement(const Pulse& p) const {
     const double amplitude = std::hypot(p.coef[0], p.coef[1], p.coef[2]);
-    // Whatever the reversal, no reach is larger than everything the hand did in the segment.
-    if (amplitude - 3.0 * sigma_ > movement_diameter_) return true;
+    if (larger_than_segment(p)) return true;
     const double bound = amplitude / kReversedReach - 3.0 * sigma_;
     if (bound <= 0.0) return false;
     const std::size_t on = sample_index(p.onset_s), off = sample_index(p.onset_s + p.duration_s);
@@ -312,6 +320,19 @@ class SegmentDecomposer {
     return vector_ ? sse + cancellation_weight_ * fit.cancellation() : sse;
   }
 
+  // The cost a move's candidate is judged by: the objective plus min_gain per pulse (the greedy's
+  // acceptance test), for the fit's last solve, of `cand`. A candidate of the search with the
+  // cancellation term is also kept when it is the best so far without the term: a true reversal
+  // the term refuses may be found by a move there, never by the refit without it (see fit_window).
+  double penalised_cost(const PulseFit& fit, const std::vector<Pulse>& cand, double sse) {
+    const double count_cost = min_gain_ * static_cast<double>(cand.size());
+    if (vector_ && cancellation_weight_ > 0.0 && sse + count_cost < unpenalised_best_cost_) {
+      unpenalised_best_cost_ = sse + count_cost;
+      unpenalised_best_ = cand;
+    }
+    return objective(fit, sse) + count_cost;
+  }
+
   // The greedy search: pulses added one at a time where the residual is largest while each pays
   // its noise penalty. `bounded`: a candidate needing a pulse larger than the movement around it
   // loses that pulse (so it does not grow, and counts as a miss). Returns the number added.
@@ -362,11 +383,12 @@ class SegmentDecomposer {
   }
 
   // After the greedy steps: speed bells that turned negative go, nested patches are simplified.
-  double finish(PulseFit& fit, std::vector<Pulse>& pulses, double sse) const {
+  double finish(PulseFit& fit, std::vector<Pulse>& pulses, double sse) {
     if (!vector_) return drop_negative(fit, pulses, sse, -1e300, 1e300);
     sse = simplify(fit, pulses, sse);
     if (!o_.refit_overlaps) return sse;
     sse = stretch_overlapping(fit, pulses, unpin(fit, pulses, sse));
+    sse = shrink_overlapping(fit, pulses, sse);
     return merge_overlapping(fit, pulses, sse);
   }
 
@@ -375,7 +397,7 @@ class SegmentDecomposer {
   // pulse overlapping its successor by more than half the shorter, in a direction within 90
   // degrees of it, is tried merged with it into one pulse over both spans, the neighbourhood
   // refitted; it stands when it lowers the penalised cost (the greedy's acceptance test).
-  double merge_overlapping(PulseFit& fit, std::vector<Pulse>& pulses, double sse) const {
+  double merge_overlapping(PulseFit& fit, std::vector<Pulse>& pulses, double sse) {
     double cost = objective(fit, sse) + min_gain_ * static_cast<double>(pulses.size());
     bool tried = false;
     for (std::size_t k = 0; k + 1 < pulses.size();) {
@@ -393,8 +415,7 @@ class SegmentDecomposer {
       cand.erase(cand.begin() + static_cast<std::ptrdiff_t>(k) + 1);
       const double from = a.onset_s - o_.local_refine_s;
       const double to = std::max(a_end, b_end) + o_.local_refine_s;
-      const double c =
-          objective(fit, fit.refine(cand, from, to)) + min_gain_ * static_cast<double>(cand.size());
+      const double c = penalised_cost(fit, cand, fit.refine(cand, from, to));
       tried = true;
       if (c < cost) {
         cost = c;
@@ -410,7 +431,7 @@ class SegmentDecomposer {
   // not a fit (a run of them 80 ms apart patches two or three overlapping reaches). Of each such
   // pair, removing either is tried, its neighbourhood refitted; the better stands when it lowers
   // the penalised cost (the greedy's acceptance test).
-  double unpin(PulseFit& fit, std::vector<Pulse>& pulses, double sse) const {
+  double unpin(PulseFit& fit, std::vector<Pulse>& pulses, double sse) {
     double cost = objective(fit, sse) + min_gain_ * static_cast<double>(pulses.size());
     bool tried = false;
     for (std::size_t k = 1; k < pulses.size();) {
@@ -426,8 +447,7 @@ class SegmentDecomposer {
       for (const std::size_t drop : {k - 1, k}) {
         std::vector<Pulse> cand = pulses;
         cand.erase(cand.begin() + static_cast<std::ptrdiff_t>(drop));
-        const double c = objective(fit, fit.refine(cand, from, to)) +
-                         min_gain_ * static_cast<double>(cand.size());
+        const double c = penalised_cost(fit, cand, fit.refine(cand, from, to));
         if (c < cost) cost = c, best = std::move(cand);
       }
       tried = true;
@@ -446,7 +466,7 @@ class SegmentDecomposer {
   // overlapping its successor by more than half the shorter is tried kStretch times as long,
   // alone and without that successor, its neighbourhood refitted; the best stands when it lowers
   // the penalised cost (the greedy's acceptance test).
-  double stretch_overlapping(PulseFit& fit, std::vector<Pulse>& pulses, double sse) const {
+  double stretch_overlapping(PulseFit& fit, std::vector<Pulse>& pulses, double sse) {
     double cost = objective(fit, sse) + min_gain_ * static_cast<double>(pulses.size());
     for (std::size_t k = 0; k + 1 < pulses.size(); ++k) {
       const Pulse& a = pulses[k];
@@ -462,13 +482,63 @@ class SegmentDecomposer {
         std::vector<Pulse> cand = pulses;
         cand[k].duration_s *= kStretch;
         if (drop_next) cand.erase(cand.begin() + static_cast<std::ptrdiff_t>(k) + 1);
-        const double c = objective(fit, fit.refine(cand, from, to)) +
-                         min_gain_ * static_cast<double>(cand.size());
+        const double c = penalised_cost(fit, cand, fit.refine(cand, from, to));
         if (c < cost) cost = c, best = std::move(cand);
       }
       if (!best.empty()) pulses = std::move(best);
     }
     return fit.solve(pulses);  // the fit last solved a candidate, perhaps a refused one
+  }
+
+  // A correction just before a larger reach, or before one in the opposite direction, can settle
+  // too long: its tail runs under the successor and trades displacement with it, an equally good
+  // fit (or a local minimum: sluggish seed 10 at 100 Hz, a 1.5 cm correction of 0.45 s fitted as
+  // 3.7 cm over 0.8 s against an opposite pulse). Each pulse longer than its successor and
+  // covering more than half of it, smaller than it or opposed to it, is tried 1 / kStretch as
+  // long, its neighbourhood refitted, and where they are opposed also without the successor (flat
+  // seed 7: reaches of 0.6 and 0.5 s at 10.41 and 10.75 s fitted as a 0.87 s pulse of twice the
+  // first's amplitude, cancelled by an opposite one between them). The better stands when it
+  // lowers the penalised cost without raising the error by more than one pulse's noise gain: the
+  // shorter fit explains the data as well and cancels less; one that only trades error for less
+  // cancellation would break up true reversals.
+  double shrink_overlapping(PulseFit& fit, std::vector<Pulse>& pulses, double sse) {
+    double cost = objective(fit, sse) + min_gain_ * static_cast<double>(pulses.size());
+    bool tried = false;
+    for (std::size_t k = 0; k + 1 < pulses.size(); ++k) {
+      const Pulse& a = pulses[k];
+      const Pulse& b = pulses[k + 1];
+      const double along = a.coef[0] * b.coef[0] + a.coef[1] * b.coef[1] + a.coef[2] * b.coef[2];
+      const double a2 = a.coef[0] * a.coef[0] + a.coef[1] * a.coef[1] + a.coef[2] * a.coef[2];
+      const double b2 = b.coef[0] * b.coef[0] + b.coef[1] * b.coef[1] + b.coef[2] * b.coef[2];
+      if (a.onset_s + a.duration_s - b.onset_s <= 0.5 * b.duration_s ||
+          a.duration_s <= b.duration_s || a.duration_s / kStretch < o_.min_duration_s ||
+          (a2 >= b2 && along >= 0.0)) {
+        continue;
+      }
+      const double from = a.onset_s - o_.local_refine_s;
+      const double to = a.onset_s + a.duration_s + o_.local_refine_s;
+      std::vector<Pulse> best;
+      double best_sse = sse;
+      for (const bool drop_next : {false, true}) {
+        if (drop_next && along >= 0.0) break;
+        std::vector<Pulse> cand = pulses;
+        cand[k].duration_s /= kStretch;
+        if (drop_next) cand.erase(cand.begin() + static_cast<std::ptrdiff_t>(k) + 1);
+        const double cand_sse = fit.refine(cand, from, to);
+        const double c = penalised_cost(fit, cand, cand_sse);
+        tried = true;
+        if (c < cost && cand_sse <= sse + min_gain_) {
+          cost = c;
+          best_sse = cand_sse;
+          best = std::move(cand);
+        }
+      }
+      if (!best.empty()) {
+        sse = best_sse;
+        pulses = std::move(best);
+      }
+    }
+    return tried ? fit.solve(pulses) : sse;  // the fit last solved a candidate
   }
 
   // The window's velocity fit from the carried pulses: greedy growth, simplification, and a
@@ -539,32 +609,62 @@ class SegmentDecomposer {
       p.onset_max_s = onset_max;
     }
     const std::vector<Pulse> start = pulses;
+    unpenalised_best_.clear();
+    unpenalised_best_cost_ = std::numeric_limits<double>::infinity();
     const double sse = fit_velocity(fit, pulses, i1 - i0, onset_min, onset_max);
     // The cancellation term keeps spurious cancelling pairs out, but where a target jumps back
     // mid-reach the true pulses are such a pair, and the penalised search patches them with a
     // run of small, strongly overlapping pulses instead. There the window is fitted again without
     // the term, and that fit stands if it has the lower noise-penalised error (the greedy's own
-    // acceptance test without the term), explains the window to the noise (where the movement is
-    // not minimum-jerk, as in real drawing, pairs would cancel to fit its shape), has no pulse
-    // larger than the movement around it and none cut by the recording's start or end.
+    // acceptance test without the term, and a margin below), explains the window to the noise
+    // (where the movement is not minimum-jerk, as in real drawing, pairs would cancel to fit its
+    // shape) or removes all but kMisfitLeft of the penalised fit's error above it (where the
+    // penalised search stopped far from the data: quick subject at 360 Hz, seed 34, a run of
+    // reversals at 26.5-27.3 s left at 220 times the noise, the fit without the term at 3.8), has
+    // no pulse larger than the movement around it and none cut by the recording's start or end.
+    // A pulse larger than the movement around it (but not than the segment's) is allowed when
+    // that fit explains the window to the noise and the penalised one does not: the data then
+    // need the pair (sluggish seed 20: reaches of 0.47 m and 0.62 m out and back at 37.4 s, left
+    // by the penalised fit at twice the noise, refitted at 1.08 times it, refused by the bound).
     if (vector_ && o_.refit_overlaps && o_.cancellation_weight > 0.0 &&
         has_overlapping_run(pulses)) {
       const int dropped = oversized_dropped_, kept = oversized_kept_;
       std::vector<Pulse> plain = start;
       cancellation_weight_ = 0.0;
-      const double plain_sse = fit_velocity(fit, plain, i1 - i0, onset_min, onset_max);
+      double plain_sse = fit_velocity(fit, plain, i1 - i0, onset_min, onset_max);
       cancellation_weight_ = o_.cancellation_weight;
+      // A move of the search with the term may have found what the refit without it misses: a
+      // reversal whose pair the term refused (paper seed 13: reaches of 0.32 m out and back 0.18 s
+      // apart at 20.3 s, found by stretching the first, refitted as a patchwork of four without
+      // the term). The best such candidate stands in for that refit where it has the lower cost
+      // and no more pulses than either fit: with more, it may be a patchwork the term kept out.
+      const auto penalised = [&](double e, std::size_t count) {
+        return e + min_gain_ * static_cast<double>(count);
+      };
+      if (!unpenalised_best_.empty() &&
+          unpenalised_best_.size() <= std::min(pulses.size(), plain.size()) &&
+          unpenalised_best_cost_ < penalised(plain_sse, plain.size())) {
+        plain = unpenalised_best_;
+        plain_sse = fit.solve(plain);
+      }
       // Of a pulse cut by the recording only part is seen, and a cancelling partner could
       // inflate it unchecked (oversized() cannot judge it).
       const auto partial = [&](const Pulse& p) {
         return (first && p.onset_s < t0) || (last && p.onset_s + p.duration_s > t1);
       };
-      const auto penalised = [&](double e, std::size_t count) {
-        return e + min_gain_ * static_cast<double>(count);
-      };
       const double noise_sse = static_cast<double>((i1 - i0) * channels_) * noise_var_;
-      if (penalised(plain_sse, plain.size()) < penalised(sse, pulses.size()) &&
-          plain_sse <= kNoiseLevel * noise_sse && oversized(plain) == plain.size() &&
+      // With no fewer pulses, the fit without the term must win by one pulse's noise gain: errors
+      // closer than fitting noise gives are the same fit to the data, and then the one that
+      // cancels less stands (flat seed 18: a 1.5 cm correction of 0.55 s before a 29 cm reach
+      // fitted as 0.82 s and 2.7 cm, 4e-5 lower in error where min_gain is 5e-3).
+      const double margin = plain.size() < pulses.size() ? 0.0 : min_gain_;
+      if (penalised(plain_sse, plain.size()) + margin < penalised(sse, pulses.size()) &&
+          (plain_sse <= kNoiseLevel * noise_sse ||
+           plain_sse - noise_sse <= kMisfitLeft * (sse - noise_sse)) &&
+          (oversized(plain) == plain.size() ||
+           (plain_sse <= kNoiseLevel * noise_sse && sse > kNoiseLevel * noise_sse &&
+            std::none_of(plain.begin(), plain.end(),
+                         [&](const Pulse& p) { return larger_than_segment(p); }))) &&
           std::none_of(plain.begin(), plain.end(), partial)) {
         pulses = std::move(plain);
       } else {
@@ -621,7 +721,7 @@ class SegmentDecomposer {
   // patches. Each nested pulse, smallest first, is removed and its neighbourhood refitted when
   // that does not raise the penalised cost: the objective plus min_gain per pulse, which is the
   // greedy's own acceptance test.
-  double simplify(PulseFit& fit, std::vector<Pulse>& pulses, double sse) const {
+  double simplify(PulseFit& fit, std::vector<Pulse>& pulses, double sse) {
     const auto amplitude = [](const Pulse& p) {
       return std::hypot(p.coef[0], p.coef[1], p.coef[2]);
     };
@@ -659,8 +759,7 @@ class SegmentDecomposer {
       const double to = std::max(small.onset_s + small.duration_s,
                                  pulses[host].onset_s + pulses[host].duration_s) +
                         o_.local_refine_s;
-      const double removed_cost = objective(fit, fit.refine(removed, from, to)) +
-                                  min_gain_ * static_cast<double>(removed.size());
+      const double removed_cost = penalised_cost(fit, removed, fit.refine(removed, from, to));
       if (removed_cost >= cost) continue;
       cost = removed_cost;
       pulses = std::move(removed);
@@ -722,6 +821,9 @@ class SegmentDecomposer {
   int oversized_kept_ = 0;  // windows whose fit needs a pulse larger than the movement
   double window_from_s_ = 0.0, window_to_s_ = 0.0;  // the window being fitted
   double commit_before_s_ = 0.0;                    // and the onsets it commits
+  // The best candidate of the window's moves by their cost without the cancellation term.
+  std::vector<Pulse> unpenalised_best_;
+  double unpenalised_best_cost_ = std::numeric_limits<double>::infinity();
   SegmentFit out_;
 };
 
