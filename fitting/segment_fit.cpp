@@ -320,17 +320,40 @@ class SegmentDecomposer {
     return vector_ ? sse + cancellation_weight_ * fit.cancellation() : sse;
   }
 
-  // The cost a move's candidate is judged by: the objective plus min_gain per pulse (the greedy's
-  // acceptance test), for the fit's last solve, of `cand`. A candidate of the search with the
-  // cancellation term is also kept when it is the best so far without the term: a true reversal
-  // the term refuses may be found by a move there, never by the refit without it (see fit_window).
-  double penalised_cost(const PulseFit& fit, const std::vector<Pulse>& cand, double sse) {
-    const double count_cost = min_gain_ * static_cast<double>(cand.size());
-    if (vector_ && cancellation_weight_ > 0.0 && sse + count_cost < unpenalised_best_cost_) {
-      unpenalised_best_cost_ = sse + count_cost;
+  // A decision of the search: `by_objective` is taken, and noted when the same test by the
+  // squared error alone (`by_error`) goes otherwise. Where none does, the search without the
+  // cancellation term would retrace this one step for step (the refine and the solves see the
+  // same timings), so fit_window need not run it.
+  bool decide(bool by_objective, bool by_error) {
+    if (by_objective != by_error) term_decided_ = true;
+    return by_objective;
+  }
+
+  // A fit's penalised cost: the objective plus min_gain per pulse (the greedy's acceptance test),
+  // and the same without the cancellation term, which the search without it would compare.
+  struct Cost {
+    double with_term = 0.0;
+    double without_term = 0.0;
+  };
+  Cost cost_of(const PulseFit& fit, double sse, std::size_t pulses) const {
+    const double count_cost = min_gain_ * static_cast<double>(pulses);
+    return {objective(fit, sse) + count_cost, sse + count_cost};
+  }
+  bool lower(const Cost& a, const Cost& b) {
+    return decide(a.with_term < b.with_term, a.without_term < b.without_term);
+  }
+
+  // The cost a move's candidate is judged by, for the fit's last solve, of `cand`. A candidate of
+  // the search with the cancellation term is also kept when it is the best so far without the
+  // term: a true reversal the term refuses may be found by a move there, never by the refit
+  // without it (see fit_window).
+  Cost penalised_cost(const PulseFit& fit, const std::vector<Pulse>& cand, double sse) {
+    const Cost cost = cost_of(fit, sse, cand.size());
+    if (vector_ && cancellation_weight_ > 0.0 && cost.without_term < unpenalised_best_cost_) {
+      unpenalised_best_cost_ = cost.without_term;
       unpenalised_best_ = cand;
     }
-    return objective(fit, sse) + count_cost;
+    return cost;
   }
 
   // The greedy search: pulses added one at a time where the residual is largest while each pays
@@ -362,7 +385,8 @@ class SegmentDecomposer {
       if (!vector_) cand_sse = drop_negative(fit, cand, cand_sse, from, to);
       if (bounded) cand_sse = drop_oversized(fit, cand, cand_sse, from, to, false);
       const double cand_obj = objective(fit, cand_sse);
-      if (obj - cand_obj < min_gain_ || cand.size() <= pulses.size()) {
+      if (cand.size() <= pulses.size() ||
+          decide(obj - cand_obj < min_gain_, sse - cand_sse < min_gain_)) {
         // Not worth a pulse here: look elsewhere once more, then stop.
         const auto a =
             static_cast<std::size_t>(std::max(0.0, std::floor((s.onset_s - t0) / seg_.dt_s)));
@@ -398,7 +422,7 @@ class SegmentDecomposer {
   // degrees of it, is tried merged with it into one pulse over both spans, the neighbourhood
   // refitted; it stands when it lowers the penalised cost (the greedy's acceptance test).
   double merge_overlapping(PulseFit& fit, std::vector<Pulse>& pulses, double sse) {
-    double cost = objective(fit, sse) + min_gain_ * static_cast<double>(pulses.size());
+    Cost cost = cost_of(fit, sse, pulses.size());
     bool tried = false;
     for (std::size_t k = 0; k + 1 < pulses.size();) {
       const Pulse& a = pulses[k];
@@ -415,9 +439,9 @@ class SegmentDecomposer {
       cand.erase(cand.begin() + static_cast<std::ptrdiff_t>(k) + 1);
       const double from = a.onset_s - o_.local_refine_s;
       const double to = std::max(a_end, b_end) + o_.local_refine_s;
-      const double c = penalised_cost(fit, cand, fit.refine(cand, from, to));
+      const Cost c = penalised_cost(fit, cand, fit.refine(cand, from, to));
       tried = true;
-      if (c < cost) {
+      if (lower(c, cost)) {
         cost = c;
         pulses = std::move(cand);
       } else {
@@ -432,7 +456,7 @@ class SegmentDecomposer {
   // pair, removing either is tried, its neighbourhood refitted; the better stands when it lowers
   // the penalised cost (the greedy's acceptance test).
   double unpin(PulseFit& fit, std::vector<Pulse>& pulses, double sse) {
-    double cost = objective(fit, sse) + min_gain_ * static_cast<double>(pulses.size());
+    Cost cost = cost_of(fit, sse, pulses.size());
     bool tried = false;
     for (std::size_t k = 1; k < pulses.size();) {
       if (pulses[k].onset_s - pulses[k - 1].onset_s > o_.min_onset_spacing_s + kPinned_s) {
@@ -447,8 +471,8 @@ class SegmentDecomposer {
       for (const std::size_t drop : {k - 1, k}) {
         std::vector<Pulse> cand = pulses;
         cand.erase(cand.begin() + static_cast<std::ptrdiff_t>(drop));
-        const double c = penalised_cost(fit, cand, fit.refine(cand, from, to));
-        if (c < cost) cost = c, best = std::move(cand);
+        const Cost c = penalised_cost(fit, cand, fit.refine(cand, from, to));
+        if (lower(c, cost)) cost = c, best = std::move(cand);
       }
       tried = true;
       if (best.empty()) {
@@ -467,7 +491,7 @@ class SegmentDecomposer {
   // alone and without that successor, its neighbourhood refitted; the best stands when it lowers
   // the penalised cost (the greedy's acceptance test).
   double stretch_overlapping(PulseFit& fit, std::vector<Pulse>& pulses, double sse) {
-    double cost = objective(fit, sse) + min_gain_ * static_cast<double>(pulses.size());
+    Cost cost = cost_of(fit, sse, pulses.size());
     for (std::size_t k = 0; k + 1 < pulses.size(); ++k) {
       const Pulse& a = pulses[k];
       const Pulse& b = pulses[k + 1];
@@ -482,8 +506,8 @@ class SegmentDecomposer {
         std::vector<Pulse> cand = pulses;
         cand[k].duration_s *= kStretch;
         if (drop_next) cand.erase(cand.begin() + static_cast<std::ptrdiff_t>(k) + 1);
-        const double c = penalised_cost(fit, cand, fit.refine(cand, from, to));
-        if (c < cost) cost = c, best = std::move(cand);
+        const Cost c = penalised_cost(fit, cand, fit.refine(cand, from, to));
+        if (lower(c, cost)) cost = c, best = std::move(cand);
       }
       if (!best.empty()) pulses = std::move(best);
     }
@@ -502,7 +526,7 @@ class SegmentDecomposer {
   // shorter fit explains the data as well and cancels less; one that only trades error for less
   // cancellation would break up true reversals.
   double shrink_overlapping(PulseFit& fit, std::vector<Pulse>& pulses, double sse) {
-    double cost = objective(fit, sse) + min_gain_ * static_cast<double>(pulses.size());
+    Cost cost = cost_of(fit, sse, pulses.size());
     bool tried = false;
     for (std::size_t k = 0; k + 1 < pulses.size(); ++k) {
       const Pulse& a = pulses[k];
@@ -525,9 +549,11 @@ class SegmentDecomposer {
         cand[k].duration_s /= kStretch;
         if (drop_next) cand.erase(cand.begin() + static_cast<std::ptrdiff_t>(k) + 1);
         const double cand_sse = fit.refine(cand, from, to);
-        const double c = penalised_cost(fit, cand, cand_sse);
+        const Cost c = penalised_cost(fit, cand, cand_sse);
         tried = true;
-        if (c < cost && cand_sse <= sse + min_gain_) {
+        const bool close = cand_sse <= sse + min_gain_;
+        if (decide(c.with_term < cost.with_term && close,
+                   c.without_term < cost.without_term && close)) {
           cost = c;
           best_sse = cand_sse;
           best = std::move(cand);
@@ -611,6 +637,8 @@ class SegmentDecomposer {
     const std::vector<Pulse> start = pulses;
     unpenalised_best_.clear();
     unpenalised_best_cost_ = std::numeric_limits<double>::infinity();
+    term_decided_ = false;
+    const int dropped_before = oversized_dropped_, kept_before = oversized_kept_;
     const double sse = fit_velocity(fit, pulses, i1 - i0, onset_min, onset_max);
     // The cancellation term keeps spurious cancelling pairs out, but where a target jumps back
     // mid-reach the true pulses are such a pair, and the penalised search patches them with a
@@ -629,10 +657,21 @@ class SegmentDecomposer {
     if (vector_ && o_.refit_overlaps && o_.cancellation_weight > 0.0 &&
         has_overlapping_run(pulses)) {
       const int dropped = oversized_dropped_, kept = oversized_kept_;
-      std::vector<Pulse> plain = start;
-      cancellation_weight_ = 0.0;
-      double plain_sse = fit_velocity(fit, plain, i1 - i0, onset_min, onset_max);
-      cancellation_weight_ = o_.cancellation_weight;
+      // Only a search the term steered can end elsewhere without it (the 10-minute session of
+      // the speed benchmark: 57 of the 91 windows refitted; the others repeated the fit).
+      std::vector<Pulse> plain = pulses;
+      double plain_sse = sse;
+      if (term_decided_) {
+        plain = start;
+        cancellation_weight_ = 0.0;
+        plain_sse = fit_velocity(fit, plain, i1 - i0, onset_min, onset_max);
+        cancellation_weight_ = o_.cancellation_weight;
+      } else {
+        // The term decided nothing: the fit without it is this one, with the same oversized
+        // pulses dropped or kept (counted again, as its own run would count them).
+        oversized_dropped_ += dropped - dropped_before;
+        oversized_kept_ += kept - kept_before;
+      }
       // A move of the search with the term may have found what the refit without it misses: a
       // reversal whose pair the term refused (paper seed 13: reaches of 0.32 m out and back 0.18 s
       // apart at 20.3 s, found by stretching the first, refitted as a patchwork of four without
@@ -741,7 +780,7 @@ class SegmentDecomposer {
       }
       return host;
     };
-    double cost = objective(fit, sse) + min_gain_ * static_cast<double>(pulses.size());
+    Cost cost = cost_of(fit, sse, pulses.size());
     std::vector<double> tried;  // onsets of pulses already tried since the last removal
     for (int moves = 0; moves < 2 * static_cast<int>(pulses.size()) + 4; ++moves) {
       std::size_t pick = none, host = none;
@@ -759,8 +798,11 @@ class SegmentDecomposer {
       const double to = std::max(small.onset_s + small.duration_s,
                                  pulses[host].onset_s + pulses[host].duration_s) +
                         o_.local_refine_s;
-      const double removed_cost = penalised_cost(fit, removed, fit.refine(removed, from, to));
-      if (removed_cost >= cost) continue;
+      const Cost removed_cost = penalised_cost(fit, removed, fit.refine(removed, from, to));
+      if (decide(removed_cost.with_term >= cost.with_term,
+                 removed_cost.without_term >= cost.without_term)) {
+        continue;
+      }
       cost = removed_cost;
       pulses = std::move(removed);
       tried.clear();
@@ -816,6 +858,7 @@ class SegmentDecomposer {
   double sigma_;
   double noise_var_;            // of the velocity per sample and channel
   double cancellation_weight_;  // o_.cancellation_weight, or 0 for a fit without the term
+  bool term_decided_ = false;   // a decision of the window's search went otherwise for the term
   double movement_diameter_;    // of the whole segment's low-passed positions (a lower bound)
   int oversized_dropped_ = 0;
   int oversized_kept_ = 0;  // windows whose fit needs a pulse larger than the movement
