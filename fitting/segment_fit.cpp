@@ -310,9 +310,36 @@ class SegmentDecomposer {
       const std::size_t k = oversized(pulses);
       if (k == pulses.size()) break;
       pulses.erase(pulses.begin() + static_cast<std::ptrdiff_t>(k));
-      sse = fit.refine(pulses, free_from_s, free_to_s);
+      sse = refine(fit, pulses, free_from_s, free_to_s);
       if (count) ++oversized_dropped_;
     }
+    return sse;
+  }
+
+  // The window's velocity fit refined from `pulses` (PulseFit::refine), or its result again where
+  // the same timings were refined over the same span before: the refit without the cancellation
+  // term repeats the search with it up to the first step the term decided, and with it every
+  // refine. One solve of the result restores the fit's state (its residual, coefficients and
+  // cancellation are those of its last solve).
+  double refine(PulseFit& fit, std::vector<Pulse>& pulses, double free_from_s = -1e300,
+                double free_to_s = 1e300) {
+    const auto same_timings = [&](const std::vector<Pulse>& a) {
+      return std::equal(a.begin(), a.end(), pulses.begin(), pulses.end(),
+                        [](const Pulse& p, const Pulse& q) {
+                          return p.onset_s == q.onset_s && p.duration_s == q.duration_s &&
+                                 p.onset_min_s == q.onset_min_s && p.onset_max_s == q.onset_max_s;
+                        });
+    };
+    for (const Refined& r : refined_) {
+      if (r.free_from_s == free_from_s && r.free_to_s == free_to_s && same_timings(r.start)) {
+        pulses = r.result;
+        return fit.solve(pulses);
+      }
+    }
+    Refined r{free_from_s, free_to_s, pulses, {}};
+    const double sse = fit.refine(pulses, free_from_s, free_to_s);
+    r.result = pulses;
+    refined_.push_back(std::move(r));
     return sse;
   }
 
@@ -381,7 +408,7 @@ class SegmentDecomposer {
       cand.push_back(s);
       const double from = s.onset_s - o_.local_refine_s;
       const double to = s.onset_s + s.duration_s + o_.local_refine_s;
-      double cand_sse = fit.refine(cand, from, to);
+      double cand_sse = refine(fit, cand, from, to);
       if (!vector_) cand_sse = drop_negative(fit, cand, cand_sse, from, to);
       if (bounded) cand_sse = drop_oversized(fit, cand, cand_sse, from, to, false);
       const double cand_obj = objective(fit, cand_sse);
@@ -439,7 +466,7 @@ class SegmentDecomposer {
       cand.erase(cand.begin() + static_cast<std::ptrdiff_t>(k) + 1);
       const double from = a.onset_s - o_.local_refine_s;
       const double to = std::max(a_end, b_end) + o_.local_refine_s;
-      const Cost c = penalised_cost(fit, cand, fit.refine(cand, from, to));
+      const Cost c = penalised_cost(fit, cand, refine(fit, cand, from, to));
       tried = true;
       if (lower(c, cost)) {
         cost = c;
@@ -471,7 +498,7 @@ class SegmentDecomposer {
       for (const std::size_t drop : {k - 1, k}) {
         std::vector<Pulse> cand = pulses;
         cand.erase(cand.begin() + static_cast<std::ptrdiff_t>(drop));
-        const Cost c = penalised_cost(fit, cand, fit.refine(cand, from, to));
+        const Cost c = penalised_cost(fit, cand, refine(fit, cand, from, to));
         if (lower(c, cost)) cost = c, best = std::move(cand);
       }
       tried = true;
@@ -506,7 +533,7 @@ class SegmentDecomposer {
         std::vector<Pulse> cand = pulses;
         cand[k].duration_s *= kStretch;
         if (drop_next) cand.erase(cand.begin() + static_cast<std::ptrdiff_t>(k) + 1);
-        const Cost c = penalised_cost(fit, cand, fit.refine(cand, from, to));
+        const Cost c = penalised_cost(fit, cand, refine(fit, cand, from, to));
         if (lower(c, cost)) cost = c, best = std::move(cand);
       }
       if (!best.empty()) pulses = std::move(best);
@@ -548,7 +575,7 @@ class SegmentDecomposer {
         std::vector<Pulse> cand = pulses;
         cand[k].duration_s /= kStretch;
         if (drop_next) cand.erase(cand.begin() + static_cast<std::ptrdiff_t>(k) + 1);
-        const double cand_sse = fit.refine(cand, from, to);
+        const double cand_sse = refine(fit, cand, from, to);
         const Cost c = penalised_cost(fit, cand, cand_sse);
         tried = true;
         const bool close = cand_sse <= sse + min_gain_;
@@ -571,18 +598,18 @@ class SegmentDecomposer {
   // regrowth refusing cancelling pairs where the first fit needed one. Returns the error.
   double fit_velocity(PulseFit& fit, std::vector<Pulse>& pulses, std::size_t n, double onset_min,
                       double onset_max) {
-    double sse = fit.refine(pulses);
+    double sse = refine(fit, pulses);
     const int added = grow(fit, pulses, sse, n, onset_min, onset_max, false);
     if (added == 0) return sse;
     // The greedy steps moved neighbourhoods; now everything together.
-    sse = finish(fit, pulses, fit.refine(pulses));
+    sse = finish(fit, pulses, refine(fit, pulses));
     // A fit that needed a cancelling pair grows again from what is left, refusing such pairs.
     if (!vector_ || oversized(pulses) == pulses.size()) return sse;
     std::vector<Pulse> bounded = pulses;
     const int dropped = oversized_dropped_;
     double bounded_sse = drop_oversized(fit, bounded, sse);
     if (grow(fit, bounded, bounded_sse, n, onset_min, onset_max, true) > 0) {
-      bounded_sse = drop_oversized(fit, bounded, finish(fit, bounded, fit.refine(bounded)));
+      bounded_sse = drop_oversized(fit, bounded, finish(fit, bounded, refine(fit, bounded)));
     }
     // The bounded fit stands if it explains the window nearly as well (within three times the
     // error) and to the session's threshold; else the data need the pair (counted).
@@ -635,6 +662,7 @@ class SegmentDecomposer {
       p.onset_max_s = onset_max;
     }
     const std::vector<Pulse> start = pulses;
+    refined_.clear();
     unpenalised_best_.clear();
     unpenalised_best_cost_ = std::numeric_limits<double>::infinity();
     term_decided_ = false;
@@ -798,7 +826,7 @@ class SegmentDecomposer {
       const double to = std::max(small.onset_s + small.duration_s,
                                  pulses[host].onset_s + pulses[host].duration_s) +
                         o_.local_refine_s;
-      const Cost removed_cost = penalised_cost(fit, removed, fit.refine(removed, from, to));
+      const Cost removed_cost = penalised_cost(fit, removed, refine(fit, removed, from, to));
       if (decide(removed_cost.with_term >= cost.with_term,
                  removed_cost.without_term >= cost.without_term)) {
         continue;
@@ -812,13 +840,13 @@ class SegmentDecomposer {
 
   // Speed bells have positive areas; one that turned negative is removed and the rest refitted.
   double drop_negative(PulseFit& fit, std::vector<Pulse>& pulses, double sse, double free_from_s,
-                       double free_to_s) const {
+                       double free_to_s) {
     for (int round = 0; round < 4; ++round) {
       const auto bad = std::remove_if(pulses.begin(), pulses.end(),
                                       [](const Pulse& p) { return p.coef[0] <= 0.0; });
       if (bad == pulses.end()) break;
       pulses.erase(bad, pulses.end());
-      sse = fit.refine(pulses, free_from_s, free_to_s);
+      sse = refine(fit, pulses, free_from_s, free_to_s);
     }
     return sse;
   }
@@ -864,6 +892,12 @@ class SegmentDecomposer {
   int oversized_kept_ = 0;  // windows whose fit needs a pulse larger than the movement
   double window_from_s_ = 0.0, window_to_s_ = 0.0;  // the window being fitted
   double commit_before_s_ = 0.0;                    // and the onsets it commits
+  // The refines of the window's velocity fit: the span freed, the timings before and after.
+  struct Refined {
+    double free_from_s = 0.0, free_to_s = 0.0;
+    std::vector<Pulse> start, result;
+  };
+  std::vector<Refined> refined_;
   // The best candidate of the window's moves by their cost without the cancellation term.
   std::vector<Pulse> unpenalised_best_;
   double unpenalised_best_cost_ = std::numeric_limits<double>::infinity();
