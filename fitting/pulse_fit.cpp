@@ -234,6 +234,7 @@ void PulseFit::sample(const std::vector<Pulse>& pulses) {
   constexpr double kTaken = -3.0;  // a spare column moved out (never a timing)
   spare_.swap(cols_);
   cols_.resize(pulses.size() + (config_.constant_term ? 1 : 0));
+  last_place_.assign(cols_.size(), kResampled);
   std::vector<std::size_t> unmatched;
   for (std::size_t k = 0; k < pulses.size(); ++k) {
     const double t = pulses[k].onset_s, d = pulses[k].duration_s;
@@ -250,6 +251,7 @@ void PulseFit::sample(const std::vector<Pulse>& pulses) {
     }
     std::swap(cols_[k], spare_[j]);
     spare_[j].duration_s = kTaken;
+    last_place_[k] = j;
   }
   for (std::size_t k : unmatched) {
     // The storage of a column no longer needed (any one will do), so sampling rarely allocates.
@@ -274,15 +276,28 @@ void PulseFit::sample(const std::vector<Pulse>& pulses) {
 
 double PulseFit::solve_sampled(std::vector<Pulse>& pulses) {
   const std::size_t b = cols_.size();
+  // Two columns kept from the last solve, in the same order, have that solve's product (an LM
+  // trial moves only the pulses near its span): the same sums, not recomputed.
+  gram_last_.swap(gram_);
+  gram_diagonal_last_.swap(gram_diagonal_);
   gram_.resize(ix(b), ix(b));
+  gram_diagonal_.resize(b);
   rhs_.resize(ix(b), c_);
   for (std::size_t i = 0; i < b; ++i) {
+    const std::size_t last_i = last_place_[i];
     for (std::size_t j = i; j < b; ++j) {
-      // Velocity bells sorted by onset stop overlapping once one starts after the other ends.
-      const double g = dot(cols_[i], cols_[j]);
+      const std::size_t last_j = last_place_[j];
+      double g = 0.0;
+      if (last_i == kResampled || last_j == kResampled || last_i > last_j) {
+        // Velocity bells sorted by onset stop overlapping once one starts after the other ends.
+        g = dot(cols_[i], cols_[j]);
+      } else {
+        g = i == j ? gram_diagonal_last_[last_i] : gram_last_(ix(last_i), ix(last_j));
+      }
       gram_(ix(i), ix(j)) = g;
       gram_(ix(j), ix(i)) = g;
     }
+    gram_diagonal_[i] = gram_(ix(i), ix(i));
     for (int c = 0; c < c_; ++c) rhs_(ix(i), c) = cols_[i].y_dot[static_cast<std::size_t>(c)];
   }
   // A pulse that left the window has an empty column; the ridge keeps its coefficient at zero.

@@ -96,6 +96,12 @@ class PulseFit {
   std::vector<Column> cols_;   // the pulses, then the constant column if any
   std::vector<Column> spare_;  // the last sample's columns, reused where a timing recurs
   Eigen::MatrixXd gram_;
+  // The last solve's Gram matrix (its diagonal before the ridge apart) and, per column of this
+  // one, its place there or kResampled: products of kept columns are taken from it.
+  static constexpr std::size_t kResampled = static_cast<std::size_t>(-1);
+  Eigen::MatrixXd gram_last_;
+  std::vector<double> gram_diagonal_, gram_diagonal_last_;
+  std::vector<std::size_t> last_place_;
   Eigen::MatrixXd rhs_;
   Eigen::MatrixXd coef_;  // one row per column, one column per channel
   Eigen::LDLT<Eigen::MatrixXd> gram_ldlt_;
