@@ -62,6 +62,12 @@ target_include_directories(chaserig_experiments PUBLIC ${CHASERIG_SOURCE_ROOT})
 get_target_property(experiments_sources chaserig_experiments SOURCES)
 list(FILTER experiments_sources INCLUDE REGEX "^(command_.*|program|full_program|file_commands|exit_codes)\\.cpp$")
 chaserig_cold_code(${experiments_sources} main.cpp main_full.cpp)
+# Under a sanitizer the rest of the program's code builds at that level too (-O0, the same checks):
+# it ties the libraries together and does little work itself (the work is in fitting, acquisition
+# and the drivers, which keep -O1), and it is the largest library to compile.
+if(NOT CHASERIG_SANITIZE STREQUAL "")
+  target_compile_options(chaserig_experiments PRIVATE ${CHASERIG_COLD_LEVEL})
+endif()
 # toml++ (Debian's libtomlplusplus-dev) for study protocols, through its pkg-config file.
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(TOMLPLUSPLUS REQUIRED IMPORTED_TARGET tomlplusplus)
