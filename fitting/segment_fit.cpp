@@ -32,6 +32,12 @@ constexpr double kNoiseLevel = 2.0;
 // A fit without the cancellation term that leaves at most this share of the penalised fit's error
 // above the noise is the better fit even short of the noise (see fit_window).
 constexpr double kMisfitLeft = 0.1;
+
+// The product of two pulses' displacements (Pulse::coef is per channel, not a Vec3).
+double coef_dot(const Pulse& a, const Pulse& b) {
+  return a.coef[0] * b.coef[0] + a.coef[1] * b.coef[1] + a.coef[2] * b.coef[2];
+}
+
 // A pulse cut off by the recording's start or end is reported when at least this fraction of its
 // duration was recorded: a quarter shows the bell's curvature, which fixes its width and so its
 // size (synthetic sessions cut mid-reach: onset, duration and amplitude within a few per cent).
@@ -455,7 +461,7 @@ class SegmentDecomposer {
       const Pulse& a = pulses[k];
       const Pulse& b = pulses[k + 1];
       const double a_end = a.onset_s + a.duration_s, b_end = b.onset_s + b.duration_s;
-      const double along = a.coef[0] * b.coef[0] + a.coef[1] * b.coef[1] + a.coef[2] * b.coef[2];
+      const double along = coef_dot(a, b);
       if (a_end - b.onset_s <= 0.5 * std::min(a.duration_s, b.duration_s) || along <= 0.0) {
         ++k;
         continue;
@@ -558,9 +564,8 @@ class SegmentDecomposer {
     for (std::size_t k = 0; k + 1 < pulses.size(); ++k) {
       const Pulse& a = pulses[k];
       const Pulse& b = pulses[k + 1];
-      const double along = a.coef[0] * b.coef[0] + a.coef[1] * b.coef[1] + a.coef[2] * b.coef[2];
-      const double a2 = a.coef[0] * a.coef[0] + a.coef[1] * a.coef[1] + a.coef[2] * a.coef[2];
-      const double b2 = b.coef[0] * b.coef[0] + b.coef[1] * b.coef[1] + b.coef[2] * b.coef[2];
+      const double along = coef_dot(a, b);
+      const double a2 = coef_dot(a, a), b2 = coef_dot(b, b);
       if (a.onset_s + a.duration_s - b.onset_s <= 0.5 * b.duration_s ||
           a.duration_s <= b.duration_s || a.duration_s / kStretch < o_.min_duration_s ||
           (a2 >= b2 && along >= 0.0)) {
