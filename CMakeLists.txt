@@ -1,5 +1,5 @@
 # ChaseRig: one library per top-level folder, dependencies flowing one way:
-# fitting <- acquisition <- calibration <- stimulus <- experiments (the chaserig program).
+# fitting <- calibration <- acquisition <- stimulus <- experiments (the chaserig program).
 cmake_minimum_required(VERSION 3.25)
 project(chaserig VERSION 0.1.0 LANGUAGES C CXX)
 
