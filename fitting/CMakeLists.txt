@@ -21,6 +21,8 @@ add_library(chaserig_fitting
   pulse_fit.cpp
   decompose.cpp
   segment_fit.cpp
+  pulse_bounds.cpp
+  overlap_moves.cpp
   submovement_uncertainty.cpp
   stimulus_matching.cpp
   subject_features.cpp

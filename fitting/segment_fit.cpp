@@ -1,915 +1,470 @@
 // The windowed greedy fit of one segment (segment_fit.hpp): windows of window_s committed every
-// commit_s, pulses added while they beat the noise test, overlapping ones re-tried, oversized
-// dropped.
+// commit_s, pulses added while they beat the noise test, refitted where they overlap.
 #include "fitting/segment_fit.hpp"
 
 #include <algorithm>
-#include <array>
 #include <cmath>
 #include <limits>
 
 #include "fitting/min_jerk.hpp"
 #include "fitting/pulse_fit.hpp"
+#include "fitting/segment_decomposer.hpp"
 
 namespace chaserig::fitting {
 namespace {
 
 // A residual bump wider than this is usually two reaches merged; a shorter seed can still grow.
 constexpr double kMaxSeedDuration_s = 0.6;
-// A pulse overlapping one this many times its amplitude may be a patch over a local minimum.
-constexpr double kNestedRatio = 2.0;
-// Onsets this close to min_onset_spacing apart are pressed against the bound (see unpin).
-constexpr double kPinned_s = 1e-3;
-// A pulse overlapping its successor is tried this many times as long (see stretch_overlapping).
-constexpr double kStretch = 1.5;
-// Runs of this many strongly overlapping pulses make a window be fitted again without the
-// cancellation term (see fit_window). Runs of 3 catch fewer (benchmark, seeds 1-10 at 240 Hz /
-// 0.5 mm: worst duration R^2 of the paper set 0.93 against 0.97 with pairs, slow 0.83 against
-// 0.92) for 10-30 % less CPU.
-constexpr int kMinRun = 2;
 // A window is explained to the noise when its squared error is within this of the noise's.
 constexpr double kNoiseLevel = 2.0;
 // A fit without the cancellation term that leaves at most this share of the penalised fit's error
 // above the noise is the better fit even short of the noise (see fit_window).
 constexpr double kMisfitLeft = 0.1;
-
-// The product of two pulses' displacements (Pulse::coef is per channel, not a Vec3).
-double coef_dot(const Pulse& a, const Pulse& b) {
-  return a.coef[0] * b.coef[0] + a.coef[1] * b.coef[1] + a.coef[2] * b.coef[2];
-}
-
 // A pulse cut off by the recording's start or end is reported when at least this fraction of its
 // duration was recorded: a quarter shows the bell's curvature, which fixes its width and so its
 // size (synthetic sessions cut mid-reach: onset, duration and amplitude within a few per cent).
 constexpr double kMinSeenFraction = 0.25;
-// A reach reversed before it ends (its target jumped back) shows less than its amplitude: the
-// movement around a pulse may be this much smaller than it before it counts as larger.
-constexpr double kReversedReach = 1.2;
-// Rounds of dropping a pulse larger than the movement around it and refitting the rest.
-constexpr int kMaxOversizedDrops = 4;
 
 double bell(double t_s, double onset_s, double duration_s) {
   return min_jerk_velocity_shape((t_s - onset_s) / duration_s) / duration_s;
 }
 
-// A lower bound of the diameter of the segment's low-passed positions, within a few per cent of
-// it: their widest extent along 13 directions (axes, face and body diagonals), then the farthest
-// sample from an end of that widest extent. O(n) where the exact diameter is O(n^2).
-double movement_diameter(const std::vector<Vec3>& x) {
-  if (x.empty()) return 0.0;
-  constexpr double r2 = 0.70710678118654752, r3 = 0.57735026918962576;
-  const std::array<Vec3, 13> dirs{{{1, 0, 0},
-                                   {0, 1, 0},
-                                   {0, 0, 1},
-                                   {r2, r2, 0},
-                                   {r2, -r2, 0},
-                                   {r2, 0, r2},
-                                   {r2, 0, -r2},
-                                   {0, r2, r2},
-                                   {0, r2, -r2},
-                                   {r3, r3, r3},
-                                   {r3, r3, -r3},
-                                   {r3, -r3, r3},
-                                   {-r3, r3, r3}}};
-  double widest = 0.0;
-  std::size_t end = 0;
-  for (const Vec3& u : dirs) {
-    std::size_t lo = 0;
-    double least = dot(x[0], u), most = least;
-    for (std::size_t i = 1; i < x.size(); ++i) {
-      const double along = dot(x[i], u);
-      if (along < least) least = along, lo = i;
-      most = std::max(most, along);
-    }
-    if (most - least > widest) widest = most - least, end = lo;
+}  // namespace
+
+SegmentFit SegmentDecomposer::run() {
+  const std::size_t n = seg_.size();
+  const double dt = seg_.dt_s;
+  const auto window = static_cast<std::size_t>(std::lround(o_.window_s / dt)) + 1;
+  const auto stride =
+      std::max<std::size_t>(1, static_cast<std::size_t>(std::lround(o_.commit_s / dt)));
+  std::vector<Pulse> carry;
+  bool first = true;
+  for (std::size_t i0 = 0; i0 < n; i0 += stride) {
+    const bool last = seg_.end_s() - seg_.time_at(i0) <= o_.window_s + 0.5 * o_.commit_s;
+    const std::size_t i1 = last ? n : std::min(n, i0 + window);
+    fit_window(i0, i1, first, last, carry);
+    first = false;
+    if (last) break;
   }
-  for (const Vec3& q : x) widest = std::max(widest, norm(q - x[end]));
-  return widest;
+  // A window may keep a pulse starting a little before the previous window's last one.
+  std::stable_sort(out_.pulses.begin(), out_.pulses.end(),
+                   [](const FitPulse& a, const FitPulse& b) { return a.onset_s < b.onset_s; });
+  out_.error = total_error(out_.pulses, out_.truncated);
+  out_.oversized_dropped = oversized_dropped_;
+  out_.oversized_kept = oversized_kept_;
+  return out_;
 }
 
-class SegmentDecomposer {
- public:
-  SegmentDecomposer(const Segment& seg, const DecomposeOptions& o, double peak_speed,
-                    double min_gain, double sigma, double noise_var)
-      : seg_(seg),
-        o_(o),
-        vector_(o.method == Method::Vector),
-        channels_(vector_ ? 3 : 1),
-        peak2_(peak_speed * peak_speed),
-        min_gain_(min_gain),
-        sigma_(sigma),
-        noise_var_(noise_var),
-        cancellation_weight_(o.cancellation_weight),
-        movement_diameter_(movement_diameter(seg.filtered_position_m)) {}
+PulseFitConfig SegmentDecomposer::config(PulseBasis basis, int channels, bool constant) const {
+  PulseFitConfig c;
+  c.basis = basis;
+  c.channels = channels;
+  c.constant_term = constant;
+  c.min_duration_s = o_.min_duration_s;
+  c.max_duration_s = o_.max_duration_s;
+  c.min_spacing_s = o_.min_onset_spacing_s;
+  c.max_iterations = o_.max_iterations;
+  return c;
+}
 
-  SegmentFit run() {
-    const std::size_t n = seg_.size();
-    const double dt = seg_.dt_s;
-    const auto window = static_cast<std::size_t>(std::lround(o_.window_s / dt)) + 1;
-    const auto stride =
-        std::max<std::size_t>(1, static_cast<std::size_t>(std::lround(o_.commit_s / dt)));
-    std::vector<Pulse> carry;
-    std::vector<double> carry_area;
-    bool first = true;
-    for (std::size_t i0 = 0; i0 < n; i0 += stride) {
-      const bool last = seg_.end_s() - seg_.time_at(i0) <= o_.window_s + 0.5 * o_.commit_s;
-      const std::size_t i1 = last ? n : std::min(n, i0 + window);
-      fit_window(i0, i1, first, last, carry);
-      first = false;
-      if (last) break;
-    }
-    // A window may keep a pulse starting a little before the previous window's last one.
-    std::stable_sort(out_.pulses.begin(), out_.pulses.end(),
-                     [](const FitPulse& a, const FitPulse& b) { return a.onset_s < b.onset_s; });
-    out_.error = total_error(out_.pulses, out_.truncated);
-    out_.oversized_dropped = oversized_dropped_;
-    out_.oversized_kept = oversized_kept_;
-    return out_;
-  }
-
- private:
-  PulseFitConfig config(PulseBasis basis, int channels, bool constant) const {
-    PulseFitConfig c;
-    c.basis = basis;
-    c.channels = channels;
-    c.constant_term = constant;
-    c.min_duration_s = o_.min_duration_s;
-    c.max_duration_s = o_.max_duration_s;
-    c.min_spacing_s = o_.min_onset_spacing_s;
-    c.max_iterations = o_.max_iterations;
-    return c;
-  }
-
-  // Committed pulses that may still move at or after t (onset order; durations are bounded).
-  template <typename F>
-  void for_recent(double t_s, F&& f) const {
-    for (std::size_t k = out_.pulses.size(); k-- > 0;) {
-      if (out_.pulses[k].onset_s + o_.max_duration_s < t_s) break;
-      f(out_.pulses[k]);
+std::vector<double> SegmentDecomposer::velocity_data(std::size_t i0, std::size_t i1) const {
+  std::vector<double> y;
+  y.reserve((i1 - i0) * static_cast<std::size_t>(channels_));
+  for (std::size_t i = i0; i < i1; ++i) {
+    const double t = seg_.time_at(i);
+    if (vector_) {
+      Vec3 v = seg_.velocity_mps[i];
+      for_recent(t, [&](const FitPulse& p) {
+        v = v - bell(t, p.onset_s, p.duration_s) * p.displacement_m;
+      });
+      y.insert(y.end(), v.begin(), v.end());
+    } else {
+      double s = seg_.speed_mps[i];
+      for_recent(
+          t, [&](const FitPulse& p) { s -= p.speed_area_m * bell(t, p.onset_s, p.duration_s); });
+      y.push_back(s);
     }
   }
+  return y;
+}
 
-  std::vector<double> velocity_data(std::size_t i0, std::size_t i1) const {
-    std::vector<double> y;
-    y.reserve((i1 - i0) * static_cast<std::size_t>(channels_));
-    for (std::size_t i = i0; i < i1; ++i) {
-      const double t = seg_.time_at(i);
-      if (vector_) {
-        Vec3 v = seg_.velocity_mps[i];
-        for_recent(t, [&](const FitPulse& p) {
-          v = v - bell(t, p.onset_s, p.duration_s) * p.displacement_m;
-        });
-        y.insert(y.end(), v.begin(), v.end());
-      } else {
-        double s = seg_.speed_mps[i];
-        for_recent(
-            t, [&](const FitPulse& p) { s -= p.speed_area_m * bell(t, p.onset_s, p.duration_s); });
-        y.push_back(s);
-      }
+std::vector<double> SegmentDecomposer::position_data(std::size_t i0, std::size_t i1) const {
+  std::vector<double> y;
+  y.reserve((i1 - i0) * 3);
+  const double t0 = seg_.time_at(i0);
+  Vec3 settled{};  // committed pulses over before the window: a constant the offset absorbs
+  std::vector<const FitPulse*> running;
+  for (const FitPulse& p : out_.pulses) {
+    if (p.onset_s + p.duration_s < t0) {
+      settled = settled + p.displacement_m;
+    } else {
+      running.push_back(&p);
     }
-    return y;
   }
-
-  std::vector<double> position_data(std::size_t i0, std::size_t i1) const {
-    std::vector<double> y;
-    y.reserve((i1 - i0) * 3);
-    const double t0 = seg_.time_at(i0);
-    Vec3 settled{};  // committed pulses over before the window: a constant the offset absorbs
-    std::vector<const FitPulse*> running;
-    for (const FitPulse& p : out_.pulses) {
-      if (p.onset_s + p.duration_s < t0) {
-        settled = settled + p.displacement_m;
-      } else {
-        running.push_back(&p);
-      }
+  for (std::size_t i = i0; i < i1; ++i) {
+    const double t = seg_.time_at(i);
+    Vec3 x = seg_.position_m[i] - settled;
+    for (const FitPulse* p : running) {
+      x = x - min_jerk_position_shape((t - p->onset_s) / p->duration_s) * p->displacement_m;
     }
-    for (std::size_t i = i0; i < i1; ++i) {
-      const double t = seg_.time_at(i);
-      Vec3 x = seg_.position_m[i] - settled;
-      for (const FitPulse* p : running) {
-        x = x - min_jerk_position_shape((t - p->onset_s) / p->duration_s) * p->displacement_m;
-      }
-      y.insert(y.end(), x.begin(), x.end());
+    y.insert(y.end(), x.begin(), x.end());
+  }
+  return y;
+}
+
+// A new pulse centred on the largest residual, as wide as the residual's half-maximum span.
+bool SegmentDecomposer::seed(const PulseFit& fit, const std::vector<bool>& excluded,
+                             Pulse& p) const {
+  const std::vector<double> r = fit.residual();
+  const std::size_t n = fit.size();
+  const auto c = static_cast<std::size_t>(channels_);
+  std::size_t best = n;
+  double best_v = 0.0;
+  for (std::size_t i = 0; i < n; ++i) {
+    if (excluded[i]) continue;
+    double v = 0.0;
+    if (vector_) {
+      for (std::size_t k = 0; k < c; ++k) v += r[i * c + k] * r[i * c + k];
+    } else {
+      v = r[i] > 0.0 ? r[i] * r[i] : 0.0;  // a speed bell can only add speed
     }
-    return y;
-  }
-
-  // A new pulse centred on the largest residual, as wide as the residual's half-maximum span.
-  bool seed(const PulseFit& fit, const std::vector<bool>& excluded, Pulse& p) const {
-    const std::vector<double> r = fit.residual();
-    const std::size_t n = fit.size();
-    const auto c = static_cast<std::size_t>(channels_);
-    std::size_t best = n;
-    double best_v = 0.0;
-    for (std::size_t i = 0; i < n; ++i) {
-      if (excluded[i]) continue;
-      double v = 0.0;
-      if (vector_) {
-        for (std::size_t k = 0; k < c; ++k) v += r[i * c + k] * r[i * c + k];
-      } else {
-        v = r[i] > 0.0 ? r[i] * r[i] : 0.0;  // a speed bell can only add speed
-      }
-      if (v > best_v) {
-        best_v = v;
-        best = i;
-      }
+    if (v > best_v) {
+      best_v = v;
+      best = i;
     }
-    if (best == n) return false;
-    const double peak = std::sqrt(best_v);
-    const auto along = [&](std::size_t i) {
-      double v = 0.0;
-      for (std::size_t k = 0; k < c; ++k) v += r[i * c + k] * r[best * c + k];
-      return v / peak;
-    };
-    std::size_t lo = best, hi = best;
-    while (lo > 0 && along(lo - 1) > 0.5 * peak) --lo;
-    while (hi + 1 < n && along(hi + 1) > 0.5 * peak) ++hi;
-    // A minimum-jerk bell is above half its peak for 0.541 of its duration.
-    const double fwhm = static_cast<double>(hi - lo + 1) * seg_.dt_s;
-    p.duration_s = std::clamp(fwhm / 0.541, o_.min_duration_s,
-                              std::min(o_.max_duration_s, kMaxSeedDuration_s));
-    p.onset_s = std::clamp(fit.time_at(best) - 0.5 * p.duration_s, p.onset_min_s, p.onset_max_s);
-    return true;
   }
-
-  std::size_t sample_index(double t_s) const {
-    const double x =
-        std::clamp((t_s - seg_.t0_s) / seg_.dt_s, 0.0, static_cast<double>(seg_.size() - 1));
-    return static_cast<std::size_t>(x);
-  }
-
-  // Whether a pulse is larger than everything the hand did in the segment: no reach is, whatever
-  // its reversal.
-  bool larger_than_segment(const Pulse& p) const {
-    return std::hypot(p.coef[0], p.coef[1], p.coef[2]) - 3.0 * sigma_ > movement_diameter_;
-  }
-
-  // Whether a pulse is larger than the whole movement around it: kReversedReach times the
-  // diameter of the low-passed positions over [onset - max_duration, end + max_duration] (every
-  // pulse overlapping this one runs inside it) plus three noise sigmas. Such a pulse is cancelled
-  // by others, a pair trading amplitude that the data cannot tell from a smaller fit. (Its extent
-  // along its own direction would be too strict, and the diameter alone too: a reach reversed
-  // before it ends never shows its whole amplitude; the steep subject's seed 12 holds a 0.81 m
-  // reach in 0.77 m of movement.)
-  bool larger_than_movement(const Pulse& p) const {
-    const double amplitude = std::hypot(p.coef[0], p.coef[1], p.coef[2]);
-    if (larger_than_segment(p)) return true;
-    const double bound = amplitude / kReversedReach - 3.0 * sigma_;
-    if (bound <= 0.0) return false;
-    const std::size_t on = sample_index(p.onset_s), off = sample_index(p.onset_s + p.duration_s);
-    const auto& x = seg_.filtered_position_m;
-    if (norm(x[off] - x[on]) >= bound) return false;  // the usual case, cheaply
-    const std::size_t from = sample_index(p.onset_s - o_.max_duration_s);
-    const std::size_t to = sample_index(p.onset_s + p.duration_s + o_.max_duration_s);
-    // The farthest sample from the onset's, then the farthest from that one: a lower bound of
-    // the diameter that is nearly always it (two passes) ...
-    const auto farthest = [&](const Vec3& q) {
-      std::size_t best = from;
-      double best_d = -1.0;
-      for (std::size_t i = from; i <= to; ++i) {
-        const Vec3 d = x[i] - q;
-        const double d2 = dot(d, d);
-        if (d2 > best_d) best_d = d2, best = i;
-      }
-      return best;
-    };
-    const std::size_t far = farthest(x[on]);
-    if (norm(x[farthest(x[far])] - x[far]) >= bound) return false;
-    // ... and the pairs of every fourth sample (a few ms apart) give it where that is not enough.
-    const double bound2 = bound * bound;
-    for (std::size_t i = from; i <= to; i += 4) {
-      for (std::size_t j = i + 4; j <= to; j += 4) {
-        const Vec3 d = x[j] - x[i];
-        if (dot(d, d) >= bound2) return false;
-      }
-    }
-    return true;
-  }
-
-  // The largest pulse larger than the movement around it, or pulses.size() if none is. Only the
-  // pulses this window commits are judged, and of them not one whose middle lies outside the
-  // window: only one flank of it is seen, so its size is unknown (it is cut off by the
-  // recording); a pulse the next window refits is judged there.
-  std::size_t oversized(const std::vector<Pulse>& pulses) const {
-    std::size_t worst = pulses.size();
-    double worst_amplitude = 0.0;
-    for (std::size_t k = 0; k < pulses.size(); ++k) {
-      const double middle = pulses[k].onset_s + 0.5 * pulses[k].duration_s;
-      if (middle < window_from_s_ || middle > window_to_s_ ||
-          pulses[k].onset_s >= commit_before_s_) {
-        continue;
-      }
-      const double amplitude = std::hypot(pulses[k].coef[0], pulses[k].coef[1], pulses[k].coef[2]);
-      if (amplitude > worst_amplitude && larger_than_movement(pulses[k])) {
-        worst_amplitude = amplitude;
-        worst = k;
-      }
-    }
-    return worst;
-  }
-
-  // Drops pulses larger than the movement around them, largest first, refitting the rest.
-  double drop_oversized(PulseFit& fit, std::vector<Pulse>& pulses, double sse,
-                        double free_from_s = -1e300, double free_to_s = 1e300, bool count = true) {
-    if (!vector_) return sse;
-    for (int round = 0; round < kMaxOversizedDrops; ++round) {
-      const std::size_t k = oversized(pulses);
-      if (k == pulses.size()) break;
-      pulses.erase(pulses.begin() + static_cast<std::ptrdiff_t>(k));
-      sse = refine(fit, pulses, free_from_s, free_to_s);
-      if (count) ++oversized_dropped_;
-    }
-    return sse;
-  }
-
-  // The window's velocity fit refined from `pulses` (PulseFit::refine), or its result again where
-  // the same timings were refined over the same span before: the refit without the cancellation
-  // term repeats the search with it up to the first step the term decided, and with it every
-  // refine. One solve of the result restores the fit's state (its residual, coefficients and
-  // cancellation are those of its last solve).
-  double refine(PulseFit& fit, std::vector<Pulse>& pulses, double free_from_s = -1e300,
-                double free_to_s = 1e300) {
-    const auto same_timings = [&](const std::vector<Pulse>& a) {
-      return std::equal(a.begin(), a.end(), pulses.begin(), pulses.end(),
-                        [](const Pulse& p, const Pulse& q) {
-                          return p.onset_s == q.onset_s && p.duration_s == q.duration_s &&
-                                 p.onset_min_s == q.onset_min_s && p.onset_max_s == q.onset_max_s;
-                        });
-    };
-    for (const Refined& r : refined_) {
-      if (r.free_from_s == free_from_s && r.free_to_s == free_to_s && same_timings(r.start)) {
-        pulses = r.result;
-        return fit.solve(pulses);
-      }
-    }
-    Refined r{free_from_s, free_to_s, pulses, {}};
-    const double sse = fit.refine(pulses, free_from_s, free_to_s);
-    r.result = pulses;
-    refined_.push_back(std::move(r));
-    return sse;
-  }
-
-  double objective(const PulseFit& fit, double sse) const {
-    return vector_ ? sse + cancellation_weight_ * fit.cancellation() : sse;
-  }
-
-  // A decision of the search: `by_objective` is taken, and noted when the same test by the
-  // squared error alone (`by_error`) goes otherwise. Where none does, the search without the
-  // cancellation term would retrace this one step for step (the refine and the solves see the
-  // same timings), so fit_window need not run it.
-  bool decide(bool by_objective, bool by_error) {
-    if (by_objective != by_error) term_decided_ = true;
-    return by_objective;
-  }
-
-  // A fit's penalised cost: the objective plus min_gain per pulse (the greedy's acceptance test),
-  // and the same without the cancellation term, which the search without it would compare.
-  struct Cost {
-    double with_term = 0.0;
-    double without_term = 0.0;
+  if (best == n) return false;
+  const double peak = std::sqrt(best_v);
+  const auto along = [&](std::size_t i) {
+    double v = 0.0;
+    for (std::size_t k = 0; k < c; ++k) v += r[i * c + k] * r[best * c + k];
+    return v / peak;
   };
-  Cost cost_of(const PulseFit& fit, double sse, std::size_t pulses) const {
-    const double count_cost = min_gain_ * static_cast<double>(pulses);
-    return {objective(fit, sse) + count_cost, sse + count_cost};
-  }
-  bool lower(const Cost& a, const Cost& b) {
-    return decide(a.with_term < b.with_term, a.without_term < b.without_term);
-  }
+  std::size_t lo = best, hi = best;
+  while (lo > 0 && along(lo - 1) > 0.5 * peak) --lo;
+  while (hi + 1 < n && along(hi + 1) > 0.5 * peak) ++hi;
+  // A minimum-jerk bell is above half its peak for 0.541 of its duration.
+  const double fwhm = static_cast<double>(hi - lo + 1) * seg_.dt_s;
+  p.duration_s =
+      std::clamp(fwhm / 0.541, o_.min_duration_s, std::min(o_.max_duration_s, kMaxSeedDuration_s));
+  p.onset_s = std::clamp(fit.time_at(best) - 0.5 * p.duration_s, p.onset_min_s, p.onset_max_s);
+  return true;
+}
 
-  // The cost a move's candidate is judged by, for the fit's last solve, of `cand`. A candidate of
-  // the search with the cancellation term is also kept when it is the best so far without the
-  // term: a true reversal the term refuses may be found by a move there, never by the refit
-  // without it (see fit_window).
-  Cost penalised_cost(const PulseFit& fit, const std::vector<Pulse>& cand, double sse) {
-    const Cost cost = cost_of(fit, sse, cand.size());
-    if (vector_ && cancellation_weight_ > 0.0 && cost.without_term < unpenalised_best_cost_) {
-      unpenalised_best_cost_ = cost.without_term;
-      unpenalised_best_ = cand;
-    }
-    return cost;
-  }
-
-  // The greedy search: pulses added one at a time where the residual is largest while each pays
-  // its noise penalty. `bounded`: a candidate needing a pulse larger than the movement around it
-  // loses that pulse (so it does not grow, and counts as a miss). Returns the number added.
-  int grow(PulseFit& fit, std::vector<Pulse>& pulses, double& sse, std::size_t n, double onset_min,
-           double onset_max, bool bounded) {
-    const double t0 = fit.time_at(0);
-    double obj = objective(fit, sse);
-    // E_normalized of this window: sum of squares * dt / (length * peak^2).
-    const double scale = static_cast<double>(n) * peak2_;
-    std::vector<bool> excluded(n, false);
-    int rejected = 0, added = 0;
-    while (added < o_.max_pulses_per_window) {
-      const double e_normalized = sse / scale;
-      if (e_normalized <= o_.window_threshold) break;
-      // Two misses end the search; while the error is still gross (an RMS error above ~3% of the
-      // peak speed, as on movements cut off by the end of a recording), two more seeds are tried.
-      if (rejected >= (e_normalized > 1e-3 ? 4 : 2)) break;
-      Pulse s;
-      s.onset_min_s = onset_min;
-      s.onset_max_s = onset_max;
-      if (!seed(fit, excluded, s)) break;
-      std::vector<Pulse> cand = pulses;
-      cand.push_back(s);
-      const double from = s.onset_s - o_.local_refine_s;
-      const double to = s.onset_s + s.duration_s + o_.local_refine_s;
-      double cand_sse = refine(fit, cand, from, to);
-      if (!vector_) cand_sse = drop_negative(fit, cand, cand_sse, from, to);
-      if (bounded) cand_sse = drop_oversized(fit, cand, cand_sse, from, to, false);
-      const double cand_obj = objective(fit, cand_sse);
-      if (cand.size() <= pulses.size() ||
-          decide(obj - cand_obj < min_gain_, sse - cand_sse < min_gain_)) {
-        // Not worth a pulse here: look elsewhere once more, then stop.
-        const auto a =
-            static_cast<std::size_t>(std::max(0.0, std::floor((s.onset_s - t0) / seg_.dt_s)));
-        const auto b = static_cast<std::size_t>(
-            std::max(0.0, std::ceil((s.onset_s + s.duration_s - t0) / seg_.dt_s)));
-        for (std::size_t i = a; i < std::min(b, excluded.size()); ++i) excluded[i] = true;
-        ++rejected;
-        fit.solve(pulses);
-        continue;
-      }
-      pulses = std::move(cand);
-      sse = cand_sse;
-      obj = cand_obj;
-      rejected = 0;
-      ++added;
-    }
-    return added;
-  }
-
-  // After the greedy steps: speed bells that turned negative go, nested patches are simplified.
-  double finish(PulseFit& fit, std::vector<Pulse>& pulses, double sse) {
-    if (!vector_) return drop_negative(fit, pulses, sse, -1e300, 1e300);
-    sse = simplify(fit, pulses, sse);
-    if (!o_.refit_overlaps) return sse;
-    sse = stretch_overlapping(fit, pulses, unpin(fit, pulses, sse));
-    sse = shrink_overlapping(fit, pulses, sse);
-    return merge_overlapping(fit, pulses, sse);
-  }
-
-  // A long reach overlapped by the next one can also settle as two pulses in its direction, the
-  // first cut short where the second takes over (its seed stopped at the neighbour's rise). Each
-  // pulse overlapping its successor by more than half the shorter, in a direction within 90
-  // degrees of it, is tried merged with it into one pulse over both spans, the neighbourhood
-  // refitted; it stands when it lowers the penalised cost (the greedy's acceptance test).
-  double merge_overlapping(PulseFit& fit, std::vector<Pulse>& pulses, double sse) {
-    Cost cost = cost_of(fit, sse, pulses.size());
-    bool tried = false;
-    for (std::size_t k = 0; k + 1 < pulses.size();) {
-      const Pulse& a = pulses[k];
-      const Pulse& b = pulses[k + 1];
-      const double a_end = a.onset_s + a.duration_s, b_end = b.onset_s + b.duration_s;
-      const double along = coef_dot(a, b);
-      if (a_end - b.onset_s <= 0.5 * std::min(a.duration_s, b.duration_s) || along <= 0.0) {
-        ++k;
-        continue;
-      }
-      std::vector<Pulse> cand = pulses;
-      cand[k].duration_s =
-          std::clamp(std::max(a_end, b_end) - a.onset_s, o_.min_duration_s, o_.max_duration_s);
-      cand.erase(cand.begin() + static_cast<std::ptrdiff_t>(k) + 1);
-      const double from = a.onset_s - o_.local_refine_s;
-      const double to = std::max(a_end, b_end) + o_.local_refine_s;
-      const Cost c = penalised_cost(fit, cand, refine(fit, cand, from, to));
-      tried = true;
-      if (lower(c, cost)) {
-        cost = c;
-        pulses = std::move(cand);
-      } else {
-        ++k;
-      }
-    }
-    return tried ? fit.solve(pulses) : sse;  // the fit last solved a candidate
-  }
-
-  // Pulses pressed against each other at min_onset_spacing are a search stopped by the bound,
-  // not a fit (a run of them 80 ms apart patches two or three overlapping reaches). Of each such
-  // pair, removing either is tried, its neighbourhood refitted; the better stands when it lowers
-  // the penalised cost (the greedy's acceptance test).
-  double unpin(PulseFit& fit, std::vector<Pulse>& pulses, double sse) {
-    Cost cost = cost_of(fit, sse, pulses.size());
-    bool tried = false;
-    for (std::size_t k = 1; k < pulses.size();) {
-      if (pulses[k].onset_s - pulses[k - 1].onset_s > o_.min_onset_spacing_s + kPinned_s) {
-        ++k;
-        continue;
-      }
-      const double from = pulses[k - 1].onset_s - o_.local_refine_s;
-      const double to = std::max(pulses[k - 1].onset_s + pulses[k - 1].duration_s,
-                                 pulses[k].onset_s + pulses[k].duration_s) +
-                        o_.local_refine_s;
-      std::vector<Pulse> best;
-      for (const std::size_t drop : {k - 1, k}) {
-        std::vector<Pulse> cand = pulses;
-        cand.erase(cand.begin() + static_cast<std::ptrdiff_t>(drop));
-        const Cost c = penalised_cost(fit, cand, refine(fit, cand, from, to));
-        if (lower(c, cost)) cost = c, best = std::move(cand);
-      }
-      tried = true;
-      if (best.empty()) {
-        ++k;
-      } else {
-        pulses = std::move(best);
-        k = std::max<std::size_t>(1, k - 1);
-      }
-    }
-    return tried ? fit.solve(pulses) : sse;  // the fit last solved a candidate
-  }
-
-  // A long reach overlapped by the next one seeds narrow (the residual's half-maximum span ends
-  // where the next begins) and can settle short, its tail patched by small pulses. Each pulse
-  // overlapping its successor by more than half the shorter is tried kStretch times as long,
-  // alone and without that successor, its neighbourhood refitted; the best stands when it lowers
-  // the penalised cost (the greedy's acceptance test).
-  double stretch_overlapping(PulseFit& fit, std::vector<Pulse>& pulses, double sse) {
-    Cost cost = cost_of(fit, sse, pulses.size());
-    for (std::size_t k = 0; k + 1 < pulses.size(); ++k) {
-      const Pulse& a = pulses[k];
-      const Pulse& b = pulses[k + 1];
-      if (a.onset_s + a.duration_s - b.onset_s <= 0.5 * std::min(a.duration_s, b.duration_s) ||
-          a.duration_s * kStretch > o_.max_duration_s) {
-        continue;
-      }
-      const double from = a.onset_s - o_.local_refine_s;
-      const double to = a.onset_s + a.duration_s * kStretch + o_.local_refine_s;
-      std::vector<Pulse> best;
-      for (const bool drop_next : {false, true}) {
-        std::vector<Pulse> cand = pulses;
-        cand[k].duration_s *= kStretch;
-        if (drop_next) cand.erase(cand.begin() + static_cast<std::ptrdiff_t>(k) + 1);
-        const Cost c = penalised_cost(fit, cand, refine(fit, cand, from, to));
-        if (lower(c, cost)) cost = c, best = std::move(cand);
-      }
-      if (!best.empty()) pulses = std::move(best);
-    }
-    return fit.solve(pulses);  // the fit last solved a candidate, perhaps a refused one
-  }
-
-  // A correction just before a larger reach, or before one in the opposite direction, can settle
-  // too long: its tail runs under the successor and trades displacement with it, an equally good
-  // fit (or a local minimum: sluggish seed 10 at 100 Hz, a 1.5 cm correction of 0.45 s fitted as
-  // 3.7 cm over 0.8 s against an opposite pulse). Each pulse longer than its successor and
-  // covering more than half of it, smaller than it or opposed to it, is tried 1 / kStretch as
-  // long, its neighbourhood refitted, and where they are opposed also without the successor (flat
-  // seed 7: reaches of 0.6 and 0.5 s at 10.41 and 10.75 s fitted as a 0.87 s pulse of twice the
-  // first's amplitude, cancelled by an opposite one between them). The better stands when it
-  // lowers the penalised cost without raising the error by more than one pulse's noise gain: the
-  // shorter fit explains the data as well and cancels less; one that only trades error for less
-  // cancellation would break up true reversals.
-  double shrink_overlapping(PulseFit& fit, std::vector<Pulse>& pulses, double sse) {
-    Cost cost = cost_of(fit, sse, pulses.size());
-    bool tried = false;
-    for (std::size_t k = 0; k + 1 < pulses.size(); ++k) {
-      const Pulse& a = pulses[k];
-      const Pulse& b = pulses[k + 1];
-      const double along = coef_dot(a, b);
-      const double a2 = coef_dot(a, a), b2 = coef_dot(b, b);
-      if (a.onset_s + a.duration_s - b.onset_s <= 0.5 * b.duration_s ||
-          a.duration_s <= b.duration_s || a.duration_s / kStretch < o_.min_duration_s ||
-          (a2 >= b2 && along >= 0.0)) {
-        continue;
-      }
-      const double from = a.onset_s - o_.local_refine_s;
-      const double to = a.onset_s + a.duration_s + o_.local_refine_s;
-      std::vector<Pulse> best;
-      double best_sse = sse;
-      for (const bool drop_next : {false, true}) {
-        if (drop_next && along >= 0.0) break;
-        std::vector<Pulse> cand = pulses;
-        cand[k].duration_s /= kStretch;
-        if (drop_next) cand.erase(cand.begin() + static_cast<std::ptrdiff_t>(k) + 1);
-        const double cand_sse = refine(fit, cand, from, to);
-        const Cost c = penalised_cost(fit, cand, cand_sse);
-        tried = true;
-        const bool close = cand_sse <= sse + min_gain_;
-        if (decide(c.with_term < cost.with_term && close,
-                   c.without_term < cost.without_term && close)) {
-          cost = c;
-          best_sse = cand_sse;
-          best = std::move(cand);
-        }
-      }
-      if (!best.empty()) {
-        sse = best_sse;
-        pulses = std::move(best);
-      }
-    }
-    return tried ? fit.solve(pulses) : sse;  // the fit last solved a candidate
-  }
-
-  // The window's velocity fit from the carried pulses: greedy growth, simplification, and a
-  // regrowth refusing cancelling pairs where the first fit needed one. Returns the error.
-  double fit_velocity(PulseFit& fit, std::vector<Pulse>& pulses, std::size_t n, double onset_min,
-                      double onset_max) {
-    double sse = refine(fit, pulses);
-    const int added = grow(fit, pulses, sse, n, onset_min, onset_max, false);
-    if (added == 0) return sse;
-    // The greedy steps moved neighbourhoods; now everything together.
-    sse = finish(fit, pulses, refine(fit, pulses));
-    // A fit that needed a cancelling pair grows again from what is left, refusing such pairs.
-    if (!vector_ || oversized(pulses) == pulses.size()) return sse;
-    std::vector<Pulse> bounded = pulses;
-    const int dropped = oversized_dropped_;
-    double bounded_sse = drop_oversized(fit, bounded, sse);
-    if (grow(fit, bounded, bounded_sse, n, onset_min, onset_max, true) > 0) {
-      bounded_sse = drop_oversized(fit, bounded, finish(fit, bounded, refine(fit, bounded)));
-    }
-    // The bounded fit stands if it explains the window nearly as well (within three times the
-    // error) and to the session's threshold; else the data need the pair (counted).
-    if (bounded_sse <= 3.0 * sse &&
-        bounded_sse / (static_cast<double>(n) * peak2_) <= o_.threshold) {
-      pulses = std::move(bounded);
-      return bounded_sse;
-    }
-    oversized_dropped_ = dropped;
-    ++oversized_kept_;
-    return fit.solve(pulses);
-  }
-
-  // Whether kMinRun consecutive pulses each overlap the next by more than half the shorter one:
-  // the patchwork a penalised fit puts where the data want a cancelling pair.
-  static bool has_overlapping_run(const std::vector<Pulse>& pulses) {
-    int run = 1;
-    for (std::size_t k = 1; k < pulses.size(); ++k) {
-      const Pulse& a = pulses[k - 1];
-      const Pulse& b = pulses[k];
-      const double overlap = a.onset_s + a.duration_s - b.onset_s;
-      run = overlap > 0.5 * std::min(a.duration_s, b.duration_s) ? run + 1 : 1;
-      if (run >= kMinRun) return true;
-    }
-    return false;
-  }
-
-  void fit_window(std::size_t i0, std::size_t i1, bool first, bool last,
-                  std::vector<Pulse>& carry) {
-    const double t0 = seg_.time_at(i0), t1 = seg_.time_at(i1 - 1);
-    window_from_s_ = t0;
-    window_to_s_ = t1;
-    commit_before_s_ = last ? std::numeric_limits<double>::infinity() : t0 + o_.commit_s;
-    // A window may start a pulse a little before its first sample (a reach the previous window
-    // left uncommitted), but no closer to a committed one than min_onset_spacing: else it fits
-    // again, in pieces, what that pulse explains (onsets 30 ms apart at window boundaries).
-    double onset_min = first ? t0 - 0.5 * o_.max_duration_s : t0 - 0.1;
-    if (!out_.pulses.empty()) {
-      double committed = -std::numeric_limits<double>::infinity();
-      for_recent(t0, [&](const FitPulse& p) { committed = std::max(committed, p.onset_s); });
-      onset_min = std::max(onset_min, committed + o_.min_onset_spacing_s);
-      for (const Pulse& p : carry) onset_min = std::min(onset_min, p.onset_s);
-    }
-    const double onset_max = t1 - 0.05;
-    PulseFit fit(t0, seg_.dt_s, velocity_data(i0, i1),
-                 config(PulseBasis::Velocity, channels_, false));
-    std::vector<Pulse> pulses = carry;
-    for (Pulse& p : pulses) {
-      p.onset_min_s = onset_min;
-      p.onset_max_s = onset_max;
-    }
-    const std::vector<Pulse> start = pulses;
-    refined_.clear();
-    unpenalised_best_.clear();
-    unpenalised_best_cost_ = std::numeric_limits<double>::infinity();
-    term_decided_ = false;
-    const int dropped_before = oversized_dropped_, kept_before = oversized_kept_;
-    const double sse = fit_velocity(fit, pulses, i1 - i0, onset_min, onset_max);
-    // The cancellation term keeps spurious cancelling pairs out, but where a target jumps back
-    // mid-reach the true pulses are such a pair, and the penalised search patches them with a
-    // run of small, strongly overlapping pulses instead. There the window is fitted again without
-    // the term, and that fit stands if it has the lower noise-penalised error (the greedy's own
-    // acceptance test without the term, and a margin below), explains the window to the noise
-    // (where the movement is not minimum-jerk, as in real drawing, pairs would cancel to fit its
-    // shape) or removes all but kMisfitLeft of the penalised fit's error above it (where the
-    // penalised search stopped far from the data: quick subject at 360 Hz, seed 34, a run of
-    // reversals at 26.5-27.3 s left at 220 times the noise, the fit without the term at 3.8), has
-    // no pulse larger than the movement around it and none cut by the recording's start or end.
-    // A pulse larger than the movement around it (but not than the segment's) is allowed when
-    // that fit explains the window to the noise and the penalised one does not: the data then
-    // need the pair (sluggish seed 20: reaches of 0.47 m and 0.62 m out and back at 37.4 s, left
-    // by the penalised fit at twice the noise, refitted at 1.08 times it, refused by the bound).
-    if (vector_ && o_.refit_overlaps && o_.cancellation_weight > 0.0 &&
-        has_overlapping_run(pulses)) {
-      const int dropped = oversized_dropped_, kept = oversized_kept_;
-      // Only a search the term steered can end elsewhere without it (the 10-minute session of
-      // the speed benchmark: 57 of the 91 windows refitted; the others repeated the fit).
-      std::vector<Pulse> plain = pulses;
-      double plain_sse = sse;
-      if (term_decided_) {
-        plain = start;
-        cancellation_weight_ = 0.0;
-        plain_sse = fit_velocity(fit, plain, i1 - i0, onset_min, onset_max);
-        cancellation_weight_ = o_.cancellation_weight;
-      } else {
-        // The term decided nothing: the fit without it is this one, with the same oversized
-        // pulses dropped or kept (counted again, as its own run would count them).
-        oversized_dropped_ += dropped - dropped_before;
-        oversized_kept_ += kept - kept_before;
-      }
-      // A move of the search with the term may have found what the refit without it misses: a
-      // reversal whose pair the term refused (paper seed 13: reaches of 0.32 m out and back 0.18 s
-      // apart at 20.3 s, found by stretching the first, refitted as a patchwork of four without
-      // the term). The best such candidate stands in for that refit where it has the lower cost
-      // and no more pulses than either fit: with more, it may be a patchwork the term kept out.
-      const auto penalised = [&](double e, std::size_t count) {
-        return e + min_gain_ * static_cast<double>(count);
-      };
-      if (!unpenalised_best_.empty() &&
-          unpenalised_best_.size() <= std::min(pulses.size(), plain.size()) &&
-          unpenalised_best_cost_ < penalised(plain_sse, plain.size())) {
-        plain = unpenalised_best_;
-        plain_sse = fit.solve(plain);
-      }
-      // Of a pulse cut by the recording only part is seen, and a cancelling partner could
-      // inflate it unchecked (oversized() cannot judge it).
-      const auto partial = [&](const Pulse& p) {
-        return (first && p.onset_s < t0) || (last && p.onset_s + p.duration_s > t1);
-      };
-      const double noise_sse = static_cast<double>((i1 - i0) * channels_) * noise_var_;
-      // With no fewer pulses, the fit without the term must win by one pulse's noise gain: errors
-      // closer than fitting noise gives are the same fit to the data, and then the one that
-      // cancels less stands (flat seed 18: a 1.5 cm correction of 0.55 s before a 29 cm reach
-      // fitted as 0.82 s and 2.7 cm, 4e-5 lower in error where min_gain is 5e-3).
-      const double margin = plain.size() < pulses.size() ? 0.0 : min_gain_;
-      if (penalised(plain_sse, plain.size()) + margin < penalised(sse, pulses.size()) &&
-          (plain_sse <= kNoiseLevel * noise_sse ||
-           plain_sse - noise_sse <= kMisfitLeft * (sse - noise_sse)) &&
-          (oversized(plain) == plain.size() ||
-           (plain_sse <= kNoiseLevel * noise_sse && sse > kNoiseLevel * noise_sse &&
-            std::none_of(plain.begin(), plain.end(),
-                         [&](const Pulse& p) { return larger_than_segment(p); }))) &&
-          std::none_of(plain.begin(), plain.end(), partial)) {
-        pulses = std::move(plain);
-      } else {
-        oversized_dropped_ = dropped;
-        oversized_kept_ = kept;
-        fit.solve(pulses);  // the coefficients below are read from the fit's last solve
-      }
-    }
-
-    std::vector<double> area(pulses.size());
-    for (std::size_t k = 0; k < pulses.size(); ++k) area[k] = pulses[k].coef[0];
-    if (!pulses.empty()) {
-      PulseFit pos(t0, seg_.dt_s, position_data(i0, i1), config(PulseBasis::Position, 3, true));
-      if (vector_ && o_.refine_positions) {
-        // The positions' drift and offsets can pull the timings into a cancelling pair again;
-        // then the velocity fit's timings stand and only the displacements come from positions.
-        const std::vector<Pulse> velocity_fit = pulses;
-        pos.refine(pulses);
-        if (oversized(pulses) < pulses.size()) {
-          pulses = velocity_fit;
-          pos.solve(pulses);
-          if (oversized(pulses) < pulses.size()) pulses = velocity_fit;
-        }
-      } else if (!vector_) {
-        pos.solve(pulses);  // eq. 8-9: displacements for the speed fit's timings
-      }
-    }
-    const double commit_before = commit_before_s_;
-    carry.clear();
-    for (std::size_t k = 0; k < pulses.size(); ++k) {
-      const Pulse& p = pulses[k];
-      if (p.onset_s >= commit_before) {
-        carry.push_back(p);
-        continue;
-      }
-      FitPulse f;
-      f.onset_s = p.onset_s;
-      f.duration_s = p.duration_s;
-      f.displacement_m = {p.coef[0], p.coef[1], p.coef[2]};
-      f.speed_area_m = vector_ ? norm(f.displacement_m) : area[k];
-      // A pulse cut off by the start or end of the recording is a partial pulse (onset before
-      // the first sample or end after the last), reported like any other. Only when less than
-      // kMinSeenFraction of its duration was recorded is its size unknown (such a sliver of a
-      // flank may fit as metres): then it explains the samples but is not reported.
-      const double seen = std::min(p.onset_s + p.duration_s, last ? t1 : 1e300) -
-                          std::max(p.onset_s, first ? t0 : -1e300);
-      const bool sliver = seen < kMinSeenFraction * p.duration_s;
-      (sliver ? out_.truncated : out_.pulses).push_back(f);
-    }
-  }
-
-  // Greedy additions can settle where a small pulse nested in larger ones props up a mis-sized
-  // neighbour: two reaches fitted as one plus small patches, or a reach cut short and completed by
-  // patches. Each nested pulse, smallest first, is removed and its neighbourhood refitted when
-  // that does not raise the penalised cost: the objective plus min_gain per pulse, which is the
-  // greedy's own acceptance test.
-  double simplify(PulseFit& fit, std::vector<Pulse>& pulses, double sse) {
-    const auto amplitude = [](const Pulse& p) {
-      return std::hypot(p.coef[0], p.coef[1], p.coef[2]);
-    };
-    const std::size_t none = pulses.size() + 1;  // pulses only shrink, so this stays out of range
-    // The largest pulse that is kNestedRatio times q's amplitude and covers half of q, or none.
-    const auto host_of = [&](std::size_t j) {
-      const Pulse& q = pulses[j];
-      std::size_t host = none;
-      for (std::size_t i = 0; i < pulses.size(); ++i) {
-        const Pulse& p = pulses[i];
-        const double overlap = std::min(p.onset_s + p.duration_s, q.onset_s + q.duration_s) -
-                               std::max(p.onset_s, q.onset_s);
-        if (i == j || amplitude(p) < kNestedRatio * amplitude(q) || overlap < 0.5 * q.duration_s) {
-          continue;
-        }
-        if (host == none || amplitude(p) > amplitude(pulses[host])) host = i;
-      }
-      return host;
-    };
-    Cost cost = cost_of(fit, sse, pulses.size());
-    std::vector<double> tried;  // onsets of pulses already tried since the last removal
-    for (int moves = 0; moves < 2 * static_cast<int>(pulses.size()) + 4; ++moves) {
-      std::size_t pick = none, host = none;
-      for (std::size_t j = 0; j < pulses.size(); ++j) {
-        if (std::find(tried.begin(), tried.end(), pulses[j].onset_s) != tried.end()) continue;
-        if (pick != none && amplitude(pulses[j]) >= amplitude(pulses[pick])) continue;
-        if (const std::size_t h = host_of(j); h != none) pick = j, host = h;
-      }
-      if (pick == none) break;
-      const Pulse small = pulses[pick];
-      tried.push_back(small.onset_s);
-      std::vector<Pulse> removed = pulses;
-      removed.erase(removed.begin() + static_cast<std::ptrdiff_t>(pick));
-      const double from = std::min(small.onset_s, pulses[host].onset_s) - o_.local_refine_s;
-      const double to = std::max(small.onset_s + small.duration_s,
-                                 pulses[host].onset_s + pulses[host].duration_s) +
-                        o_.local_refine_s;
-      const Cost removed_cost = penalised_cost(fit, removed, refine(fit, removed, from, to));
-      if (decide(removed_cost.with_term >= cost.with_term,
-                 removed_cost.without_term >= cost.without_term)) {
-        continue;
-      }
-      cost = removed_cost;
-      pulses = std::move(removed);
-      tried.clear();
-    }
-    return fit.solve(pulses);  // the fit last solved a candidate, perhaps a refused one
-  }
-
-  // Speed bells have positive areas; one that turned negative is removed and the rest refitted.
-  double drop_negative(PulseFit& fit, std::vector<Pulse>& pulses, double sse, double free_from_s,
-                       double free_to_s) {
-    for (int round = 0; round < 4; ++round) {
-      const auto bad = std::remove_if(pulses.begin(), pulses.end(),
-                                      [](const Pulse& p) { return p.coef[0] <= 0.0; });
-      if (bad == pulses.end()) break;
-      pulses.erase(bad, pulses.end());
-      sse = refine(fit, pulses, free_from_s, free_to_s);
-    }
-    return sse;
-  }
-
-  double total_error(std::vector<FitPulse> pulses, const std::vector<FitPulse>& extra) const {
-    pulses.insert(pulses.end(), extra.begin(), extra.end());
-    std::sort(pulses.begin(), pulses.end(),
-              [](const FitPulse& a, const FitPulse& b) { return a.onset_s < b.onset_s; });
-    double sum = 0.0;
-    std::size_t k0 = 0;
-    for (std::size_t i = 0; i < seg_.size(); ++i) {
-      const double t = seg_.time_at(i);
-      while (k0 < pulses.size() && pulses[k0].onset_s + o_.max_duration_s < t) {
-        ++k0;
-      }
-      Vec3 v{};
-      double s = 0.0;
-      for (std::size_t k = k0; k < pulses.size() && pulses[k].onset_s < t; ++k) {
-        const FitPulse& p = pulses[k];
-        const double b = bell(t, p.onset_s, p.duration_s);
-        v = v + b * p.displacement_m;
-        s += b * p.speed_area_m;
-      }
-      const double e = vector_ ? std::pow(norm(seg_.velocity_mps[i] - v), 2)
-                               : std::pow(seg_.speed_mps[i] - s, 2);
-      sum += e;
-    }
-    return sum * seg_.dt_s;
-  }
-
-  const Segment& seg_;
-  const DecomposeOptions& o_;
-  bool vector_;
-  int channels_;
-  double peak2_;
-  double min_gain_;
-  double sigma_;
-  double noise_var_;            // of the velocity per sample and channel
-  double cancellation_weight_;  // o_.cancellation_weight, or 0 for a fit without the term
-  bool term_decided_ = false;   // a decision of the window's search went otherwise for the term
-  double movement_diameter_;    // of the whole segment's low-passed positions (a lower bound)
-  int oversized_dropped_ = 0;
-  int oversized_kept_ = 0;  // windows whose fit needs a pulse larger than the movement
-  double window_from_s_ = 0.0, window_to_s_ = 0.0;  // the window being fitted
-  double commit_before_s_ = 0.0;                    // and the onsets it commits
-  // The refines of the window's velocity fit: the span freed, the timings before and after.
-  struct Refined {
-    double free_from_s = 0.0, free_to_s = 0.0;
-    std::vector<Pulse> start, result;
+// The window's velocity fit refined from `pulses` (PulseFit::refine), or its result again where
+// the same timings were refined over the same span before: the refit without the cancellation
+// term repeats the search with it up to the first step the term decided, and with it every
+// refine. One solve of the result restores the fit's state (its residual, coefficients and
+// cancellation are those of its last solve).
+double SegmentDecomposer::refine(PulseFit& fit, std::vector<Pulse>& pulses, double free_from_s,
+                                 double free_to_s) {
+  const auto same_timings = [&](const std::vector<Pulse>& a) {
+    return std::equal(a.begin(), a.end(), pulses.begin(), pulses.end(),
+                      [](const Pulse& p, const Pulse& q) {
+                        return p.onset_s == q.onset_s && p.duration_s == q.duration_s &&
+                               p.onset_min_s == q.onset_min_s && p.onset_max_s == q.onset_max_s;
+                      });
   };
-  std::vector<Refined> refined_;
-  // The best candidate of the window's moves by their cost without the cancellation term.
-  std::vector<Pulse> unpenalised_best_;
-  double unpenalised_best_cost_ = std::numeric_limits<double>::infinity();
-  SegmentFit out_;
-};
+  for (const Refined& r : refined_) {
+    if (r.free_from_s == free_from_s && r.free_to_s == free_to_s && same_timings(r.start)) {
+      pulses = r.result;
+      return fit.solve(pulses);
+    }
+  }
+  Refined r{free_from_s, free_to_s, pulses, {}};
+  const double sse = fit.refine(pulses, free_from_s, free_to_s);
+  r.result = pulses;
+  refined_.push_back(std::move(r));
+  return sse;
+}
 
-}  // namespace
+// The cost a move's candidate is judged by, for the fit's last solve, of `cand`. A candidate of
+// the search with the cancellation term is also kept when it is the best so far without the
+// term: a true reversal the term refuses may be found by a move there, never by the refit
+// without it (see fit_window).
+SegmentDecomposer::Cost SegmentDecomposer::penalised_cost(const PulseFit& fit,
+                                                          const std::vector<Pulse>& cand,
+                                                          double sse) {
+  const Cost cost = cost_of(fit, sse, cand.size());
+  if (vector_ && cancellation_weight_ > 0.0 && cost.without_term < unpenalised_best_cost_) {
+    unpenalised_best_cost_ = cost.without_term;
+    unpenalised_best_ = cand;
+  }
+  return cost;
+}
+
+// The greedy search: pulses added one at a time where the residual is largest while each pays
+// its noise penalty. `bounded`: a candidate needing a pulse larger than the movement around it
+// loses that pulse (so it does not grow, and counts as a miss). Returns the number added.
+int SegmentDecomposer::grow(PulseFit& fit, std::vector<Pulse>& pulses, double& sse, std::size_t n,
+                            double onset_min, double onset_max, bool bounded) {
+  const double t0 = fit.time_at(0);
+  double obj = objective(fit, sse);
+  // E_normalized of this window: sum of squares * dt / (length * peak^2).
+  const double scale = static_cast<double>(n) * peak2_;
+  std::vector<bool> excluded(n, false);
+  int rejected = 0, added = 0;
+  while (added < o_.max_pulses_per_window) {
+    const double e_normalized = sse / scale;
+    if (e_normalized <= o_.window_threshold) break;
+    // Two misses end the search; while the error is still gross (an RMS error above ~3% of the
+    // peak speed, as on movements cut off by the end of a recording), two more seeds are tried.
+    if (rejected >= (e_normalized > 1e-3 ? 4 : 2)) break;
+    Pulse s;
+    s.onset_min_s = onset_min;
+    s.onset_max_s = onset_max;
+    if (!seed(fit, excluded, s)) break;
+    std::vector<Pulse> cand = pulses;
+    cand.push_back(s);
+    const double from = s.onset_s - o_.local_refine_s;
+    const double to = s.onset_s + s.duration_s + o_.local_refine_s;
+    double cand_sse = refine(fit, cand, from, to);
+    if (!vector_) cand_sse = drop_negative(fit, cand, cand_sse, from, to);
+    if (bounded) cand_sse = drop_oversized(fit, cand, cand_sse, from, to, false);
+    const double cand_obj = objective(fit, cand_sse);
+    if (cand.size() <= pulses.size() ||
+        decide(obj - cand_obj < min_gain_, sse - cand_sse < min_gain_)) {
+      // Not worth a pulse here: look elsewhere once more, then stop.
+      const auto a =
+          static_cast<std::size_t>(std::max(0.0, std::floor((s.onset_s - t0) / seg_.dt_s)));
+      const auto b = static_cast<std::size_t>(
+          std::max(0.0, std::ceil((s.onset_s + s.duration_s - t0) / seg_.dt_s)));
+      for (std::size_t i = a; i < std::min(b, excluded.size()); ++i) excluded[i] = true;
+      ++rejected;
+      fit.solve(pulses);
+      continue;
+    }
+    pulses = std::move(cand);
+    sse = cand_sse;
+    obj = cand_obj;
+    rejected = 0;
+    ++added;
+  }
+  return added;
+}
+
+// After the greedy steps: speed bells that turned negative go, nested patches are simplified.
+double SegmentDecomposer::finish(PulseFit& fit, std::vector<Pulse>& pulses, double sse) {
+  if (!vector_) return drop_negative(fit, pulses, sse, -1e300, 1e300);
+  sse = simplify(fit, pulses, sse);
+  if (!o_.refit_overlaps) return sse;
+  sse = stretch_overlapping(fit, pulses, unpin(fit, pulses, sse));
+  sse = shrink_overlapping(fit, pulses, sse);
+  return merge_overlapping(fit, pulses, sse);
+}
+
+// The window's velocity fit from the carried pulses: greedy growth, simplification, and a
+// regrowth refusing cancelling pairs where the first fit needed one. Returns the error.
+double SegmentDecomposer::fit_velocity(PulseFit& fit, std::vector<Pulse>& pulses, std::size_t n,
+                                       double onset_min, double onset_max) {
+  double sse = refine(fit, pulses);
+  const int added = grow(fit, pulses, sse, n, onset_min, onset_max, false);
+  if (added == 0) return sse;
+  // The greedy steps moved neighbourhoods; now everything together.
+  sse = finish(fit, pulses, refine(fit, pulses));
+  // A fit that needed a cancelling pair grows again from what is left, refusing such pairs.
+  if (!vector_ || oversized(pulses) == pulses.size()) return sse;
+  std::vector<Pulse> bounded = pulses;
+  const int dropped = oversized_dropped_;
+  double bounded_sse = drop_oversized(fit, bounded, sse);
+  if (grow(fit, bounded, bounded_sse, n, onset_min, onset_max, true) > 0) {
+    bounded_sse = drop_oversized(fit, bounded, finish(fit, bounded, refine(fit, bounded)));
+  }
+  // The bounded fit stands if it explains the window nearly as well (within three times the
+  // error) and to the session's threshold; else the data need the pair (counted).
+  if (bounded_sse <= 3.0 * sse && bounded_sse / (static_cast<double>(n) * peak2_) <= o_.threshold) {
+    pulses = std::move(bounded);
+    return bounded_sse;
+  }
+  oversized_dropped_ = dropped;
+  ++oversized_kept_;
+  return fit.solve(pulses);
+}
+
+void SegmentDecomposer::fit_window(std::size_t i0, std::size_t i1, bool first, bool last,
+                                   std::vector<Pulse>& carry) {
+  const double t0 = seg_.time_at(i0), t1 = seg_.time_at(i1 - 1);
+  window_from_s_ = t0;
+  window_to_s_ = t1;
+  commit_before_s_ = last ? std::numeric_limits<double>::infinity() : t0 + o_.commit_s;
+  // A window may start a pulse a little before its first sample (a reach the previous window
+  // left uncommitted), but no closer to a committed one than min_onset_spacing: else it fits
+  // again, in pieces, what that pulse explains (onsets 30 ms apart at window boundaries).
+  double onset_min = first ? t0 - 0.5 * o_.max_duration_s : t0 - 0.1;
+  if (!out_.pulses.empty()) {
+    double committed = -std::numeric_limits<double>::infinity();
+    for_recent(t0, [&](const FitPulse& p) { committed = std::max(committed, p.onset_s); });
+    onset_min = std::max(onset_min, committed + o_.min_onset_spacing_s);
+    for (const Pulse& p : carry) onset_min = std::min(onset_min, p.onset_s);
+  }
+  const double onset_max = t1 - 0.05;
+  PulseFit fit(t0, seg_.dt_s, velocity_data(i0, i1),
+               config(PulseBasis::Velocity, channels_, false));
+  std::vector<Pulse> pulses = carry;
+  for (Pulse& p : pulses) {
+    p.onset_min_s = onset_min;
+    p.onset_max_s = onset_max;
+  }
+  const std::vector<Pulse> start = pulses;
+  refined_.clear();
+  unpenalised_best_.clear();
+  unpenalised_best_cost_ = std::numeric_limits<double>::infinity();
+  term_decided_ = false;
+  const int dropped_before = oversized_dropped_, kept_before = oversized_kept_;
+  const double sse = fit_velocity(fit, pulses, i1 - i0, onset_min, onset_max);
+  // The cancellation term keeps spurious cancelling pairs out, but where a target jumps back
+  // mid-reach the true pulses are such a pair, and the penalised search patches them with a
+  // run of small, strongly overlapping pulses instead. There the window is fitted again without
+  // the term, and that fit stands if it has the lower noise-penalised error (the greedy's own
+  // acceptance test without the term, and a margin below), explains the window to the noise
+  // (where the movement is not minimum-jerk, as in real drawing, pairs would cancel to fit its
+  // shape) or removes all but kMisfitLeft of the penalised fit's error above it (where the
+  // penalised search stopped far from the data: quick subject at 360 Hz, seed 34, a run of
+  // reversals at 26.5-27.3 s left at 220 times the noise, the fit without the term at 3.8), has
+  // no pulse larger than the movement around it and none cut by the recording's start or end.
+  // A pulse larger than the movement around it (but not than the segment's) is allowed when
+  // that fit explains the window to the noise and the penalised one does not: the data then
+  // need the pair (sluggish seed 20: reaches of 0.47 m and 0.62 m out and back at 37.4 s, left
+  // by the penalised fit at twice the noise, refitted at 1.08 times it, refused by the bound).
+  if (vector_ && o_.refit_overlaps && o_.cancellation_weight > 0.0 && has_overlapping_run(pulses)) {
+    const int dropped = oversized_dropped_, kept = oversized_kept_;
+    // Only a search the term steered can end elsewhere without it (the 10-minute session of
+    // the speed benchmark: 57 of the 91 windows refitted; the others repeated the fit).
+    std::vector<Pulse> plain = pulses;
+    double plain_sse = sse;
+    if (term_decided_) {
+      plain = start;
+      cancellation_weight_ = 0.0;
+      plain_sse = fit_velocity(fit, plain, i1 - i0, onset_min, onset_max);
+      cancellation_weight_ = o_.cancellation_weight;
+    } else {
+      // The term decided nothing: the fit without it is this one, with the same oversized
+      // pulses dropped or kept (counted again, as its own run would count them).
+      oversized_dropped_ += dropped - dropped_before;
+      oversized_kept_ += kept - kept_before;
+    }
+    // A move of the search with the term may have found what the refit without it misses: a
+    // reversal whose pair the term refused (paper seed 13: reaches of 0.32 m out and back 0.18 s
+    // apart at 20.3 s, found by stretching the first, refitted as a patchwork of four without
+    // the term). The best such candidate stands in for that refit where it has the lower cost
+    // and no more pulses than either fit: with more, it may be a patchwork the term kept out.
+    const auto penalised = [&](double e, std::size_t count) {
+      return e + min_gain_ * static_cast<double>(count);
+    };
+    if (!unpenalised_best_.empty() &&
+        unpenalised_best_.size() <= std::min(pulses.size(), plain.size()) &&
+        unpenalised_best_cost_ < penalised(plain_sse, plain.size())) {
+      plain = unpenalised_best_;
+      plain_sse = fit.solve(plain);
+    }
+    // Of a pulse cut by the recording only part is seen, and a cancelling partner could
+    // inflate it unchecked (oversized() cannot judge it).
+    const auto partial = [&](const Pulse& p) {
+      return (first && p.onset_s < t0) || (last && p.onset_s + p.duration_s > t1);
+    };
+    const double noise_sse = static_cast<double>((i1 - i0) * channels_) * noise_var_;
+    // With no fewer pulses, the fit without the term must win by one pulse's noise gain: errors
+    // closer than fitting noise gives are the same fit to the data, and then the one that
+    // cancels less stands (flat seed 18: a 1.5 cm correction of 0.55 s before a 29 cm reach
+    // fitted as 0.82 s and 2.7 cm, 4e-5 lower in error where min_gain is 5e-3).
+    const double margin = plain.size() < pulses.size() ? 0.0 : min_gain_;
+    if (penalised(plain_sse, plain.size()) + margin < penalised(sse, pulses.size()) &&
+        (plain_sse <= kNoiseLevel * noise_sse ||
+         plain_sse - noise_sse <= kMisfitLeft * (sse - noise_sse)) &&
+        (oversized(plain) == plain.size() ||
+         (plain_sse <= kNoiseLevel * noise_sse && sse > kNoiseLevel * noise_sse &&
+          std::none_of(plain.begin(), plain.end(),
+                       [&](const Pulse& p) { return larger_than_segment(p); }))) &&
+        std::none_of(plain.begin(), plain.end(), partial)) {
+      pulses = std::move(plain);
+    } else {
+      oversized_dropped_ = dropped;
+      oversized_kept_ = kept;
+      fit.solve(pulses);  // the coefficients below are read from the fit's last solve
+    }
+  }
+
+  std::vector<double> area(pulses.size());
+  for (std::size_t k = 0; k < pulses.size(); ++k) area[k] = pulses[k].coef[0];
+  if (!pulses.empty()) {
+    PulseFit pos(t0, seg_.dt_s, position_data(i0, i1), config(PulseBasis::Position, 3, true));
+    if (vector_ && o_.refine_positions) {
+      // The positions' drift and offsets can pull the timings into a cancelling pair again;
+      // then the velocity fit's timings stand and only the displacements come from positions.
+      const std::vector<Pulse> velocity_fit = pulses;
+      pos.refine(pulses);
+      if (oversized(pulses) < pulses.size()) {
+        pulses = velocity_fit;
+        pos.solve(pulses);
+        if (oversized(pulses) < pulses.size()) pulses = velocity_fit;
+      }
+    } else if (!vector_) {
+      pos.solve(pulses);  // eq. 8-9: displacements for the speed fit's timings
+    }
+  }
+  const double commit_before = commit_before_s_;
+  carry.clear();
+  for (std::size_t k = 0; k < pulses.size(); ++k) {
+    const Pulse& p = pulses[k];
+    if (p.onset_s >= commit_before) {
+      carry.push_back(p);
+      continue;
+    }
+    FitPulse f;
+    f.onset_s = p.onset_s;
+    f.duration_s = p.duration_s;
+    f.displacement_m = {p.coef[0], p.coef[1], p.coef[2]};
+    f.speed_area_m = vector_ ? norm(f.displacement_m) : area[k];
+    // A pulse cut off by the start or end of the recording is a partial pulse (onset before
+    // the first sample or end after the last), reported like any other. Only when less than
+    // kMinSeenFraction of its duration was recorded is its size unknown (such a sliver of a
+    // flank may fit as metres): then it explains the samples but is not reported.
+    const double seen = std::min(p.onset_s + p.duration_s, last ? t1 : 1e300) -
+                        std::max(p.onset_s, first ? t0 : -1e300);
+    const bool sliver = seen < kMinSeenFraction * p.duration_s;
+    (sliver ? out_.truncated : out_.pulses).push_back(f);
+  }
+}
+
+// Speed bells have positive areas; one that turned negative is removed and the rest refitted.
+double SegmentDecomposer::drop_negative(PulseFit& fit, std::vector<Pulse>& pulses, double sse,
+                                        double free_from_s, double free_to_s) {
+  for (int round = 0; round < 4; ++round) {
+    const auto bad = std::remove_if(pulses.begin(), pulses.end(),
+                                    [](const Pulse& p) { return p.coef[0] <= 0.0; });
+    if (bad == pulses.end()) break;
+    pulses.erase(bad, pulses.end());
+    sse = refine(fit, pulses, free_from_s, free_to_s);
+  }
+  return sse;
+}
+
+double SegmentDecomposer::total_error(std::vector<FitPulse> pulses,
+                                      const std::vector<FitPulse>& extra) const {
+  pulses.insert(pulses.end(), extra.begin(), extra.end());
+  std::sort(pulses.begin(), pulses.end(),
+            [](const FitPulse& a, const FitPulse& b) { return a.onset_s < b.onset_s; });
+  double sum = 0.0;
+  std::size_t k0 = 0;
+  for (std::size_t i = 0; i < seg_.size(); ++i) {
+    const double t = seg_.time_at(i);
+    while (k0 < pulses.size() && pulses[k0].onset_s + o_.max_duration_s < t) {
+      ++k0;
+    }
+    Vec3 v{};
+    double s = 0.0;
+    for (std::size_t k = k0; k < pulses.size() && pulses[k].onset_s < t; ++k) {
+      const FitPulse& p = pulses[k];
+      const double b = bell(t, p.onset_s, p.duration_s);
+      v = v + b * p.displacement_m;
+      s += b * p.speed_area_m;
+    }
+    const double e =
+        vector_ ? std::pow(norm(seg_.velocity_mps[i] - v), 2) : std::pow(seg_.speed_mps[i] - s, 2);
+    sum += e;
+  }
+  return sum * seg_.dt_s;
+}
 
 SegmentFit fit_segment(const Segment& seg, const DecomposeOptions& o, double peak_speed,
                        double min_gain, double sigma, double noise_var) {

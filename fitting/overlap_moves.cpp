@@ -1,0 +1,250 @@
+// The moves that re-try a window's overlapping and nested pulses (simplify, unpin, stretch,
+// shrink, merge), each kept only when it lowers the noise-penalised cost.
+
+#include <algorithm>
+#include <cmath>
+
+#include "fitting/segment_decomposer.hpp"
+
+namespace chaserig::fitting {
+namespace {
+
+// A pulse overlapping one this many times its amplitude may be a patch over a local minimum.
+constexpr double kNestedRatio = 2.0;
+// Onsets this close to min_onset_spacing apart are pressed against the bound (see unpin).
+constexpr double kPinned_s = 1e-3;
+// A pulse overlapping its successor is tried this many times as long (see stretch_overlapping).
+constexpr double kStretch = 1.5;
+// Runs of this many strongly overlapping pulses make a window be fitted again without the
+// cancellation term (see fit_window). Runs of 3 catch fewer (benchmark, seeds 1-10 at 240 Hz /
+// 0.5 mm: worst duration R^2 of the paper set 0.93 against 0.97 with pairs, slow 0.83 against
+// 0.92) for 10-30 % less CPU.
+constexpr int kMinRun = 2;
+
+// The product of two pulses' displacements (Pulse::coef is per channel, not a Vec3).
+double coef_dot(const Pulse& a, const Pulse& b) {
+  return a.coef[0] * b.coef[0] + a.coef[1] * b.coef[1] + a.coef[2] * b.coef[2];
+}
+
+}  // namespace
+
+// A long reach overlapped by the next one can also settle as two pulses in its direction, the
+// first cut short where the second takes over (its seed stopped at the neighbour's rise). Each
+// pulse overlapping its successor by more than half the shorter, in a direction within 90
+// degrees of it, is tried merged with it into one pulse over both spans, the neighbourhood
+// refitted; it stands when it lowers the penalised cost (the greedy's acceptance test).
+double SegmentDecomposer::merge_overlapping(PulseFit& fit, std::vector<Pulse>& pulses, double sse) {
+  Cost cost = cost_of(fit, sse, pulses.size());
+  bool tried = false;
+  for (std::size_t k = 0; k + 1 < pulses.size();) {
+    const Pulse& a = pulses[k];
+    const Pulse& b = pulses[k + 1];
+    const double a_end = a.onset_s + a.duration_s, b_end = b.onset_s + b.duration_s;
+    const double along = coef_dot(a, b);
+    if (a_end - b.onset_s <= 0.5 * std::min(a.duration_s, b.duration_s) || along <= 0.0) {
+      ++k;
+      continue;
+    }
+    std::vector<Pulse> cand = pulses;
+    cand[k].duration_s =
+        std::clamp(std::max(a_end, b_end) - a.onset_s, o_.min_duration_s, o_.max_duration_s);
+    cand.erase(cand.begin() + static_cast<std::ptrdiff_t>(k) + 1);
+    const double from = a.onset_s - o_.local_refine_s;
+    const double to = std::max(a_end, b_end) + o_.local_refine_s;
+    const Cost c = penalised_cost(fit, cand, refine(fit, cand, from, to));
+    tried = true;
+    if (lower(c, cost)) {
+      cost = c;
+      pulses = std::move(cand);
+    } else {
+      ++k;
+    }
+  }
+  return tried ? fit.solve(pulses) : sse;  // the fit last solved a candidate
+}
+
+// Pulses pressed against each other at min_onset_spacing are a search stopped by the bound,
+// not a fit (a run of them 80 ms apart patches two or three overlapping reaches). Of each such
+// pair, removing either is tried, its neighbourhood refitted; the better stands when it lowers
+// the penalised cost (the greedy's acceptance test).
+double SegmentDecomposer::unpin(PulseFit& fit, std::vector<Pulse>& pulses, double sse) {
+  Cost cost = cost_of(fit, sse, pulses.size());
+  bool tried = false;
+  for (std::size_t k = 1; k < pulses.size();) {
+    if (pulses[k].onset_s - pulses[k - 1].onset_s > o_.min_onset_spacing_s + kPinned_s) {
+      ++k;
+      continue;
+    }
+    const double from = pulses[k - 1].onset_s - o_.local_refine_s;
+    const double to = std::max(pulses[k - 1].onset_s + pulses[k - 1].duration_s,
+                               pulses[k].onset_s + pulses[k].duration_s) +
+                      o_.local_refine_s;
+    std::vector<Pulse> best;
+    for (const std::size_t drop : {k - 1, k}) {
+      std::vector<Pulse> cand = pulses;
+      cand.erase(cand.begin() + static_cast<std::ptrdiff_t>(drop));
+      const Cost c = penalised_cost(fit, cand, refine(fit, cand, from, to));
+      if (lower(c, cost)) cost = c, best = std::move(cand);
+    }
+    tried = true;
+    if (best.empty()) {
+      ++k;
+    } else {
+      pulses = std::move(best);
+      k = std::max<std::size_t>(1, k - 1);
+    }
+  }
+  return tried ? fit.solve(pulses) : sse;  // the fit last solved a candidate
+}
+
+// A long reach overlapped by the next one seeds narrow (the residual's half-maximum span ends
+// where the next begins) and can settle short, its tail patched by small pulses. Each pulse
+// overlapping its successor by more than half the shorter is tried kStretch times as long,
+// alone and without that successor, its neighbourhood refitted; the best stands when it lowers
+// the penalised cost (the greedy's acceptance test).
+double SegmentDecomposer::stretch_overlapping(PulseFit& fit, std::vector<Pulse>& pulses,
+                                              double sse) {
+  Cost cost = cost_of(fit, sse, pulses.size());
+  for (std::size_t k = 0; k + 1 < pulses.size(); ++k) {
+    const Pulse& a = pulses[k];
+    const Pulse& b = pulses[k + 1];
+    if (a.onset_s + a.duration_s - b.onset_s <= 0.5 * std::min(a.duration_s, b.duration_s) ||
+        a.duration_s * kStretch > o_.max_duration_s) {
+      continue;
+    }
+    const double from = a.onset_s - o_.local_refine_s;
+    const double to = a.onset_s + a.duration_s * kStretch + o_.local_refine_s;
+    std::vector<Pulse> best;
+    for (const bool drop_next : {false, true}) {
+      std::vector<Pulse> cand = pulses;
+      cand[k].duration_s *= kStretch;
+      if (drop_next) cand.erase(cand.begin() + static_cast<std::ptrdiff_t>(k) + 1);
+      const Cost c = penalised_cost(fit, cand, refine(fit, cand, from, to));
+      if (lower(c, cost)) cost = c, best = std::move(cand);
+    }
+    if (!best.empty()) pulses = std::move(best);
+  }
+  return fit.solve(pulses);  // the fit last solved a candidate, perhaps a refused one
+}
+
+// A correction just before a larger reach, or before one in the opposite direction, can settle
+// too long: its tail runs under the successor and trades displacement with it, an equally good
+// fit (or a local minimum: sluggish seed 10 at 100 Hz, a 1.5 cm correction of 0.45 s fitted as
+// 3.7 cm over 0.8 s against an opposite pulse). Each pulse longer than its successor and
+// covering more than half of it, smaller than it or opposed to it, is tried 1 / kStretch as
+// long, its neighbourhood refitted, and where they are opposed also without the successor (flat
+// seed 7: reaches of 0.6 and 0.5 s at 10.41 and 10.75 s fitted as a 0.87 s pulse of twice the
+// first's amplitude, cancelled by an opposite one between them). The better stands when it
+// lowers the penalised cost without raising the error by more than one pulse's noise gain: the
+// shorter fit explains the data as well and cancels less; one that only trades error for less
+// cancellation would break up true reversals.
+double SegmentDecomposer::shrink_overlapping(PulseFit& fit, std::vector<Pulse>& pulses,
+                                             double sse) {
+  Cost cost = cost_of(fit, sse, pulses.size());
+  bool tried = false;
+  for (std::size_t k = 0; k + 1 < pulses.size(); ++k) {
+    const Pulse& a = pulses[k];
+    const Pulse& b = pulses[k + 1];
+    const double along = coef_dot(a, b);
+    const double a2 = coef_dot(a, a), b2 = coef_dot(b, b);
+    if (a.onset_s + a.duration_s - b.onset_s <= 0.5 * b.duration_s ||
+        a.duration_s <= b.duration_s || a.duration_s / kStretch < o_.min_duration_s ||
+        (a2 >= b2 && along >= 0.0)) {
+      continue;
+    }
+    const double from = a.onset_s - o_.local_refine_s;
+    const double to = a.onset_s + a.duration_s + o_.local_refine_s;
+    std::vector<Pulse> best;
+    double best_sse = sse;
+    for (const bool drop_next : {false, true}) {
+      if (drop_next && along >= 0.0) break;
+      std::vector<Pulse> cand = pulses;
+      cand[k].duration_s /= kStretch;
+      if (drop_next) cand.erase(cand.begin() + static_cast<std::ptrdiff_t>(k) + 1);
+      const double cand_sse = refine(fit, cand, from, to);
+      const Cost c = penalised_cost(fit, cand, cand_sse);
+      tried = true;
+      const bool close = cand_sse <= sse + min_gain_;
+      if (decide(c.with_term < cost.with_term && close,
+                 c.without_term < cost.without_term && close)) {
+        cost = c;
+        best_sse = cand_sse;
+        best = std::move(cand);
+      }
+    }
+    if (!best.empty()) {
+      sse = best_sse;
+      pulses = std::move(best);
+    }
+  }
+  return tried ? fit.solve(pulses) : sse;  // the fit last solved a candidate
+}
+
+// Whether kMinRun consecutive pulses each overlap the next by more than half the shorter one:
+// the patchwork a penalised fit puts where the data want a cancelling pair.
+bool SegmentDecomposer::has_overlapping_run(const std::vector<Pulse>& pulses) {
+  int run = 1;
+  for (std::size_t k = 1; k < pulses.size(); ++k) {
+    const Pulse& a = pulses[k - 1];
+    const Pulse& b = pulses[k];
+    const double overlap = a.onset_s + a.duration_s - b.onset_s;
+    run = overlap > 0.5 * std::min(a.duration_s, b.duration_s) ? run + 1 : 1;
+    if (run >= kMinRun) return true;
+  }
+  return false;
+}
+
+// Greedy additions can settle where a small pulse nested in larger ones props up a mis-sized
+// neighbour: two reaches fitted as one plus small patches, or a reach cut short and completed by
+// patches. Each nested pulse, smallest first, is removed and its neighbourhood refitted when
+// that does not raise the penalised cost: the objective plus min_gain per pulse, which is the
+// greedy's own acceptance test.
+double SegmentDecomposer::simplify(PulseFit& fit, std::vector<Pulse>& pulses, double sse) {
+  const auto amplitude = [](const Pulse& p) { return std::hypot(p.coef[0], p.coef[1], p.coef[2]); };
+  const std::size_t none = pulses.size() + 1;  // pulses only shrink, so this stays out of range
+  // The largest pulse that is kNestedRatio times q's amplitude and covers half of q, or none.
+  const auto host_of = [&](std::size_t j) {
+    const Pulse& q = pulses[j];
+    std::size_t host = none;
+    for (std::size_t i = 0; i < pulses.size(); ++i) {
+      const Pulse& p = pulses[i];
+      const double overlap = std::min(p.onset_s + p.duration_s, q.onset_s + q.duration_s) -
+                             std::max(p.onset_s, q.onset_s);
+      if (i == j || amplitude(p) < kNestedRatio * amplitude(q) || overlap < 0.5 * q.duration_s) {
+        continue;
+      }
+      if (host == none || amplitude(p) > amplitude(pulses[host])) host = i;
+    }
+    return host;
+  };
+  Cost cost = cost_of(fit, sse, pulses.size());
+  std::vector<double> tried;  // onsets of pulses already tried since the last removal
+  for (int moves = 0; moves < 2 * static_cast<int>(pulses.size()) + 4; ++moves) {
+    std::size_t pick = none, host = none;
+    for (std::size_t j = 0; j < pulses.size(); ++j) {
+      if (std::find(tried.begin(), tried.end(), pulses[j].onset_s) != tried.end()) continue;
+      if (pick != none && amplitude(pulses[j]) >= amplitude(pulses[pick])) continue;
+      if (const std::size_t h = host_of(j); h != none) pick = j, host = h;
+    }
+    if (pick == none) break;
+    const Pulse small = pulses[pick];
+    tried.push_back(small.onset_s);
+    std::vector<Pulse> removed = pulses;
+    removed.erase(removed.begin() + static_cast<std::ptrdiff_t>(pick));
+    const double from = std::min(small.onset_s, pulses[host].onset_s) - o_.local_refine_s;
+    const double to =
+        std::max(small.onset_s + small.duration_s, pulses[host].onset_s + pulses[host].duration_s) +
+        o_.local_refine_s;
+    const Cost removed_cost = penalised_cost(fit, removed, refine(fit, removed, from, to));
+    if (decide(removed_cost.with_term >= cost.with_term,
+               removed_cost.without_term >= cost.without_term)) {
+      continue;
+    }
+    cost = removed_cost;
+    pulses = std::move(removed);
+    tried.clear();
+  }
+  return fit.solve(pulses);  // the fit last solved a candidate, perhaps a refused one
+}
+
+}  // namespace chaserig::fitting
