@@ -3,6 +3,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <optional>
 
 #include "fitting/segment_decomposer.hpp"
 
@@ -120,7 +121,20 @@ double SegmentDecomposer::stretch_overlapping(PulseFit& fit, std::vector<Pulse>&
       cand[k].duration_s *= kStretch;
       if (drop_next) cand.erase(cand.begin() + static_cast<std::ptrdiff_t>(k) + 1);
       const Cost c = penalised_cost(fit, cand, refine(fit, cand, from, to));
-      if (lower(c, cost)) cost = c, best = std::move(cand);
+      // With as many pulses, a stretched fit within one pulse's noise gain of the other is the
+      // same fit to the velocities; the positions decide (see position_error).
+      std::optional<bool> positions_prefer;
+      const auto accept = [&](double cand_cost, double cost_now) {
+        if (drop_next) return cand_cost < cost_now;
+        if (std::abs(cand_cost - cost_now) >= min_gain_) return cand_cost < cost_now;
+        if (!positions_prefer) {
+          positions_prefer = position_error(cand, from, to) < position_error(pulses, from, to);
+        }
+        return *positions_prefer;
+      };
+      if (decide(accept(c.with_term, cost.with_term), accept(c.without_term, cost.without_term))) {
+        cost = c, best = std::move(cand);
+      }
     }
     if (!best.empty()) pulses = std::move(best);
   }

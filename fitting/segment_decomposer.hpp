@@ -3,6 +3,7 @@
 #pragma once
 
 #include <limits>
+#include <optional>
 #include <vector>
 
 #include "fitting/pulse_fit.hpp"
@@ -71,6 +72,8 @@ class SegmentDecomposer {
   PulseFitConfig config(PulseBasis basis, int channels, bool constant) const;
   std::vector<double> velocity_data(std::size_t i0, std::size_t i1) const;
   std::vector<double> position_data(std::size_t i0, std::size_t i1) const;
+  PulseFit& position_fit();  // of the window's positions, made on first use
+  double position_error(std::vector<Pulse> pulses, double from_s, double to_s);
   bool seed(const PulseFit& fit, const std::vector<bool>& excluded, Pulse& p) const;
   double refine(PulseFit& fit, std::vector<Pulse>& pulses, double free_from_s = -1e300,
                 double free_to_s = 1e300);
@@ -116,6 +119,8 @@ class SegmentDecomposer {
   int oversized_kept_ = 0;  // windows whose fit needs a pulse larger than the movement
   double window_from_s_ = 0.0, window_to_s_ = 0.0;  // the window being fitted
   double commit_before_s_ = 0.0;                    // and the onsets it commits
+  std::size_t window_i0_ = 0, window_i1_ = 0;       // its samples
+  std::optional<PulseFit> position_fit_;
   // The refines of the window's velocity fit: the span freed, the timings before and after.
   struct Refined {
     double free_from_s = 0.0, free_to_s = 0.0;

@@ -112,6 +112,23 @@ std::vector<double> SegmentDecomposer::position_data(std::size_t i0, std::size_t
   return y;
 }
 
+PulseFit& SegmentDecomposer::position_fit() {
+  if (!position_fit_) {
+    position_fit_.emplace(seg_.time_at(window_i0_), seg_.dt_s,
+                          position_data(window_i0_, window_i1_),
+                          config(PulseBasis::Position, 3, true));
+  }
+  return *position_fit_;
+}
+
+// The error of the window's positions for `pulses` refined there over [from_s, to_s]. The
+// velocities are low-passed differences, whose noise grows with frequency: two fits a little
+// apart in their velocity error may lie far apart in the likelihood of the positions, which a
+// reach's slow shape (its duration) mostly changes (paper seed 15 at 120 Hz).
+double SegmentDecomposer::position_error(std::vector<Pulse> pulses, double from_s, double to_s) {
+  return position_fit().refine(pulses, from_s, to_s);
+}
+
 // A new pulse centred on the largest residual, as wide as the residual's half-maximum span.
 bool SegmentDecomposer::seed(const PulseFit& fit, const std::vector<bool>& excluded,
                              Pulse& p) const {
@@ -286,6 +303,9 @@ void SegmentDecomposer::fit_window(std::size_t i0, std::size_t i1, bool first, b
   const double t0 = seg_.time_at(i0), t1 = seg_.time_at(i1 - 1);
   window_from_s_ = t0;
   window_to_s_ = t1;
+  window_i0_ = i0;
+  window_i1_ = i1;
+  position_fit_.reset();
   commit_before_s_ = last ? std::numeric_limits<double>::infinity() : t0 + o_.commit_s;
   // A window may start a pulse a little before its first sample (a reach the previous window
   // left uncommitted), but no closer to a committed one than min_onset_spacing: else it fits
@@ -387,7 +407,7 @@ void SegmentDecomposer::fit_window(std::size_t i0, std::size_t i1, bool first, b
   std::vector<double> area(pulses.size());
   for (std::size_t k = 0; k < pulses.size(); ++k) area[k] = pulses[k].coef[0];
   if (!pulses.empty()) {
-    PulseFit pos(t0, seg_.dt_s, position_data(i0, i1), config(PulseBasis::Position, 3, true));
+    PulseFit& pos = position_fit();
     if (vector_ && o_.refine_positions) {
       // The positions' drift and offsets can pull the timings into a cancelling pair again;
       // then the velocity fit's timings stand and only the displacements come from positions.

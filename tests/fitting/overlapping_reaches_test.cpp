@@ -39,17 +39,17 @@ TEST(OverlappingReaches, CancellingPairsFromTargetJumpsAreRecovered) {
   }
 }
 
-// Decomposes 60 s of the subject (0.5 mm, 240 Hz unless given) and checks each reach of at least
+// Decomposes 60 s of the subject (240 Hz and 0.5 mm unless given) and checks each reach of at least
 // 1 cm with its onset in [from, to]: the fitted submovement nearest in onset lies within 40 ms and
 // has the reach's duration and amplitude within the tolerances. Returns how many were checked.
 int expect_reaches_recovered(const ModelParams& params, std::uint64_t seed, double from_s,
                              double to_s, double duration_tol_s, double amplitude_tol_m,
-                             double rate_hz = 240.0) {
+                             double rate_hz = 240.0, double noise_m = 0.5e-3) {
   constexpr double kDuration_s = 60.0;
   const synthetic::SyntheticSession s =
       synthetic::simulate_session(params, seed, {.duration_s = kDuration_s});
   const RawTrajectory raw = synthetic::sample_trajectory(
-      s, kDuration_s, {.rate_hz = rate_hz, .noise_m = 0.5e-3, .seed = seed});
+      s, kDuration_s, {.rate_hz = rate_hz, .noise_m = noise_m, .seed = seed});
   const Decomposition d = decompose(raw);
   int checked = 0;
   for (const PlannedReach& r : s.reaches) {
@@ -133,6 +133,18 @@ TEST(OverlappingReaches, AReversalFoundUnderTheCancellationTermIsKept) {
 TEST(OverlappingReaches, ABoundedFitFarFromTheNoiseGivesWayToOneAtIt) {
   const ModelParams sluggish = synthetic::model_params(0.20, 0.60, 0.45, 0.15, 0.4, 0.05, 0.08);
   EXPECT_EQ(expect_reaches_recovered(sluggish, 20, 37.3, 37.8, 0.02, 0.01), 2);
+}
+
+// A stretched correction and the one it was are often within one pulse's noise gain of each other
+// in the velocities; the positions tell them apart. The paper's subject at 120 Hz / 1 mm, seed
+// 15: a 1.7 cm correction of 0.36 s at 18.86 s, 0.17 s before a 33 cm reach in its direction, was
+// stretched to 0.74 s and 5.8 cm, 0.003 lower in velocity error where min_gain is 0.02 (duration
+// R^2 of the session 0.90). A sluggish subject, seed 20: a 7.6 cm correction of 0.63 s at 18.36 s
+// needs its stretch, which gains as little (0.001 where min_gain is 0.005).
+TEST(OverlappingReaches, CloseStretchesAreDecidedByThePositions) {
+  EXPECT_EQ(expect_reaches_recovered(ModelParams{}, 15, 18.8, 18.9, 0.05, 0.005, 120.0, 1e-3), 1);
+  const ModelParams sluggish = synthetic::model_params(0.20, 0.60, 0.45, 0.15, 0.4, 0.05, 0.08);
+  EXPECT_EQ(expect_reaches_recovered(sluggish, 20, 18.3, 18.4, 0.03, 0.005), 1);
 }
 
 }  // namespace
