@@ -109,10 +109,10 @@ int main(int argc, char** argv) {
   std::printf(
       "pooled over seeds, then worst / median of the per-seed values; CRB: the duration R^2 of a "
       "fit at the Cramer-Rao bound (median over seeds)\n");
-  std::printf("%-20s %-6s %5s %5s %5s %6s %7s %7s %8s %8s %13s %13s %13s %15s %6s %6s %s\n",
+  std::printf("%-20s %-6s %5s %5s %5s %6s %7s %7s %8s %8s %13s %13s %13s %15s %6s %6s %s %s\n",
               "condition", "method", "TP", "FP", "FN", "F1", "R2 dur", "R2 amp", "R2 speed",
               "E_norm", "F1 w/med", "dur w/med", "amp w/med", "speed w/med", "CRB", "ms/s",
-              "worst dur seed");
+              "worst dur seed", "| below CRB: worst (seed)");
   for (const Condition& c : conditions) {
     for (Method method : {Method::Vector, Method::Paper}) {
       if ((c.name + " " + method_name(method)).find(only) == std::string::npos) continue;
@@ -143,9 +143,17 @@ int main(int argc, char** argv) {
         per.speed.push_back(testing::ScoreTally::r2(one.speed));
         per.ceiling.push_back(duration_r2_ceiling(s, duration_s, c.rate_hz, c.noise_m, so));
       }
+      // The 120 Hz criterion is per session: how far each seed's duration R^2 lies below
+      // its own session's ceiling, the largest such gap printed last.
+      std::vector<double> below_ceiling(per.duration.size());
+      for (std::size_t k = 0; k < per.duration.size(); ++k) {
+        below_ceiling[k] = per.ceiling[k] - per.duration[k];
+      }
+      const auto worst_gap = static_cast<std::size_t>(
+          std::max_element(below_ceiling.begin(), below_ceiling.end()) - below_ceiling.begin());
       std::printf(
           "%-20s %-6s %5d %5d %5d %6.3f %7.3f %7.3f %8.4f %8.1e %6.3f/%6.3f %6.3f/%6.3f "
-          "%6.3f/%6.3f %7.4f/%7.4f %6.3f %6.3f %d\n",
+          "%6.3f/%6.3f %7.4f/%7.4f %6.3f %6.3f %d | %.3f (%d)\n",
           c.name.c_str(), method_name(method), tally.true_pos, tally.false_pos, tally.false_neg,
           tally.f1(), testing::ScoreTally::r2(tally.duration),
           testing::ScoreTally::r2(tally.amplitude), testing::ScoreTally::r2(tally.speed), e_norm,
@@ -153,7 +161,8 @@ int main(int argc, char** argv) {
           worst(per.amplitude), median(per.amplitude), worst(per.speed), median(per.speed),
           median(per.ceiling), 1e3 * cpu / (seeds * duration_s),
           first_seed + static_cast<int>(std::min_element(per.duration.begin(), per.duration.end()) -
-                                        per.duration.begin()));
+                                        per.duration.begin()),
+          below_ceiling[worst_gap], first_seed + static_cast<int>(worst_gap));
       std::fflush(stdout);
     }
   }
