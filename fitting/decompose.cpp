@@ -27,7 +27,8 @@ void check(const DecomposeOptions& o) {
                   o.window_s >= o.commit_s + o.max_duration_s * 0.5 && o.threshold >= 0.0 &&
                   o.window_threshold >= 0.0 && o.extra_passes >= 0 &&
                   o.max_pulses_per_window >= 1 && o.max_iterations >= 1 &&
-                  o.noise_gain_factor >= 0.0 && o.cancellation_weight >= 0.0;
+                  o.converged_gain_fraction >= 0.0 && o.noise_gain_factor >= 0.0 &&
+                  o.cancellation_weight >= 0.0;
   if (!ok) {
     throw std::invalid_argument(
         "decompose: options need 0 < min_duration_s <= max_duration_s, commit_s > 0, window_s >= "

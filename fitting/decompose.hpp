@@ -45,6 +45,9 @@ struct DecomposeOptions {
   double commit_s = 3.0;
   int max_pulses_per_window = 30;
   int max_iterations = 40;  // Levenberg-Marquardt iterations per refinement
+  // A velocity refinement stops when a step gains less than this fraction of min_gain (what a
+  // pulse must gain to be kept; see noise_gain_factor): 0 runs each to a relative gain of 1e-7.
+  double converged_gain_fraction = 0.0;
   // After adding a pulse only pulses within this of it are refined; all are refined together
   // once per window.
   double local_refine_s = 0.5;

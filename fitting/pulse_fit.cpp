@@ -497,7 +497,7 @@ double PulseFit::refine(std::vector<Pulse>& pulses, double free_from_s, double f
         state_is_current = true;
         mu = std::max(mu / 3.0, 1e-9);
         accepted = true;
-        if (gain <= 1e-7 * sse) step = 0.0;  // converged
+        if (gain <= 1e-7 * sse || gain <= config_.converged_gain) step = 0.0;  // converged
         break;
       }
       mu *= 4.0;

@@ -28,6 +28,10 @@ struct PulseFitConfig {
   double max_duration_s = 1.5;
   double min_spacing_s = 0.02;  // onsets of consecutive pulses differ by at least this
   int max_iterations = 40;
+  // A refinement also stops when an accepted step lowers the sum of squares by no more than this
+  // (absolute; 0: only the relative 1e-7 test): steps far below what a pulse must gain to be kept
+  // decide nothing.
+  double converged_gain = 0.0;
 };
 
 // Variable projection (Golub-Pereyra, with Kaufman's Jacobian): for given timings the

@@ -64,6 +64,7 @@ PulseFitConfig SegmentDecomposer::config(PulseBasis basis, int channels, bool co
   c.max_duration_s = o_.max_duration_s;
   c.min_spacing_s = o_.min_onset_spacing_s;
   c.max_iterations = o_.max_iterations;
+  if (basis == PulseBasis::Velocity) c.converged_gain = o_.converged_gain_fraction * min_gain_;
   return c;
 }
 

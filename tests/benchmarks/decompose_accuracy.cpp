@@ -100,12 +100,13 @@ int main(int argc, char** argv) {
   };
   // Only rows whose "condition method" contains this (e.g. "vector"), when given.
   const std::string only = argc > 11 ? argv[11] : "";
+  if (argc > 12) base.converged_gain_fraction = std::stod(argv[12]);
   std::printf(
       "%d seeds (from %d) x %.0f s per condition; submovements >= 1 cm; match = onset within "
       "40 ms\n"
-      "threshold %g, noise gain factor %g, cancellation weight %g\n",
+      "threshold %g, noise gain factor %g, cancellation weight %g, LM converged gain fraction %g\n",
       seeds, first_seed, duration_s, base.threshold, base.noise_gain_factor,
-      base.cancellation_weight);
+      base.cancellation_weight, base.converged_gain_fraction);
   std::printf(
       "pooled over seeds, then worst / median of the per-seed values; CRB: the duration R^2 of a "
       "fit at the Cramer-Rao bound (median over seeds)\n");

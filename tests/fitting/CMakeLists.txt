@@ -7,7 +7,7 @@ chaserig_test(fitting
   SOURCES min_jerk_test.cpp chasing_subject_test.cpp model_params_test.cpp preprocess_test.cpp
     decompose_test.cpp li_square_test.cpp robustness_test.cpp
     uncertainty_test.cpp arm_ik_test.cpp partial_pulse_test.cpp
-    overlapping_reaches_test.cpp
+    overlapping_reaches_test.cpp pulse_fit_test.cpp
   LIBS chaserig_synthetic_chasing chaserig_fitting)
 
 chaserig_test(fitting_model
