@@ -110,10 +110,10 @@ int main(int argc, char** argv) {
   std::printf(
       "pooled over seeds, then worst / median of the per-seed values; CRB: the duration R^2 of a "
       "fit at the Cramer-Rao bound (median over seeds)\n");
-  std::printf("%-20s %-6s %5s %5s %5s %6s %7s %7s %8s %8s %13s %13s %13s %15s %6s %6s %s %s\n",
+  std::printf("%-20s %-6s %5s %5s %5s %6s %7s %7s %8s %8s %13s %13s %13s %15s %6s %6s %s %s %s\n",
               "condition", "method", "TP", "FP", "FN", "F1", "R2 dur", "R2 amp", "R2 speed",
               "E_norm", "F1 w/med", "dur w/med", "amp w/med", "speed w/med", "CRB", "ms/s",
-              "worst dur seed", "| below CRB: worst (seed)");
+              "worst dur seed", "| below CRB: worst (seed)", "| seeds short of the floors");
   for (const Condition& c : conditions) {
     for (Method method : {Method::Vector, Method::Paper}) {
       if ((c.name + " " + method_name(method)).find(only) == std::string::npos) continue;
@@ -152,9 +152,19 @@ int main(int argc, char** argv) {
       }
       const auto worst_gap = static_cast<std::size_t>(
           std::max_element(below_ceiling.begin(), below_ceiling.end()) - below_ceiling.begin());
+      // Seeds short of the floors: F1 0.99, duration R^2 0.98, amplitude 0.99, speed
+      // 0.999 on trackers of at most 0.5 mm noise; duration R^2 within 0.01 of the session's CRB
+      // on the 1 mm ones. A count moves less with the search's chaos than the worst seed does.
+      int short_of_floors = 0;
+      for (std::size_t k = 0; k < per.duration.size(); ++k) {
+        const bool coarse = c.noise_m > 0.75e-3;
+        short_of_floors += coarse ? below_ceiling[k] > 0.01
+                                  : per.f1[k] < 0.99 || per.duration[k] < 0.98 ||
+                                        per.amplitude[k] < 0.99 || per.speed[k] < 0.999;
+      }
       std::printf(
           "%-20s %-6s %5d %5d %5d %6.3f %7.3f %7.3f %8.4f %8.1e %6.3f/%6.3f %6.3f/%6.3f "
-          "%6.3f/%6.3f %7.4f/%7.4f %6.3f %6.3f %d | %.3f (%d)\n",
+          "%6.3f/%6.3f %7.4f/%7.4f %6.3f %6.3f %d | %.3f (%d) | %d\n",
           c.name.c_str(), method_name(method), tally.true_pos, tally.false_pos, tally.false_neg,
           tally.f1(), testing::ScoreTally::r2(tally.duration),
           testing::ScoreTally::r2(tally.amplitude), testing::ScoreTally::r2(tally.speed), e_norm,
@@ -163,7 +173,7 @@ int main(int argc, char** argv) {
           median(per.ceiling), 1e3 * cpu / (seeds * duration_s),
           first_seed + static_cast<int>(std::min_element(per.duration.begin(), per.duration.end()) -
                                         per.duration.begin()),
-          below_ceiling[worst_gap], first_seed + static_cast<int>(worst_gap));
+          below_ceiling[worst_gap], first_seed + static_cast<int>(worst_gap), short_of_floors);
       std::fflush(stdout);
     }
   }
