@@ -59,10 +59,14 @@ std::size_t SegmentDecomposer::sample_index(double t_s) const {
   return static_cast<std::size_t>(x);
 }
 
-// Whether a pulse is larger than everything the hand did in the segment: no reach is, whatever
-// its reversal.
-bool SegmentDecomposer::larger_than_segment(const Pulse& p) const {
-  return std::hypot(p.coef[0], p.coef[1], p.coef[2]) - 3.0 * sigma_ > movement_diameter_;
+// Whether a pulse is larger than everything the hand did in the segment (plus three sigmas), or
+// with `reversed` than kReversedReach times it. A reach on its own never is; one whose target
+// jumps back before it ends hides part of its amplitude from the whole segment as from the
+// movement around it (sluggish seed 22: a 0.815 m reach reversed after 0.5 s in a minute whose
+// hand spans 0.78 m), which fit_window allows where only such a pair explains a window.
+bool SegmentDecomposer::larger_than_segment(const Pulse& p, bool reversed) const {
+  const double diameter = reversed ? kReversedReach * movement_diameter_ : movement_diameter_;
+  return std::hypot(p.coef[0], p.coef[1], p.coef[2]) - 3.0 * sigma_ > diameter;
 }
 
 // Whether a pulse is larger than the whole movement around it: kReversedReach times the

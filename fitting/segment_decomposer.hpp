@@ -90,7 +90,7 @@ class SegmentDecomposer {
 
   // Pulses larger than the movement around them (pulse_bounds.cpp).
   std::size_t sample_index(double t_s) const;
-  bool larger_than_segment(const Pulse& p) const;
+  bool larger_than_segment(const Pulse& p, bool reversed = false) const;
   bool larger_than_movement(const Pulse& p) const;
   std::size_t oversized(const std::vector<Pulse>& pulses) const;
   double drop_oversized(PulseFit& fit, std::vector<Pulse>& pulses, double sse,

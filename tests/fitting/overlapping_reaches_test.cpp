@@ -147,5 +147,16 @@ TEST(OverlappingReaches, CloseStretchesAreDecidedByThePositions) {
   EXPECT_EQ(expect_reaches_recovered(sluggish, 20, 18.3, 18.4, 0.03, 0.005), 1);
 }
 
+// A sluggish subject, seed 22: a 0.57 m reach at 47.27 s, reversed by a 0.81 m one 0.26 s later,
+// itself reversed by a 0.45 m one at 48.03 s. The hand never travels the middle reach: the whole
+// minute spans only 0.78 m. The fit without the cancellation term found all three at the noise,
+// but the bound refused any pulse larger than the segment's movement, and the penalised fit
+// patched them at 7 times the noise (the first 0.47 s long, the middle one 0.58 m). The segment's
+// bound now allows what a reversed reach hides, as the local one does.
+TEST(OverlappingReaches, AReversedReachLargerThanTheWholeMovementIsKept) {
+  const ModelParams sluggish = synthetic::model_params(0.20, 0.60, 0.45, 0.15, 0.4, 0.05, 0.08);
+  EXPECT_EQ(expect_reaches_recovered(sluggish, 22, 47.2, 48.1, 0.02, 0.01), 3);
+}
+
 }  // namespace
 }  // namespace chaserig::fitting
