@@ -344,11 +344,14 @@ void SegmentDecomposer::fit_window(std::size_t i0, std::size_t i1, bool first, b
   // reversals at 26.5-27.3 s left at 220 times the noise, the fit without the term at 3.8), has
   // no pulse larger than the movement around it and none cut by the recording's start or end.
   // A pulse larger than the movement around it (but not than kReversedReach times the segment's)
-  // is allowed when that fit explains the window to the noise and the penalised one does not:
-  // the data then need the pair (sluggish seed 20: reaches of 0.47 m and 0.62 m out and back at
-  // 37.4 s, left by the penalised fit at twice the noise, refitted at 1.08 times it, refused by
-  // the bound; seed 22: a 0.815 m reach between two reversals at 47.3-48.0 s, larger than the
-  // 0.78 m the hand spans in that minute, patched at 7 times the noise).
+  // is allowed when that fit explains the window to the noise: with its lower noise-penalised
+  // error the data then need the pair (sluggish seed 20: reaches of 0.47 m and 0.62 m out and
+  // back at 37.4 s, left by the penalised fit at twice the noise, refitted at 1.08 times it,
+  // refused by the bound; seed 22: a 0.815 m reach between two reversals at 47.3-48.0 s, larger
+  // than the 0.78 m the hand spans in that minute, patched at 7 times the noise). The penalised
+  // fit may be near the noise too: a patchwork of more pulses that cancels less (slow seed 33:
+  // reaches of 0.92 and 0.80 m out and back at 29.39 s fitted as four pulses at 1.46 times the
+  // noise, where the pair is at 1.05 with one pulse fewer, six pulses' noise gain lower).
   if (vector_ && o_.refit_overlaps && o_.cancellation_weight > 0.0 && has_overlapping_run(pulses)) {
     const int dropped = oversized_dropped_, kept = oversized_kept_;
     // Only a search the term steered can end elsewhere without it (the 10-minute session of
@@ -395,7 +398,7 @@ void SegmentDecomposer::fit_window(std::size_t i0, std::size_t i1, bool first, b
         (plain_sse <= kNoiseLevel * noise_sse ||
          plain_sse - noise_sse <= kMisfitLeft * (sse - noise_sse)) &&
         (oversized(plain) == plain.size() ||
-         (plain_sse <= kNoiseLevel * noise_sse && sse > kNoiseLevel * noise_sse &&
+         (plain_sse <= kNoiseLevel * noise_sse &&
           std::none_of(plain.begin(), plain.end(),
                        [&](const Pulse& p) { return larger_than_segment(p, true); }))) &&
         std::none_of(plain.begin(), plain.end(), partial)) {

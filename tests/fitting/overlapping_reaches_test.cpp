@@ -158,5 +158,16 @@ TEST(OverlappingReaches, AReversedReachLargerThanTheWholeMovementIsKept) {
   EXPECT_EQ(expect_reaches_recovered(sluggish, 22, 47.2, 48.1, 0.02, 0.01), 3);
 }
 
+// A slow subject (a 0.6 s/m, b 0.45 s, eps_reach 0.2 s), seed 33: reaches of 0.92 m (1.15 s) and
+// 0.80 m out and back at 29.39 and 29.67 s. The fit without the cancellation term found the pair
+// at 1.05 times the noise; the penalised fit patched it with four pulses (the first 0.70 s and
+// 0.27 m long) at 1.46 times the noise, close enough that the bound on pulses larger than the
+// movement around them held. A fit at the noise with the lower noise-penalised error now keeps
+// its pair wherever the penalised fit is.
+TEST(OverlappingReaches, APairAtTheNoiseBeatsAPatchworkNearIt) {
+  const ModelParams slow = synthetic::model_params(0.22, 0.60, 0.45, 0.20, 0.6, 0.08, 0.10);
+  EXPECT_EQ(expect_reaches_recovered(slow, 33, 29.3, 29.7, 0.02, 0.01), 2);
+}
+
 }  // namespace
 }  // namespace chaserig::fitting
