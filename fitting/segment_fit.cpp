@@ -369,14 +369,36 @@ void SegmentDecomposer::fit_window(std::size_t i0, std::size_t i1, bool first, b
       oversized_dropped_ += dropped - dropped_before;
       oversized_kept_ += kept - kept_before;
     }
+    const auto penalised = [&](double e, std::size_t count) {
+      return e + min_gain_ * static_cast<double>(count);
+    };
+    const double noise_sse = static_cast<double>((i1 - i0) * channels_) * noise_var_;
+    // A search the term steered can also stop short of the data where it refused a seed early,
+    // while a patchwork elsewhere made any new pulse raise the cancellation, and never tried
+    // that span again (sluggish seed 22: a 4 cm correction at 15.34 s refused while three pulses
+    // cancelled at 13.5 s, the window left at 17 times the noise; the refit from the carried
+    // pulses settled at 13.5 s in a cancelling pair of its own). Such a fit, far from the noise,
+    // is also continued without the term, and the lower of the two fits without it by the
+    // noise-penalised error is the refit.
+    if (term_decided_ && sse > kNoiseLevel * noise_sse) {
+      const int plain_dropped = oversized_dropped_, plain_kept = oversized_kept_;
+      std::vector<Pulse> continued = pulses;
+      cancellation_weight_ = 0.0;
+      const double continued_sse = fit_velocity(fit, continued, i1 - i0, onset_min, onset_max);
+      cancellation_weight_ = o_.cancellation_weight;
+      if (penalised(continued_sse, continued.size()) < penalised(plain_sse, plain.size())) {
+        plain = std::move(continued);
+        plain_sse = continued_sse;
+      } else {
+        oversized_dropped_ = plain_dropped;
+        oversized_kept_ = plain_kept;
+      }
+    }
     // A move of the search with the term may have found what the refit without it misses: a
     // reversal whose pair the term refused (paper seed 13: reaches of 0.32 m out and back 0.18 s
     // apart at 20.3 s, found by stretching the first, refitted as a patchwork of four without
     // the term). The best such candidate stands in for that refit where it has the lower cost
     // and no more pulses than either fit: with more, it may be a patchwork the term kept out.
-    const auto penalised = [&](double e, std::size_t count) {
-      return e + min_gain_ * static_cast<double>(count);
-    };
     if (!unpenalised_best_.empty() &&
         unpenalised_best_.size() <= std::min(pulses.size(), plain.size()) &&
         unpenalised_best_cost_ < penalised(plain_sse, plain.size())) {
@@ -388,7 +410,6 @@ void SegmentDecomposer::fit_window(std::size_t i0, std::size_t i1, bool first, b
     const auto partial = [&](const Pulse& p) {
       return (first && p.onset_s < t0) || (last && p.onset_s + p.duration_s > t1);
     };
-    const double noise_sse = static_cast<double>((i1 - i0) * channels_) * noise_var_;
     // With no fewer pulses, the fit without the term must win by one pulse's noise gain: errors
     // closer than fitting noise gives are the same fit to the data, and then the one that
     // cancels less stands (flat seed 18: a 1.5 cm correction of 0.55 s before a 29 cm reach

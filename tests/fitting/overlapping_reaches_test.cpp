@@ -169,5 +169,16 @@ TEST(OverlappingReaches, APairAtTheNoiseBeatsAPatchworkNearIt) {
   EXPECT_EQ(expect_reaches_recovered(slow, 33, 29.3, 29.7, 0.02, 0.01), 2);
 }
 
+// A sluggish subject, seed 22: corrections of 6.7 and 10 cm at 13.59 and 13.97 s after a 0.48 m
+// reach, then four reaches and a 4 cm correction at 15.34 s. The search with the cancellation
+// term refused that correction while a patchwork at 13.5 s still cancelled, and never seeded it
+// again: the window stayed at 17 times the noise. The refit without the term, from the carried
+// pulses, reached the noise but with a 0.26 m pulse of 1 s cancelled by a 10 cm one at 13.5 s.
+// The penalised fit, continued without the term, adds the correction and keeps the rest.
+TEST(OverlappingReaches, APenalisedFitStoppedShortIsContinuedWithoutTheTerm) {
+  const ModelParams sluggish = synthetic::model_params(0.20, 0.60, 0.45, 0.15, 0.4, 0.05, 0.08);
+  EXPECT_EQ(expect_reaches_recovered(sluggish, 22, 13.5, 15.4, 0.02, 0.01), 6);
+}
+
 }  // namespace
 }  // namespace chaserig::fitting
