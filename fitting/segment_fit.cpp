@@ -333,26 +333,32 @@ void SegmentDecomposer::fit_window(std::size_t i0, std::size_t i1, bool first, b
   term_decided_ = false;
   const int dropped_before = oversized_dropped_, kept_before = oversized_kept_;
   const double sse = fit_velocity(fit, pulses, i1 - i0, onset_min, onset_max);
+  const double noise_sse = static_cast<double>((i1 - i0) * channels_) * noise_var_;
   // The cancellation term keeps spurious cancelling pairs out, but where a target jumps back
   // mid-reach the true pulses are such a pair, and the penalised search patches them with a
-  // run of small, strongly overlapping pulses instead. There the window is fitted again without
-  // the term, and that fit stands if it has the lower noise-penalised error (the greedy's own
-  // acceptance test without the term, and a margin below), explains the window to the noise
-  // (where the movement is not minimum-jerk, as in real drawing, pairs would cancel to fit its
-  // shape) or removes all but kMisfitLeft of the penalised fit's error above it (where the
-  // penalised search stopped far from the data: quick subject at 360 Hz, seed 34, a run of
-  // reversals at 26.5-27.3 s left at 220 times the noise, the fit without the term at 3.8), has
-  // no pulse larger than the movement around it and none cut by the recording's start or end.
-  // A pulse larger than the movement around it (but not than kReversedReach times the segment's)
-  // is allowed when that fit explains the window to the noise: with its lower noise-penalised
-  // error the data then need the pair (sluggish seed 20: reaches of 0.47 m and 0.62 m out and
-  // back at 37.4 s, left by the penalised fit at twice the noise, refitted at 1.08 times it,
-  // refused by the bound; seed 22: a 0.815 m reach between two reversals at 47.3-48.0 s, larger
-  // than the 0.78 m the hand spans in that minute, patched at 7 times the noise). The penalised
-  // fit may be near the noise too: a patchwork of more pulses that cancels less (slow seed 33:
-  // reaches of 0.92 and 0.80 m out and back at 29.39 s fitted as four pulses at 1.46 times the
-  // noise, where the pair is at 1.05 with one pulse fewer, six pulses' noise gain lower).
-  if (vector_ && o_.refit_overlaps && o_.cancellation_weight > 0.0 && has_overlapping_run(pulses)) {
+  // run of small, strongly overlapping pulses instead, or stops far from the data where a
+  // decision of the term steered it (paper seed 20: reaches of 0.42, 0.30 and 0.54 m reversing
+  // one another at 45.35-45.74 s, fitted by the previous window at the noise without the term
+  // and carried, refitted here as two pulses that overlap little at 40 times the noise). There
+  // the window is fitted again without the term, and that fit stands if it has the lower
+  // noise-penalised error (the greedy's own acceptance test without the term, and a margin
+  // below), explains the window to the noise (where the movement is not minimum-jerk, as in real
+  // drawing, pairs would cancel to fit its shape) or removes all but kMisfitLeft of the penalised
+  // fit's error above it (where the penalised search stopped far from the data: quick subject at
+  // 360 Hz, seed 34, a run of reversals at 26.5-27.3 s left at 220 times the noise, the fit without
+  // the term at 3.8), has no pulse larger than the movement around it and none cut by the
+  // recording's start or end. A pulse larger than the movement around it (but not than
+  // kReversedReach times the segment's) is allowed when that fit explains the window to the noise:
+  // with its lower noise-penalised error the data then need the pair (sluggish seed 20: reaches of
+  // 0.47 m and 0.62 m out and back at 37.4 s, left by the penalised fit at twice the noise,
+  // refitted at 1.08 times it, refused by the bound; seed 22: a 0.815 m reach between two reversals
+  // at 47.3-48.0 s, larger than the 0.78 m the hand spans in that minute, patched at 7 times the
+  // noise). The penalised fit may be near the noise too: a patchwork of more pulses that cancels
+  // less (slow seed 33: reaches of 0.92 and 0.80 m out and back at 29.39 s fitted as four pulses
+  // at 1.46 times the noise, where the pair is at 1.05 with one pulse fewer, six pulses' noise gain
+  // lower).
+  if (vector_ && o_.refit_overlaps && o_.cancellation_weight > 0.0 &&
+      (has_overlapping_run(pulses) || (term_decided_ && sse > kNoiseLevel * noise_sse))) {
     const int dropped = oversized_dropped_, kept = oversized_kept_;
     // Only a search the term steered can end elsewhere without it (the 10-minute session of
     // the speed benchmark: 57 of the 91 windows refitted; the others repeated the fit).
@@ -372,7 +378,6 @@ void SegmentDecomposer::fit_window(std::size_t i0, std::size_t i1, bool first, b
     const auto penalised = [&](double e, std::size_t count) {
       return e + min_gain_ * static_cast<double>(count);
     };
-    const double noise_sse = static_cast<double>((i1 - i0) * channels_) * noise_var_;
     // A search the term steered can also stop short of the data where it refused a seed early,
     // while a patchwork elsewhere made any new pulse raise the cancellation, and never tried
     // that span again (sluggish seed 22: a 4 cm correction at 15.34 s refused while three pulses

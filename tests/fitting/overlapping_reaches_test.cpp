@@ -180,5 +180,14 @@ TEST(OverlappingReaches, APenalisedFitStoppedShortIsContinuedWithoutTheTerm) {
   EXPECT_EQ(expect_reaches_recovered(sluggish, 22, 13.5, 15.4, 0.02, 0.01), 6);
 }
 
+// The paper's subject, seed 20: reaches of 0.42, 0.30 and 0.54 m reversing one another at 45.35,
+// 45.52 and 45.74 s. The window from 42 s fitted them at the noise without the cancellation term
+// and carried them on; the next window's penalised search refitted them as two pulses that
+// overlap too little to count as a run, at 40 times the noise, and so was never refitted without
+// the term. A penalised fit the term steered to far from the noise now is.
+TEST(OverlappingReaches, ACarriedPairRefittedFarFromTheNoiseIsRefittedWithoutTheTerm) {
+  EXPECT_EQ(expect_reaches_recovered(ModelParams{}, 20, 45.3, 45.8, 0.02, 0.01), 3);
+}
+
 }  // namespace
 }  // namespace chaserig::fitting
