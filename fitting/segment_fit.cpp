@@ -17,6 +17,11 @@ namespace {
 constexpr double kMaxSeedDuration_s = 0.6;
 // A window is explained to the noise when its squared error is within this of the noise's.
 constexpr double kNoiseLevel = 2.0;
+// A window's fit is far from the noise when its squared error is more than this times the noise's:
+// fits of fast reaches sit at up to ~6 times it with the true pulses (the 10 Hz low-pass bends
+// bells of 0.2 s; quick subject at 240 Hz), a search stopped short at 17-40 times it. At 2 the
+// refits of far fits below doubled the CPU of quick subjects for a few thousandths of R^2.
+constexpr double kFarFromNoise = 10.0;
 // A fit without the cancellation term that leaves at most this share of the penalised fit's error
 // above the noise is the better fit even short of the noise (see fit_window).
 constexpr double kMisfitLeft = 0.1;
@@ -358,7 +363,7 @@ void SegmentDecomposer::fit_window(std::size_t i0, std::size_t i1, bool first, b
   // at 1.46 times the noise, where the pair is at 1.05 with one pulse fewer, six pulses' noise gain
   // lower).
   if (vector_ && o_.refit_overlaps && o_.cancellation_weight > 0.0 &&
-      (has_overlapping_run(pulses) || (term_decided_ && sse > kNoiseLevel * noise_sse))) {
+      (has_overlapping_run(pulses) || (term_decided_ && sse > kFarFromNoise * noise_sse))) {
     const int dropped = oversized_dropped_, kept = oversized_kept_;
     // Only a search the term steered can end elsewhere without it (the 10-minute session of
     // the speed benchmark: 57 of the 91 windows refitted; the others repeated the fit).
@@ -385,7 +390,7 @@ void SegmentDecomposer::fit_window(std::size_t i0, std::size_t i1, bool first, b
     // pulses settled at 13.5 s in a cancelling pair of its own). Such a fit, far from the noise,
     // is also continued without the term, and the lower of the two fits without it by the
     // noise-penalised error is the refit.
-    if (term_decided_ && sse > kNoiseLevel * noise_sse) {
+    if (term_decided_ && sse > kFarFromNoise * noise_sse) {
       const int plain_dropped = oversized_dropped_, plain_kept = oversized_kept_;
       std::vector<Pulse> continued = pulses;
       cancellation_weight_ = 0.0;
