@@ -22,11 +22,6 @@ constexpr double kStretch = 1.5;
 // 0.92) for 10-30 % less CPU.
 constexpr int kMinRun = 2;
 
-// The product of two pulses' displacements (Pulse::coef is per channel, not a Vec3).
-double coef_dot(const Pulse& a, const Pulse& b) {
-  return a.coef[0] * b.coef[0] + a.coef[1] * b.coef[1] + a.coef[2] * b.coef[2];
-}
-
 }  // namespace
 
 // A long reach overlapped by the next one can also settle as two pulses in its direction, the

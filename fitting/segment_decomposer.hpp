@@ -11,6 +11,11 @@
 
 namespace chaserig::fitting {
 
+// The product of two pulses' displacements (Pulse::coef is per channel, not a Vec3).
+inline double coef_dot(const Pulse& a, const Pulse& b) {
+  return a.coef[0] * b.coef[0] + a.coef[1] * b.coef[1] + a.coef[2] * b.coef[2];
+}
+
 // A lower bound of the diameter of low-passed positions (pulse_bounds.cpp).
 double movement_diameter(const std::vector<Vec3>& x);
 

@@ -416,9 +416,20 @@ void SegmentDecomposer::fit_window(std::size_t i0, std::size_t i1, bool first, b
       plain_sse = fit.solve(plain);
     }
     // Of a pulse cut by the recording only part is seen, and a cancelling partner could
-    // inflate it unchecked (oversized() cannot judge it).
+    // inflate it unchecked (oversized() cannot judge it): no such pulse may overlap one opposed
+    // to it by more than half the shorter. One apart from the pair stands (paper seed 95: reaches
+    // of 0.50 m out and 0.39 m back at 57.6 s, refitted at the noise, refused for a small reach
+    // running past the end at 60 s).
     const auto partial = [&](const Pulse& p) {
       return (first && p.onset_s < t0) || (last && p.onset_s + p.duration_s > t1);
+    };
+    const auto cancelled_partial = [&](const Pulse& p) {
+      return partial(p) && std::any_of(plain.begin(), plain.end(), [&](const Pulse& q) {
+               const double overlap = std::min(p.onset_s + p.duration_s, q.onset_s + q.duration_s) -
+                                      std::max(p.onset_s, q.onset_s);
+               return &q != &p && overlap > 0.5 * std::min(p.duration_s, q.duration_s) &&
+                      coef_dot(p, q) < 0.0;
+             });
     };
     // With no fewer pulses, the fit without the term must win by one pulse's noise gain: errors
     // closer than fitting noise gives are the same fit to the data, and then the one that
@@ -432,7 +443,7 @@ void SegmentDecomposer::fit_window(std::size_t i0, std::size_t i1, bool first, b
          (plain_sse <= kNoiseLevel * noise_sse &&
           std::none_of(plain.begin(), plain.end(),
                        [&](const Pulse& p) { return larger_than_segment(p, true); }))) &&
-        std::none_of(plain.begin(), plain.end(), partial)) {
+        std::none_of(plain.begin(), plain.end(), cancelled_partial)) {
       pulses = std::move(plain);
     } else {
       oversized_dropped_ = dropped;

@@ -189,5 +189,14 @@ TEST(OverlappingReaches, ACarriedPairRefittedFarFromTheNoiseIsRefittedWithoutThe
   EXPECT_EQ(expect_reaches_recovered(ModelParams{}, 20, 45.3, 45.8, 0.02, 0.01), 3);
 }
 
+// The paper's subject, seed 95: reaches of 0.50 m out and 0.39 m back 0.2 s apart at 57.58 s, in
+// the last window of a 60 s recording. The fit without the cancellation term found them at the
+// noise, but was refused because a 2.5 cm reach at 59.79 s runs past the recording's end; the
+// penalised fit, at 250 times the noise, ended with a 1.5 s pulse (duration R^2 of the session
+// 0.14). Only a cut pulse that overlaps an opposed one now refuses the refit.
+TEST(OverlappingReaches, APulseCutByTheEndApartFromThePairDoesNotRefuseTheRefit) {
+  EXPECT_EQ(expect_reaches_recovered(ModelParams{}, 95, 57.3, 57.8, 0.02, 0.01), 3);
+}
+
 }  // namespace
 }  // namespace chaserig::fitting
