@@ -1,5 +1,5 @@
 // The moves that re-try a window's overlapping and nested pulses (simplify, unpin, stretch,
-// shrink, merge), each kept only when it lowers the noise-penalised cost.
+// shrink, merge, nest), each kept only when it lowers the noise-penalised cost.
 
 #include <algorithm>
 #include <cmath>
@@ -54,6 +54,48 @@ double SegmentDecomposer::merge_overlapping(PulseFit& fit, std::vector<Pulse>& p
       pulses = std::move(cand);
     } else {
       ++k;
+    }
+  }
+  return tried ? fit.solve(pulses) : sse;  // the fit last solved a candidate
+}
+
+// A long reach with a shorter one starting under it and ending near its end can settle the
+// other way round: the short pulse first, at the long one's onset, and a long one started late,
+// the two staggered (slow seed 20: a 0.84 s reach of 0.47 m at 8.78 s and a 0.43 s one of 0.11 m
+// at 9.04 s fitted as 0.49 s and 0.11 m at 8.78 s, then 0.77 s and 0.25 m at 8.86 s, at the
+// noise but a pulse's noise gain above the pair). Each pulse overlapping its successor by more
+// than half the shorter, the successor longer and ending later, is tried nested instead: it
+// spans both, and the successor, as long as it was, ends where the successor ended; the
+// neighbourhood refitted, it stands when it lowers the penalised cost by one pulse's noise gain.
+double SegmentDecomposer::nest_overlapping(PulseFit& fit, std::vector<Pulse>& pulses, double sse) {
+  Cost cost = cost_of(fit, sse, pulses.size());
+  bool tried = false;
+  for (std::size_t k = 0; k + 1 < pulses.size(); ++k) {
+    const Pulse& a = pulses[k];
+    const Pulse& b = pulses[k + 1];
+    const double a_end = a.onset_s + a.duration_s, b_end = b.onset_s + b.duration_s;
+    if (a_end - b.onset_s <= 0.5 * std::min(a.duration_s, b.duration_s) ||
+        b.duration_s <= a.duration_s || b_end <= a_end) {
+      continue;
+    }
+    std::vector<Pulse> cand = pulses;
+    cand[k].duration_s = std::clamp(b_end - a.onset_s, o_.min_duration_s, o_.max_duration_s);
+    cand[k + 1].duration_s = a.duration_s;
+    cand[k + 1].onset_s =
+        std::clamp(b_end - a.duration_s, a.onset_s + o_.min_onset_spacing_s, b.onset_max_s);
+    const double from = a.onset_s - o_.local_refine_s;
+    const double to = b_end + o_.local_refine_s;
+    const Cost c = penalised_cost(fit, cand, refine(fit, cand, from, to));
+    tried = true;
+    // With as many pulses, it must win by one pulse's noise gain: closer, the two are the same
+    // fit to the data (a correction nested under the next reach is one stretched under it: paper
+    // seed 15 at 120 Hz), and the fit the search found stands.
+    const auto accept = [&](double cand_cost, double cost_now) {
+      return cand_cost + min_gain_ < cost_now;
+    };
+    if (decide(accept(c.with_term, cost.with_term), accept(c.without_term, cost.without_term))) {
+      cost = c;
+      pulses = std::move(cand);
     }
   }
   return tried ? fit.solve(pulses) : sse;  // the fit last solved a candidate

@@ -103,6 +103,7 @@ class SegmentDecomposer {
 
   // Moves re-trying overlapping and nested pulses (overlap_moves.cpp).
   double merge_overlapping(PulseFit& fit, std::vector<Pulse>& pulses, double sse);
+  double nest_overlapping(PulseFit& fit, std::vector<Pulse>& pulses, double sse);
   double unpin(PulseFit& fit, std::vector<Pulse>& pulses, double sse);
   double stretch_overlapping(PulseFit& fit, std::vector<Pulse>& pulses, double sse);
   double shrink_overlapping(PulseFit& fit, std::vector<Pulse>& pulses, double sse);

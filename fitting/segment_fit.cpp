@@ -15,6 +15,8 @@ namespace {
 
 // A residual bump wider than this is usually two reaches merged; a shorter seed can still grow.
 constexpr double kMaxSeedDuration_s = 0.6;
+// The moves after the greedy steps run at most this many times over (see finish).
+constexpr int kMovePasses = 3;
 // A window is explained to the noise when its squared error is within this of the noise's.
 constexpr double kNoiseLevel = 2.0;
 // A window's fit is far from the noise when its squared error is more than this times the noise's:
@@ -266,14 +268,22 @@ int SegmentDecomposer::grow(PulseFit& fit, std::vector<Pulse>& pulses, double& s
   return added;
 }
 
-// After the greedy steps: speed bells that turned negative go, nested patches are simplified.
+// After the greedy steps: speed bells that turned negative go, nested patches are simplified,
+// and the moves re-try overlapping pulses. A pass that removed a pulse (simplify, unpin, merge)
+// leaves new neighbours for the moves to try (a patch removed from a staggered pair), so the
+// moves run again, up to kMovePasses times, until a pass removes none.
 double SegmentDecomposer::finish(PulseFit& fit, std::vector<Pulse>& pulses, double sse) {
   if (!vector_) return drop_negative(fit, pulses, sse, -1e300, 1e300);
-  sse = simplify(fit, pulses, sse);
-  if (!o_.refit_overlaps) return sse;
-  sse = stretch_overlapping(fit, pulses, unpin(fit, pulses, sse));
-  sse = shrink_overlapping(fit, pulses, sse);
-  return merge_overlapping(fit, pulses, sse);
+  for (int pass = 0; pass < kMovePasses; ++pass) {
+    const std::size_t before = pulses.size();
+    sse = simplify(fit, pulses, sse);
+    if (!o_.refit_overlaps) return sse;
+    sse = stretch_overlapping(fit, pulses, unpin(fit, pulses, sse));
+    sse = shrink_overlapping(fit, pulses, sse);
+    sse = nest_overlapping(fit, pulses, merge_overlapping(fit, pulses, sse));
+    if (pulses.size() == before) break;
+  }
+  return sse;
 }
 
 // The window's velocity fit from the carried pulses: greedy growth, simplification, and a

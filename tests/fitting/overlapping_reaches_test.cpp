@@ -198,5 +198,15 @@ TEST(OverlappingReaches, APulseCutByTheEndApartFromThePairDoesNotRefuseTheRefit)
   EXPECT_EQ(expect_reaches_recovered(ModelParams{}, 95, 57.3, 57.8, 0.02, 0.01), 3);
 }
 
+// A slow subject, seed 20: a 0.84 s reach of 0.47 m at 8.78 s with a 0.43 s one of 0.11 m
+// starting under it at 9.04 s and ending near its end. The fit settled them the other way round,
+// staggered: 0.49 s and 0.11 m at 8.78 s, then 0.77 s and 0.25 m at 8.86 s, at the noise. Tried
+// nested, the long one spanning both and the short one ending where the long one did, they are
+// the pair, one pulse's noise gain lower.
+TEST(OverlappingReaches, AStaggeredPairIsTriedNested) {
+  const ModelParams slow = synthetic::model_params(0.22, 0.60, 0.45, 0.20, 0.6, 0.08, 0.10);
+  EXPECT_EQ(expect_reaches_recovered(slow, 20, 8.7, 9.1, 0.03, 0.05), 2);
+}
+
 }  // namespace
 }  // namespace chaserig::fitting
