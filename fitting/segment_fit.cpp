@@ -15,8 +15,9 @@ namespace {
 
 // A residual bump wider than this is usually two reaches merged; a shorter seed can still grow.
 constexpr double kMaxSeedDuration_s = 0.6;
-// The moves after the greedy steps run at most this many times over (see finish).
-constexpr int kMovePasses = 3;
+// The moves after the greedy steps run at most this many times over (see finish): a third pass
+// changed no count of seeds short of the floors on seeds 1-60 and cost 12 % more CPU.
+constexpr int kMovePasses = 2;
 // A window is explained to the noise when its squared error is within this of the noise's.
 constexpr double kNoiseLevel = 2.0;
 // A window's fit is far from the noise when its squared error is more than this times the noise's:
