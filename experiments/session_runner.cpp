@@ -27,6 +27,10 @@ namespace fs = std::filesystem;
 
 namespace {
 
+double unix_now_s() {
+  return std::chrono::duration<double>(std::chrono::system_clock::now().time_since_epoch()).count();
+}
+
 acq::TargetEvent to_event(const stimulus::Onset& o, acq::TimeNs t0, double planned_duration_s,
                           const std::optional<BlockRun>& block) {
   acq::TargetEvent e;
@@ -250,8 +254,7 @@ RunResult run_session(const RunRequest& req) {
        calib ? calibration_facts(*calib, req.calibration_file ? req.calibration_file->string()
                                                               : req.calibration_origin)
              : nlohmann::json("none")},
-      {"StartedAtUnix_s",
-       std::chrono::duration<double>(std::chrono::system_clock::now().time_since_epoch()).count()}};
+      {"StartedAtUnix_s", unix_now_s()}};  // until latency 0 is known (set_started_at)
   meta.chaserig.update(req.extra_facts);
   if (req.block) {
     meta.chaserig["Block"] = {
@@ -274,6 +277,7 @@ RunResult run_session(const RunRequest& req) {
   result.presenter = presenter_name;
   const bool started = presenter->run_intro();
   const acq::TimeNs t0 = clock->now();
+  if (started) writer.set_started_at(unix_now_s());
   acq::TimeNs stop_ns = t0;
   acq::TimeNs last_sample_ns = t0;
   acq::TimeNs last_valid_ns = t0;

@@ -261,6 +261,11 @@ void SessionWriter::discard() {
   write_file_atomically(participants, kept);
 }
 
+void SessionWriter::set_started_at(double unix_s) {
+  metadata_.chaserig["StartedAtUnix_s"] = unix_s;
+  write_json_atomically(paths_.events_json(), events_sidecar_with_run());
+}
+
 void SessionWriter::close(const nlohmann::json& extra) {
   if (closed_) return;
   closed_ = true;

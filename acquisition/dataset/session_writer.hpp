@@ -58,6 +58,9 @@ class SessionWriter {
   // target shown; finish_last_event() records the measured one, and close() rewrites the file.
   void write_event(const TargetEvent& e);
   void finish_last_event(double end_s);
+  // The wall-clock time of latency 0, once the recording's clock starts (after the intro and
+  // the device's start-up, which can take seconds): ChaseRig.StartedAtUnix_s of _events.json.
+  void set_started_at(double unix_s);
   // The refresh rate the presenter measured, for StimulusPresentation.ScreenRefreshRate (Hz).
   void set_screen_refresh_rate(double hz) { screen_refresh_hz_ = hz; }
   // Call after every sample: hands rows to the kernel every kFlushInterval of wall time (so a

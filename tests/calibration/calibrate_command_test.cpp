@@ -2,6 +2,7 @@
 // exit codes and errors as the operator sees them.
 #include <gtest/gtest.h>
 #include <png.h>
+#include <unistd.h>
 
 #include <CLI/CLI.hpp>
 #include <Eigen/Dense>
@@ -25,8 +26,11 @@ namespace chaserig::calibration {
 namespace {
 namespace fs = std::filesystem;
 
+// One per process: ctest runs these tests as parallel processes, which must not rewrite each
+// other's scene files while one reads them.
 fs::path work_dir() {
-  const fs::path dir = fs::temp_directory_path() / "chaserig_calibrate_command_test";
+  const fs::path dir =
+      fs::temp_directory_path() / ("chaserig_calibrate_command_test_" + std::to_string(::getpid()));
   fs::create_directories(dir);
   return dir;
 }
