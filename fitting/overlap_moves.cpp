@@ -37,7 +37,7 @@ double SegmentDecomposer::merge_overlapping(PulseFit& fit, std::vector<Pulse>& p
     const Pulse& b = pulses[k + 1];
     const double a_end = a.onset_s + a.duration_s, b_end = b.onset_s + b.duration_s;
     const double along = coef_dot(a, b);
-    if (a_end - b.onset_s <= 0.5 * std::min(a.duration_s, b.duration_s) || along <= 0.0) {
+    if (!overlaps_next(a, b) || along <= 0.0) {
       ++k;
       continue;
     }
@@ -74,8 +74,7 @@ double SegmentDecomposer::nest_overlapping(PulseFit& fit, std::vector<Pulse>& pu
     const Pulse& a = pulses[k];
     const Pulse& b = pulses[k + 1];
     const double a_end = a.onset_s + a.duration_s, b_end = b.onset_s + b.duration_s;
-    if (a_end - b.onset_s <= 0.5 * std::min(a.duration_s, b.duration_s) ||
-        b.duration_s <= a.duration_s || b_end <= a_end) {
+    if (!overlaps_next(a, b) || b.duration_s <= a.duration_s || b_end <= a_end) {
       continue;
     }
     std::vector<Pulse> cand = pulses;
@@ -146,8 +145,7 @@ double SegmentDecomposer::stretch_overlapping(PulseFit& fit, std::vector<Pulse>&
   for (std::size_t k = 0; k + 1 < pulses.size(); ++k) {
     const Pulse& a = pulses[k];
     const Pulse& b = pulses[k + 1];
-    if (a.onset_s + a.duration_s - b.onset_s <= 0.5 * std::min(a.duration_s, b.duration_s) ||
-        a.duration_s * kStretch > o_.max_duration_s) {
+    if (!overlaps_next(a, b) || a.duration_s * kStretch > o_.max_duration_s) {
       continue;
     }
     const double from = a.onset_s - o_.local_refine_s;
@@ -236,10 +234,7 @@ double SegmentDecomposer::shrink_overlapping(PulseFit& fit, std::vector<Pulse>& 
 bool SegmentDecomposer::has_overlapping_run(const std::vector<Pulse>& pulses) {
   int run = 1;
   for (std::size_t k = 1; k < pulses.size(); ++k) {
-    const Pulse& a = pulses[k - 1];
-    const Pulse& b = pulses[k];
-    const double overlap = a.onset_s + a.duration_s - b.onset_s;
-    run = overlap > 0.5 * std::min(a.duration_s, b.duration_s) ? run + 1 : 1;
+    run = overlaps_next(pulses[k - 1], pulses[k]) ? run + 1 : 1;
     if (run >= kMinRun) return true;
   }
   return false;

@@ -2,6 +2,7 @@
 // segment_fit.cpp (windows and growth), pulse_bounds.cpp and overlap_moves.cpp.
 #pragma once
 
+#include <algorithm>
 #include <limits>
 #include <optional>
 #include <vector>
@@ -14,6 +15,13 @@ namespace chaserig::fitting {
 // The product of two pulses' displacements (Pulse::coef is per channel, not a Vec3).
 inline double coef_dot(const Pulse& a, const Pulse& b) {
   return a.coef[0] * b.coef[0] + a.coef[1] * b.coef[1] + a.coef[2] * b.coef[2];
+}
+
+// Whether a pulse runs into its successor `b` (onset order) by more than half the shorter: the
+// overlap at which the moves try a pair and a run of pairs is refitted without the cancellation
+// term.
+inline bool overlaps_next(const Pulse& a, const Pulse& b) {
+  return a.onset_s + a.duration_s - b.onset_s > 0.5 * std::min(a.duration_s, b.duration_s);
 }
 
 // A lower bound of the diameter of low-passed positions (pulse_bounds.cpp).
