@@ -1,6 +1,8 @@
 // Accuracy of both decomposition methods on synthetic sessions with known submovements: several
 // parameter sets, seeds and tracker qualities. Prints one row per condition and method: pooled
-// scores, the worst and median over seeds, the Cramér-Rao ceiling of duration R^2, and CPU.
+// scores, the worst and median over seeds, the Cramér-Rao ceiling of duration R^2, CPU, and how
+// many seeds miss the floors, beside how many a maximum-likelihood refit started at the truth
+// misses.
 #include <algorithm>
 #include <chrono>
 #include <cmath>
@@ -15,6 +17,7 @@
 #include "tests/fitting/decomposition_score.hpp"
 #include "tests/fitting/parameter_sets.hpp"
 #include "tests/fitting/synthetic_chasing.hpp"
+#include "tests/fitting/truth_started_fit.hpp"
 
 namespace {
 
@@ -59,6 +62,16 @@ double duration_r2_ceiling(const synthetic::SyntheticSession& s, double duration
 struct PerSeed {
   std::vector<double> f1, duration, amplitude, speed, ceiling;
 };
+
+// The floors for one session: F1 0.99, duration R^2 0.98, amplitude 0.99, speed 0.999 on
+// trackers of at most 0.5 mm noise; duration R^2 within 0.01 of the session's CRB on the 1 mm ones.
+// A count of such seeds moves less with the search's chaos than the worst seed does.
+bool short_of_floors(const testing::ScoreTally& t, double ceiling, double noise_m) {
+  using testing::ScoreTally;
+  if (noise_m > 0.75e-3) return ceiling - ScoreTally::r2(t.duration) > 0.01;
+  return t.f1() < 0.99 || ScoreTally::r2(t.duration) < 0.98 || ScoreTally::r2(t.amplitude) < 0.99 ||
+         ScoreTally::r2(t.speed) < 0.999;
+}
 
 double worst(const std::vector<double>& v) { return *std::min_element(v.begin(), v.end()); }
 using chaserig::median;
@@ -110,16 +123,19 @@ int main(int argc, char** argv) {
   std::printf(
       "pooled over seeds, then worst / median of the per-seed values; CRB: the duration R^2 of a "
       "fit at the Cramer-Rao bound (median over seeds)\n");
-  std::printf("%-20s %-6s %5s %5s %5s %6s %7s %7s %8s %8s %13s %13s %13s %15s %6s %6s %s %s %s\n",
-              "condition", "method", "TP", "FP", "FN", "F1", "R2 dur", "R2 amp", "R2 speed",
-              "E_norm", "F1 w/med", "dur w/med", "amp w/med", "speed w/med", "CRB", "ms/s",
-              "worst dur seed", "| below CRB: worst (seed)", "| seeds short of the floors");
+  std::printf(
+      "%-20s %-6s %5s %5s %5s %6s %7s %7s %8s %8s %13s %13s %13s %15s %6s %6s %s %s %s %s\n",
+      "condition", "method", "TP", "FP", "FN", "F1", "R2 dur", "R2 amp", "R2 speed", "E_norm",
+      "F1 w/med", "dur w/med", "amp w/med", "speed w/med", "CRB", "ms/s", "worst dur seed",
+      "| below CRB: worst (seed)", "| seeds short of the floors",
+      "| of them the truth-started fit");
   for (const Condition& c : conditions) {
     for (Method method : {Method::Vector, Method::Paper}) {
       if ((c.name + " " + method_name(method)).find(only) == std::string::npos) continue;
       testing::ScoreTally tally;
       PerSeed per;
       double cpu = 0.0, e_norm = 0.0;
+      int short_of_floors_count = 0, truth_started_short = 0;
       for (int seed = first_seed; seed < first_seed + seeds; ++seed) {
         const auto u_seed = static_cast<std::uint64_t>(seed);
         const synthetic::SyntheticSession s =
@@ -143,6 +159,15 @@ int main(int argc, char** argv) {
         per.amplitude.push_back(testing::ScoreTally::r2(one.amplitude));
         per.speed.push_back(testing::ScoreTally::r2(one.speed));
         per.ceiling.push_back(duration_r2_ceiling(s, duration_s, c.rate_hz, c.noise_m, so));
+        // A session is limited by its data, not by the search, where even the refit started at
+        // the truth misses a floor.
+        if (short_of_floors(one, per.ceiling.back(), c.noise_m)) {
+          ++short_of_floors_count;
+          testing::ScoreTally at_truth;
+          testing::score(s.reaches, testing::truth_started_fit(raw, s.submovements), raw.t_s, so,
+                         at_truth);
+          truth_started_short += short_of_floors(at_truth, per.ceiling.back(), c.noise_m);
+        }
       }
       // The 120 Hz criterion is per session: how far each seed's duration R^2 lies below
       // its own session's ceiling, the largest such gap printed last.
@@ -152,19 +177,9 @@ int main(int argc, char** argv) {
       }
       const auto worst_gap = static_cast<std::size_t>(
           std::max_element(below_ceiling.begin(), below_ceiling.end()) - below_ceiling.begin());
-      // Seeds short of the floors: F1 0.99, duration R^2 0.98, amplitude 0.99, speed
-      // 0.999 on trackers of at most 0.5 mm noise; duration R^2 within 0.01 of the session's CRB
-      // on the 1 mm ones. A count moves less with the search's chaos than the worst seed does.
-      int short_of_floors = 0;
-      for (std::size_t k = 0; k < per.duration.size(); ++k) {
-        const bool coarse = c.noise_m > 0.75e-3;
-        short_of_floors += coarse ? below_ceiling[k] > 0.01
-                                  : per.f1[k] < 0.99 || per.duration[k] < 0.98 ||
-                                        per.amplitude[k] < 0.99 || per.speed[k] < 0.999;
-      }
       std::printf(
           "%-20s %-6s %5d %5d %5d %6.3f %7.3f %7.3f %8.4f %8.1e %6.3f/%6.3f %6.3f/%6.3f "
-          "%6.3f/%6.3f %7.4f/%7.4f %6.3f %6.3f %d | %.3f (%d) | %d\n",
+          "%6.3f/%6.3f %7.4f/%7.4f %6.3f %6.3f %d | %.3f (%d) | %d | %d\n",
           c.name.c_str(), method_name(method), tally.true_pos, tally.false_pos, tally.false_neg,
           tally.f1(), testing::ScoreTally::r2(tally.duration),
           testing::ScoreTally::r2(tally.amplitude), testing::ScoreTally::r2(tally.speed), e_norm,
@@ -173,7 +188,8 @@ int main(int argc, char** argv) {
           median(per.ceiling), 1e3 * cpu / (seeds * duration_s),
           first_seed + static_cast<int>(std::min_element(per.duration.begin(), per.duration.end()) -
                                         per.duration.begin()),
-          below_ceiling[worst_gap], first_seed + static_cast<int>(worst_gap), short_of_floors);
+          below_ceiling[worst_gap], first_seed + static_cast<int>(worst_gap), short_of_floors_count,
+          truth_started_short);
       std::fflush(stdout);
     }
   }
