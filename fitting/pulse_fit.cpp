@@ -235,7 +235,8 @@ void PulseFit::sample(const std::vector<Pulse>& pulses) {
   spare_.swap(cols_);
   cols_.resize(pulses.size() + (config_.constant_term ? 1 : 0));
   last_place_.assign(cols_.size(), kResampled);
-  std::vector<std::size_t> unmatched;
+  std::vector<std::size_t>& unmatched = unmatched_;
+  unmatched.clear();
   for (std::size_t k = 0; k < pulses.size(); ++k) {
     const double t = pulses[k].onset_s, d = pulses[k].duration_s;
     const auto same = [&](const Column& col) {
@@ -377,7 +378,8 @@ double PulseFit::refine(std::vector<Pulse>& pulses, double free_from_s, double f
   double mu = 1e-3;
   bool state_is_current = true;
   for (int iter = 0; iter < config_.max_iterations; ++iter) {
-    std::vector<std::size_t> free;  // pulses whose timings move, in onset order
+    std::vector<std::size_t>& free = lm_.free;  // pulses whose timings move, in onset order
+    free.clear();
     for (std::size_t j = 0; j < pulses.size(); ++j) {
       if (pulses[j].onset_s <= free_to_s &&
           pulses[j].onset_s + pulses[j].duration_s >= free_from_s) {
@@ -389,7 +391,13 @@ double PulseFit::refine(std::vector<Pulse>& pulses, double free_from_s, double f
     for (std::size_t j : free) sample_derivatives(cols_[j]);
     const std::size_t b = cols_.size();
     const auto np = ix(2 * k);
-    Eigen::MatrixXd h(ix(b), np), q(np, np), gy(np, c_);
+    // The step's matrices are kept between iterations: same sizes, no allocation.
+    Eigen::MatrixXd& h = lm_.h;
+    Eigen::MatrixXd& q = lm_.q;
+    Eigen::MatrixXd& gy = lm_.gy;
+    h.resize(ix(b), np);
+    q.resize(np, np);
+    gy.resize(np, c_);
     // Derivative products at the current timings (cols_ and coef_ belong to them).
     q.setZero();
     for (std::size_t j = 0; j < k; ++j) {
@@ -451,9 +459,10 @@ double PulseFit::refine(std::vector<Pulse>& pulses, double free_from_s, double f
     // The Gram matrix's factor only here: a rejected trial's solve needs none.
     gram_chol_ = gram_;
     const bool gram_is_cholesky = cholesky(gram_chol_.data(), b);
-    Eigen::MatrixXd jtj;
+    Eigen::MatrixXd& jtj = lm_.jtj;
     if (gram_is_cholesky) {  // H' G^-1 H = W'W with W = L^-1 H
-      Eigen::MatrixXd w = h;
+      Eigen::MatrixXd& w = lm_.w;
+      w = h;
       forward(gram_chol_.data(), b, w.data(), static_cast<std::size_t>(np));
       jtj = q;
       jtj.selfadjointView<Eigen::Lower>().rankUpdate(w.transpose(), -1.0);
@@ -461,11 +470,13 @@ double PulseFit::refine(std::vector<Pulse>& pulses, double free_from_s, double f
     } else {
       jtj = q - h.transpose() * gram_ldlt_.solve(h);
     }
-    Eigen::VectorXd jtr(np);
+    Eigen::VectorXd& jtr = lm_.jtr;
+    jtr.resize(np);
     const auto row = [&](Eigen::Index i) {
       return coef_.row(ix(free[static_cast<std::size_t>(i / 2)]));
     };
-    Eigen::MatrixXd ab(ix(k), ix(k));  // a_k . a_l, once per pair of pulses
+    Eigen::MatrixXd& ab = lm_.ab;  // a_k . a_l, once per pair of pulses
+    ab.resize(ix(k), ix(k));
     for (Eigen::Index i = 0; i < ix(k); ++i) {
       for (Eigen::Index j = 0; j <= i; ++j) ab(i, j) = ab(j, i) = row(2 * i).dot(row(2 * j));
     }
@@ -473,15 +484,20 @@ double PulseFit::refine(std::vector<Pulse>& pulses, double free_from_s, double f
       jtr(i) = -row(i).dot(gr.row(i));
       for (Eigen::Index j = 0; j < np; ++j) jtj(i, j) *= ab(i / 2, j / 2);
     }
-    const std::vector<Pulse> current = pulses;
+    std::vector<Pulse>& current = lm_.current;
+    current = pulses;
     bool accepted = false;
     double step = 0.0;
     const double floor = 1e-12 * (1.0 + jtj.diagonal().maxCoeff());
     while (mu < 1e10) {
-      Eigen::MatrixXd aug = jtj;
+      Eigen::MatrixXd& aug = lm_.aug;
+      aug = jtj;
       for (Eigen::Index i = 0; i < np; ++i) aug(i, i) += mu * std::max(jtj(i, i), floor);
-      const Eigen::VectorXd delta = aug.ldlt().solve(-jtr);
-      std::vector<Pulse> trial = current;
+      lm_.aug_ldlt.compute(aug);
+      Eigen::VectorXd& delta = lm_.delta;
+      delta = lm_.aug_ldlt.solve(-jtr);
+      std::vector<Pulse>& trial = lm_.trial;
+      trial = current;
       for (std::size_t j = 0; j < k; ++j) {
         trial[free[j]].onset_s += delta(ix(2 * j));
         trial[free[j]].duration_s += delta(ix(2 * j + 1));

@@ -106,11 +106,21 @@ class PulseFit {
   Eigen::MatrixXd gram_last_;
   std::vector<double> gram_diagonal_, gram_diagonal_last_;
   std::vector<std::size_t> last_place_;
+  std::vector<std::size_t> unmatched_;  // sample()'s pulses to sample afresh (kept: no allocation)
   Eigen::MatrixXd rhs_;
   Eigen::MatrixXd coef_;  // one row per column, one column per channel
   Eigen::LDLT<Eigen::MatrixXd> gram_ldlt_;
   Eigen::MatrixXd gram_chol_;  // refine's Cholesky factor L of gram_ (lower)
   std::array<double, 3> constant_{};
+  // refine's working storage, kept so that its iterations and trial steps do not allocate.
+  struct Workspace {
+    std::vector<std::size_t> free;
+    Eigen::MatrixXd h, q, gy, w, jtj, ab, aug;
+    Eigen::VectorXd jtr, delta;
+    Eigen::LDLT<Eigen::MatrixXd> aug_ldlt;
+    std::vector<Pulse> current, trial;
+  };
+  Workspace lm_;
   mutable std::vector<double> scratch_abs_, scratch_vec_;  // cancellation()'s sums per sample
 };
 
