@@ -5,6 +5,7 @@
 #include <cmath>
 #include <optional>
 
+#include "fitting/min_jerk.hpp"
 #include "fitting/segment_decomposer.hpp"
 
 namespace chaserig::fitting {
@@ -21,6 +22,12 @@ constexpr double kStretch = 1.5;
 // 0.5 mm: worst duration R^2 of the paper set 0.93 against 0.97 with pairs, slow 0.83 against
 // 0.92) for 10-30 % less CPU.
 constexpr int kMinRun = 2;
+// Seeds are at most this long (kMaxSeedDuration_s in segment_fit.cpp): a pulse longer grew so,
+// and may be two reaches in one direction (see split_long; 0.5 counted as 0.6, 0.75 one more).
+constexpr double kSplitMin_s = 0.6;
+// A long pulse is regrown from up to this many seeds (see split_long): two or three, the better
+// kept (seeds short of the floors over seeds 1-100: 83 with two, 82 with three or the better).
+constexpr int kSplitSeeds = 3;
 
 }  // namespace
 
@@ -225,6 +232,64 @@ double SegmentDecomposer::shrink_overlapping(PulseFit& fit, std::vector<Pulse>& 
       sse = best_sse;
       pulses = std::move(best);
     }
+  }
+  return tried ? fit.solve(pulses) : sse;  // the fit last solved a candidate
+}
+
+// Two reaches in one direction a fraction of a second apart can settle as one long pulse over
+// both, its misfit patched by small pulses nested in it (paper seed 79 at 250 Hz: reaches of
+// 0.58 and 0.50 s at 55.79 and 56.10 s fitted as a 1.03 s pulse and four patches, where the fit
+// without the cancellation term, too, settles at 1.4 times the noise). In the fit without the
+// term, each pulse longer than any seed with a pulse nested in it (kNestedRatio times smaller,
+// half inside it) is tried regrown: it and the pulses nested in it removed, pulses seeded in turn
+// where the residual over its span is largest (the greedy's own seeds), each refitted there; the
+// better of two and three seeds stands when it lowers the penalised cost (the greedy's
+// acceptance test). Under the term a long pulse and its patches may be what keeps a cancelling
+// pair out, and the refit without it then decides (seeds short of the floors over seeds 1-100:
+// 84 with the move in both searches, 82 in the one without the term).
+double SegmentDecomposer::split_long(PulseFit& fit, std::vector<Pulse>& pulses, double sse) {
+  if (cancellation_weight_ > 0.0) return sse;
+  const auto amplitude = [](const Pulse& p) { return std::hypot(p.coef[0], p.coef[1], p.coef[2]); };
+  Cost cost = cost_of(fit, sse, pulses.size());
+  const std::size_t n = fit.size();
+  const double t0 = fit.time_at(0);
+  const auto index = [&](double t_s) {
+    return static_cast<std::size_t>(
+        std::clamp(std::round((t_s - t0) / seg_.dt_s), 0.0, static_cast<double>(n)));
+  };
+  bool tried = false;
+  for (std::size_t k = 0; k < pulses.size(); ++k) {
+    const Pulse p = pulses[k];
+    if (p.duration_s <= kSplitMin_s) continue;
+    const double p_end = p.onset_s + p.duration_s;
+    std::vector<Pulse> cand;
+    for (std::size_t j = 0; j < pulses.size(); ++j) {
+      const Pulse& q = pulses[j];
+      const double overlap =
+          std::min(p_end, q.onset_s + q.duration_s) - std::max(p.onset_s, q.onset_s);
+      const bool nested =
+          amplitude(p) >= kNestedRatio * amplitude(q) && overlap >= 0.5 * q.duration_s;
+      if (j != k && !nested) cand.push_back(q);
+    }
+    if (cand.size() + 1 == pulses.size()) continue;  // no patch
+    std::vector<bool> excluded(n, true);
+    for (std::size_t i = index(p.onset_s); i < index(p_end); ++i) excluded[i] = false;
+    const double from = p.onset_s - o_.local_refine_s, to = p_end + o_.local_refine_s;
+    fit.solve(cand);
+    std::vector<Pulse> chosen;
+    for (int added = 0; added < kSplitSeeds; ++added) {
+      Pulse s;
+      s.onset_min_s = p.onset_min_s;
+      s.onset_max_s = p.onset_max_s;
+      if (!seed(fit, excluded, s)) break;
+      cand.push_back(s);
+      const double cand_sse = refine(fit, cand, from, to);
+      tried = true;
+      if (added == 0) continue;
+      const Cost c = penalised_cost(fit, cand, cand_sse);
+      if (lower(c, cost)) cost = c, chosen = cand;
+    }
+    if (!chosen.empty()) pulses = std::move(chosen);
   }
   return tried ? fit.solve(pulses) : sse;  // the fit last solved a candidate
 }

@@ -208,5 +208,16 @@ TEST(OverlappingReaches, AStaggeredPairIsTriedNested) {
   EXPECT_EQ(expect_reaches_recovered(slow, 20, 8.7, 9.1, 0.03, 0.05), 2);
 }
 
+// The paper's subject at 250 Hz and 0.3 mm, seed 79: reaches of 0.58 and 0.50 s in similar
+// directions at 55.79 and 56.10 s, after a 5 cm one at 55.59 s. Every fit, with the cancellation
+// term or without, settled them as a 1.03 s pulse from 55.59 s over the first two and four
+// patches; the fit without the term, at 1.4 times the noise, now regrows the long pulse and its
+// patches from fresh seeds. The paper's subject at 240 Hz, seed 35: a 0.74 m reach reversed by a
+// 0.30 m one 0.16 s later at 20.98 s, fitted as a 1.02 s pulse from 20.77 s and eight patches.
+TEST(OverlappingReaches, ALongPulsePatchedByNestedOnesIsRegrown) {
+  EXPECT_EQ(expect_reaches_recovered(ModelParams{}, 79, 55.5, 56.2, 0.02, 0.01, 250.0, 0.3e-3), 3);
+  EXPECT_EQ(expect_reaches_recovered(ModelParams{}, 35, 20.8, 21.2, 0.02, 0.01), 3);
+}
+
 }  // namespace
 }  // namespace chaserig::fitting
