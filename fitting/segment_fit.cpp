@@ -22,9 +22,15 @@ constexpr int kMovePasses = 2;
 constexpr double kNoiseLevel = 2.0;
 // A window's fit is far from the noise when its squared error is more than this times the noise's:
 // fits of fast reaches sit at up to ~6 times it with the true pulses (the 10 Hz low-pass bends
-// bells of 0.2 s; quick subject at 240 Hz), a search stopped short at 17-40 times it. At 2 the
-// refits of far fits below doubled the CPU of quick subjects for a few thousandths of R^2.
+// bells of 0.2 s; quick subject at 240 Hz), a search stopped short at 17-40 times it. Such a fit
+// is also continued without the cancellation term (see fit_window).
 constexpr double kFarFromNoise = 10.0;
+// A penalised fit the cancellation term steered is refitted without the term when its squared
+// error is more than this times the noise's (see fit_window). The refit's acceptance tests hold
+// what its lower trigger lets in, and its search alone regrows long patched pulses (split_long):
+// seeds short of the floors over seeds 1-100 82 at 10, 77 at 5 and 4, 75 at 3 (at 2, before
+// split_long, the refits doubled the CPU of quick subjects for a few thousandths of R^2).
+constexpr double kSteeredFarFromNoise = 3.0;
 // A fit without the cancellation term that leaves at most this share of the penalised fit's error
 // above the noise is the better fit even short of the noise (see fit_window).
 constexpr double kMisfitLeft = 0.1;
@@ -356,7 +362,9 @@ void SegmentDecomposer::fit_window(std::size_t i0, std::size_t i1, bool first, b
   // run of small, strongly overlapping pulses instead, or stops far from the data where a
   // decision of the term steered it (paper seed 20: reaches of 0.42, 0.30 and 0.54 m reversing
   // one another at 45.35-45.74 s, fitted by the previous window at the noise without the term
-  // and carried, refitted here as two pulses that overlap little at 40 times the noise). There
+  // and carried, refitted here as two pulses that overlap little at 40 times the noise), or a
+  // little way from it, at more than kSteeredFarFromNoise times its error (paper seed 36: reaches
+  // of 0.43 and 0.47 s in one direction 0.18 s apart at 23.37 s fitted as one of 0.69 s). There
   // the window is fitted again without the term, and that fit stands if it has the lower
   // noise-penalised error (the greedy's own acceptance test without the term, and a margin
   // below), explains the window to the noise (where the movement is not minimum-jerk, as in real
@@ -375,7 +383,7 @@ void SegmentDecomposer::fit_window(std::size_t i0, std::size_t i1, bool first, b
   // at 1.46 times the noise, where the pair is at 1.05 with one pulse fewer, six pulses' noise gain
   // lower).
   if (vector_ && o_.refit_overlaps && o_.cancellation_weight > 0.0 &&
-      (has_overlapping_run(pulses) || (term_decided_ && sse > kFarFromNoise * noise_sse))) {
+      (has_overlapping_run(pulses) || (term_decided_ && sse > kSteeredFarFromNoise * noise_sse))) {
     const int dropped = oversized_dropped_, kept = oversized_kept_;
     // Only a search the term steered can end elsewhere without it (the 10-minute session of
     // the speed benchmark: 57 of the 91 windows refitted; the others repeated the fit).

@@ -219,5 +219,13 @@ TEST(OverlappingReaches, ALongPulsePatchedByNestedOnesIsRegrown) {
   EXPECT_EQ(expect_reaches_recovered(ModelParams{}, 35, 20.8, 21.2, 0.02, 0.01), 3);
 }
 
+// The paper's subject, seed 36: reaches of 0.43 and 0.47 s in one direction 0.18 s apart at
+// 23.37 s, fitted by the penalised search as one 0.69 s pulse with a patch at 23.90 s, its window
+// a few times the noise's error from it: too close to be refitted without the cancellation term
+// at 10 times, where the refit regrows the long pulse as the two reaches.
+TEST(OverlappingReaches, ASteeredFitAFewTimesTheNoiseIsRefittedWithoutTheTerm) {
+  EXPECT_EQ(expect_reaches_recovered(ModelParams{}, 36, 23.3, 23.6, 0.02, 0.01), 2);
+}
+
 }  // namespace
 }  // namespace chaserig::fitting
