@@ -28,9 +28,10 @@ constexpr double kFarFromNoise = 10.0;
 // A penalised fit the cancellation term steered is refitted without the term when its squared
 // error is more than this times the noise's (see fit_window). The refit's acceptance tests hold
 // what its lower trigger lets in, and its search alone regrows long patched pulses (split_long):
-// seeds short of the floors over seeds 1-100 82 at 10, 77 at 5 and 4, 75 at 3 (at 2, before
-// split_long, the refits doubled the CPU of quick subjects for a few thousandths of R^2).
-constexpr double kSteeredFarFromNoise = 3.0;
+// seeds short of the floors over seeds 1-100 82 at 10, 77 at 5 and 4, 75 at 3, 73 at 2, the
+// explained-to-the-noise level (CPU of the benchmark's conditions within 1.5 % of 3; before the
+// split_long move and the round's other changes, 2 had doubled the CPU of quick subjects).
+constexpr double kSteeredFarFromNoise = 2.0;
 // A fit without the cancellation term that leaves at most this share of the penalised fit's error
 // above the noise is the better fit even short of the noise (see fit_window).
 constexpr double kMisfitLeft = 0.1;
@@ -364,7 +365,9 @@ void SegmentDecomposer::fit_window(std::size_t i0, std::size_t i1, bool first, b
   // one another at 45.35-45.74 s, fitted by the previous window at the noise without the term
   // and carried, refitted here as two pulses that overlap little at 40 times the noise), or a
   // little way from it, at more than kSteeredFarFromNoise times its error (paper seed 36: reaches
-  // of 0.43 and 0.47 s in one direction 0.18 s apart at 23.37 s fitted as one of 0.69 s). There
+  // of 0.43 and 0.47 s in one direction 0.18 s apart at 23.37 s fitted as one of 0.69 s; at
+  // 120 Hz, seed 28: reaches of 0.34 m out and 0.17 m back at 45.15 s patched by a 1.33 s
+  // pulse at between 2 and 3 times the noise). There
   // the window is fitted again without the term, and that fit stands if it has the lower
   // noise-penalised error (the greedy's own acceptance test without the term, and a margin
   // below), explains the window to the noise (where the movement is not minimum-jerk, as in real

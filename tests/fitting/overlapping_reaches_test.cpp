@@ -227,5 +227,12 @@ TEST(OverlappingReaches, ASteeredFitAFewTimesTheNoiseIsRefittedWithoutTheTerm) {
   EXPECT_EQ(expect_reaches_recovered(ModelParams{}, 36, 23.3, 23.6, 0.02, 0.01), 2);
 }
 
+// The paper's subject at 120 Hz and 1 mm, seed 28: reaches of 0.34 m out and 0.17 m back 0.17 s
+// apart at 45.15 s, patched by the penalised search with a 1.33 s pulse at between 2 and 3 times
+// the noise's error, are refitted without the term from twice it.
+TEST(OverlappingReaches, ASteeredFitTwiceTheNoiseIsRefittedWithoutTheTerm) {
+  EXPECT_EQ(expect_reaches_recovered(ModelParams{}, 28, 45.1, 45.8, 0.02, 0.01, 120.0, 1e-3), 3);
+}
+
 }  // namespace
 }  // namespace chaserig::fitting
