@@ -22,9 +22,16 @@ constexpr int kMovePasses = 2;
 constexpr double kNoiseLevel = 2.0;
 // A window's fit is far from the noise when its squared error is more than this times the noise's:
 // fits of fast reaches sit at up to ~6 times it with the true pulses (the 10 Hz low-pass bends
-// bells of 0.2 s; quick subject at 240 Hz), a search stopped short at 17-40 times it. At 2 the
-// refits of far fits below doubled the CPU of quick subjects for a few thousandths of R^2.
+// bells of 0.2 s; quick subject at 240 Hz), a search stopped short at 17-40 times it. Such a fit
+// is also continued without the cancellation term (see fit_window).
 constexpr double kFarFromNoise = 10.0;
+// A penalised fit the cancellation term steered is refitted without the term when its squared
+// error is more than this times the noise's (see fit_window). The refit's acceptance tests hold
+// what its lower trigger lets in, and its search alone regrows long patched pulses (split_long):
+// seeds short of the floors over seeds 1-100 82 at 10, 77 at 5 and 4, 75 at 3, 73 at 2, the
+// explained-to-the-noise level (CPU of the benchmark's conditions within 1.5 % of 3; before the
+// split_long move and the round's other changes, 2 had doubled the CPU of quick subjects).
+constexpr double kSteeredFarFromNoise = 2.0;
 // A fit without the cancellation term that leaves at most this share of the penalised fit's error
 // above the noise is the better fit even short of the noise (see fit_window).
 constexpr double kMisfitLeft = 0.1;
@@ -282,6 +289,7 @@ double SegmentDecomposer::finish(PulseFit& fit, std::vector<Pulse>& pulses, doub
     sse = stretch_overlapping(fit, pulses, unpin(fit, pulses, sse));
     sse = shrink_overlapping(fit, pulses, sse);
     sse = nest_overlapping(fit, pulses, merge_overlapping(fit, pulses, sse));
+    sse = split_long(fit, pulses, sse);
     if (pulses.size() == before) break;
   }
   return sse;
@@ -355,7 +363,11 @@ void SegmentDecomposer::fit_window(std::size_t i0, std::size_t i1, bool first, b
   // run of small, strongly overlapping pulses instead, or stops far from the data where a
   // decision of the term steered it (paper seed 20: reaches of 0.42, 0.30 and 0.54 m reversing
   // one another at 45.35-45.74 s, fitted by the previous window at the noise without the term
-  // and carried, refitted here as two pulses that overlap little at 40 times the noise). There
+  // and carried, refitted here as two pulses that overlap little at 40 times the noise), or a
+  // little way from it, at more than kSteeredFarFromNoise times its error (paper seed 36: reaches
+  // of 0.43 and 0.47 s in one direction 0.18 s apart at 23.37 s fitted as one of 0.69 s; at
+  // 120 Hz, seed 28: reaches of 0.34 m out and 0.17 m back at 45.15 s patched by a 1.33 s
+  // pulse at between 2 and 3 times the noise). There
   // the window is fitted again without the term, and that fit stands if it has the lower
   // noise-penalised error (the greedy's own acceptance test without the term, and a margin
   // below), explains the window to the noise (where the movement is not minimum-jerk, as in real
@@ -374,7 +386,7 @@ void SegmentDecomposer::fit_window(std::size_t i0, std::size_t i1, bool first, b
   // at 1.46 times the noise, where the pair is at 1.05 with one pulse fewer, six pulses' noise gain
   // lower).
   if (vector_ && o_.refit_overlaps && o_.cancellation_weight > 0.0 &&
-      (has_overlapping_run(pulses) || (term_decided_ && sse > kFarFromNoise * noise_sse))) {
+      (has_overlapping_run(pulses) || (term_decided_ && sse > kSteeredFarFromNoise * noise_sse))) {
     const int dropped = oversized_dropped_, kept = oversized_kept_;
     // Only a search the term steered can end elsewhere without it (the 10-minute session of
     // the speed benchmark: 57 of the 91 windows refitted; the others repeated the fit).
