@@ -1,11 +1,11 @@
 // The moves that re-try a window's overlapping and nested pulses (simplify, unpin, stretch,
-// shrink, merge, nest), each kept only when it lowers the noise-penalised cost.
+// shrink, merge, nest, and the regrow of long patched pulses), each kept only when it lowers the
+// noise-penalised cost.
 
 #include <algorithm>
 #include <cmath>
 #include <optional>
 
-#include "fitting/min_jerk.hpp"
 #include "fitting/segment_decomposer.hpp"
 
 namespace chaserig::fitting {
@@ -28,6 +28,11 @@ constexpr double kSplitMin_s = 0.6;
 // A long pulse is regrown from up to this many seeds (see split_long): two or three, the better
 // kept (seeds short of the floors over seeds 1-100: 83 with two, 82 with three or the better).
 constexpr int kSplitSeeds = 3;
+
+// Whether `host` holds `q` nested in it: kNestedRatio times q's amplitude, covering half of q.
+bool nests(const Pulse& host, const Pulse& q) {
+  return amplitude(host) >= kNestedRatio * amplitude(q) && overlap_s(host, q) >= 0.5 * q.duration_s;
+}
 
 }  // namespace
 
@@ -249,7 +254,6 @@ double SegmentDecomposer::shrink_overlapping(PulseFit& fit, std::vector<Pulse>& 
 // 84 with the move in both searches, 82 in the one without the term).
 double SegmentDecomposer::split_long(PulseFit& fit, std::vector<Pulse>& pulses, double sse) {
   if (cancellation_weight_ > 0.0) return sse;
-  const auto amplitude = [](const Pulse& p) { return std::hypot(p.coef[0], p.coef[1], p.coef[2]); };
   Cost cost = cost_of(fit, sse, pulses.size());
   const std::size_t n = fit.size();
   const double t0 = fit.time_at(0);
@@ -264,12 +268,7 @@ double SegmentDecomposer::split_long(PulseFit& fit, std::vector<Pulse>& pulses, 
     const double p_end = p.onset_s + p.duration_s;
     std::vector<Pulse> cand;
     for (std::size_t j = 0; j < pulses.size(); ++j) {
-      const Pulse& q = pulses[j];
-      const double overlap =
-          std::min(p_end, q.onset_s + q.duration_s) - std::max(p.onset_s, q.onset_s);
-      const bool nested =
-          amplitude(p) >= kNestedRatio * amplitude(q) && overlap >= 0.5 * q.duration_s;
-      if (j != k && !nested) cand.push_back(q);
+      if (j != k && !nests(p, pulses[j])) cand.push_back(pulses[j]);
     }
     if (cand.size() + 1 == pulses.size()) continue;  // no patch
     std::vector<bool> excluded(n, true);
@@ -311,20 +310,13 @@ bool SegmentDecomposer::has_overlapping_run(const std::vector<Pulse>& pulses) {
 // that does not raise the penalised cost: the objective plus min_gain per pulse, which is the
 // greedy's own acceptance test.
 double SegmentDecomposer::simplify(PulseFit& fit, std::vector<Pulse>& pulses, double sse) {
-  const auto amplitude = [](const Pulse& p) { return std::hypot(p.coef[0], p.coef[1], p.coef[2]); };
   const std::size_t none = pulses.size() + 1;  // pulses only shrink, so this stays out of range
-  // The largest pulse that is kNestedRatio times q's amplitude and covers half of q, or none.
+  // The largest pulse that holds q nested in it, or none.
   const auto host_of = [&](std::size_t j) {
-    const Pulse& q = pulses[j];
     std::size_t host = none;
     for (std::size_t i = 0; i < pulses.size(); ++i) {
-      const Pulse& p = pulses[i];
-      const double overlap = std::min(p.onset_s + p.duration_s, q.onset_s + q.duration_s) -
-                             std::max(p.onset_s, q.onset_s);
-      if (i == j || amplitude(p) < kNestedRatio * amplitude(q) || overlap < 0.5 * q.duration_s) {
-        continue;
-      }
-      if (host == none || amplitude(p) > amplitude(pulses[host])) host = i;
+      if (i == j || !nests(pulses[i], pulses[j])) continue;
+      if (host == none || amplitude(pulses[i]) > amplitude(pulses[host])) host = i;
     }
     return host;
   };

@@ -66,7 +66,7 @@ std::size_t SegmentDecomposer::sample_index(double t_s) const {
 // hand spans 0.78 m), which fit_window allows where only such a pair explains a window.
 bool SegmentDecomposer::larger_than_segment(const Pulse& p, bool reversed) const {
   const double diameter = reversed ? kReversedReach * movement_diameter_ : movement_diameter_;
-  return std::hypot(p.coef[0], p.coef[1], p.coef[2]) - 3.0 * sigma_ > diameter;
+  return amplitude(p) - 3.0 * sigma_ > diameter;
 }
 
 // Whether a pulse is larger than the whole movement around it: kReversedReach times the
@@ -77,9 +77,8 @@ bool SegmentDecomposer::larger_than_segment(const Pulse& p, bool reversed) const
 // before it ends never shows its whole amplitude; the steep subject's seed 12 holds a 0.81 m
 // reach in 0.77 m of movement.)
 bool SegmentDecomposer::larger_than_movement(const Pulse& p) const {
-  const double amplitude = std::hypot(p.coef[0], p.coef[1], p.coef[2]);
   if (larger_than_segment(p)) return true;
-  const double bound = amplitude / kReversedReach - 3.0 * sigma_;
+  const double bound = amplitude(p) / kReversedReach - 3.0 * sigma_;
   if (bound <= 0.0) return false;
   const std::size_t on = sample_index(p.onset_s), off = sample_index(p.onset_s + p.duration_s);
   const auto& x = seg_.filtered_position_m;
@@ -123,9 +122,9 @@ std::size_t SegmentDecomposer::oversized(const std::vector<Pulse>& pulses) const
     if (middle < window_from_s_ || middle > window_to_s_ || pulses[k].onset_s >= commit_before_s_) {
       continue;
     }
-    const double amplitude = std::hypot(pulses[k].coef[0], pulses[k].coef[1], pulses[k].coef[2]);
-    if (amplitude > worst_amplitude && larger_than_movement(pulses[k])) {
-      worst_amplitude = amplitude;
+    const double size = amplitude(pulses[k]);
+    if (size > worst_amplitude && larger_than_movement(pulses[k])) {
+      worst_amplitude = size;
       worst = k;
     }
   }

@@ -3,6 +3,7 @@
 #pragma once
 
 #include <algorithm>
+#include <cmath>
 #include <limits>
 #include <optional>
 #include <vector>
@@ -15,6 +16,15 @@ namespace chaserig::fitting {
 // The product of two pulses' displacements (Pulse::coef is per channel, not a Vec3).
 inline double coef_dot(const Pulse& a, const Pulse& b) {
   return a.coef[0] * b.coef[0] + a.coef[1] * b.coef[1] + a.coef[2] * b.coef[2];
+}
+
+// A pulse's displacement, |coef| (metres, or a speed-pulse area on one channel).
+inline double amplitude(const Pulse& p) { return std::hypot(p.coef[0], p.coef[1], p.coef[2]); }
+
+// How long two pulses run together (negative: the gap between them).
+inline double overlap_s(const Pulse& a, const Pulse& b) {
+  return std::min(a.onset_s + a.duration_s, b.onset_s + b.duration_s) -
+         std::max(a.onset_s, b.onset_s);
 }
 
 // Whether a pulse runs into its successor `b` (onset order) by more than half the shorter: the

@@ -448,9 +448,7 @@ void SegmentDecomposer::fit_window(std::size_t i0, std::size_t i1, bool first, b
     };
     const auto cancelled_partial = [&](const Pulse& p) {
       return partial(p) && std::any_of(plain.begin(), plain.end(), [&](const Pulse& q) {
-               const double overlap = std::min(p.onset_s + p.duration_s, q.onset_s + q.duration_s) -
-                                      std::max(p.onset_s, q.onset_s);
-               return &q != &p && overlap > 0.5 * std::min(p.duration_s, q.duration_s) &&
+               return &q != &p && overlap_s(p, q) > 0.5 * std::min(p.duration_s, q.duration_s) &&
                       coef_dot(p, q) < 0.0;
              });
     };
