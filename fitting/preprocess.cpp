@@ -26,6 +26,32 @@ bool finite(const Vec3& p) {
   return std::isfinite(p[0]) && std::isfinite(p[1]) && std::isfinite(p[2]);
 }
 
+// The rate of the samples' regular intervals: their mean over the intervals within half a step
+// of the median one. Not the median itself: times written to the microsecond (as the recorder
+// writes them) make every step off by up to the rounding, and 1 / 0.004167 s is 239.98 Hz, a
+// grid that drifts a sample against the recording every minute. Its interpolation then blends
+// neighbouring samples, which hides up to 7/8 of the noise from the third differences it is
+// estimated by (0.3 mm for a 0.5 mm tracker) but none of the low-passed noise the fit sees
+// (10-minute simulated session: F1 0.988, duration R^2 0.954; at the mean rate 1.000 and 0.992).
+// Half a step either way keeps steps rounded to a coarser clock (4 and 5 ms at 240 Hz) and leaves
+// out dropped samples and gaps.
+double mean_rate(std::span<const TimedPosition> samples) {
+  std::vector<double> steps;
+  steps.reserve(samples.size());
+  for (std::size_t i = 1; i < samples.size(); ++i) {
+    steps.push_back(samples[i].t_s - samples[i - 1].t_s);
+  }
+  const double typical = median(steps);
+  double sum = 0.0;
+  std::size_t regular = 0;
+  for (const double d : steps) {
+    if (std::abs(d - typical) > 0.5 * typical) continue;
+    sum += d;
+    ++regular;
+  }
+  return static_cast<double>(regular) / sum;
+}
+
 // Central differences inside, one-sided at the two ends.
 std::vector<double> derivative(const std::vector<double>& x, double dt_s) {
   const std::size_t n = x.size();
@@ -125,15 +151,7 @@ Preprocessed preprocess(const RawTrajectory& raw, const PreprocessOptions& optio
                              " valid samples (need at least 2)");
   }
 
-  double rate = options.sample_rate_hz;
-  if (rate == 0.0) {
-    std::vector<double> steps;
-    steps.reserve(samples.size());
-    for (std::size_t i = 1; i < samples.size(); ++i) {
-      steps.push_back(samples[i].t_s - samples[i - 1].t_s);
-    }
-    rate = 1.0 / median(steps);
-  }
+  const double rate = options.sample_rate_hz != 0.0 ? options.sample_rate_hz : mean_rate(samples);
   {  // before spikes are dropped, whose places would look like jitter
     const double step = 1.0 / rate;
     std::size_t jittered = 0, intervals = 0;
@@ -148,7 +166,7 @@ Preprocessed preprocess(const RawTrajectory& raw, const PreprocessOptions& optio
     if (jittered > 0) {
       out.warnings.push_back(
           std::to_string(jittered) + " of " + std::to_string(intervals) +
-          " sample intervals off the median " + fmt(step) + " s by more than " +
+          " sample intervals off the mean step " + fmt(step) + " s by more than " +
           fmt(100.0 * options.jitter_fraction) + " % (RMS deviation " +
           fmt(std::sqrt(sum2 / static_cast<double>(std::max<std::size_t>(intervals, 1)))) +
           " s): jitter in the sample times, resampled at the recorded times");

@@ -18,7 +18,7 @@ struct RawTrajectory {
 };
 
 struct PreprocessOptions {
-  double sample_rate_hz = 0.0;  // uniform grid rate; 0 = the median rate of the input
+  double sample_rate_hz = 0.0;  // uniform grid rate; 0 = the mean rate of the regular steps
   double max_gap_s = 0.05;      // gaps up to this are bridged linearly, longer ones split segments
   double cutoff_hz = 10.0;      // Butterworth low-pass -3 dB point (per pass)
   int filter_order = 4;
@@ -28,7 +28,7 @@ struct PreprocessOptions {
   // dropped, then bridged like a gap. 1 cm: a hand at 3 m/s turning a corner at 250 Hz strays
   // under 4 mm from that median, and tracker noise of 1 mm never reaches it. 0 disables.
   double spike_m = 0.01;
-  // Sample intervals off the median by more than this fraction count as jitter (warned about,
+  // Sample intervals off the mean step by more than this fraction count as jitter (warned about,
   // with their RMS; resampling onto the uniform grid interpolates at the true times).
   double jitter_fraction = 0.1;
   // Slow drift (a tracker's origin wandering, a marker sliding on the finger): over the runs of

@@ -5,6 +5,8 @@
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
+#include <cmath>
+
 #include "fitting/core/random.hpp"
 #include "fitting/min_jerk.hpp"
 #include "tests/fitting/decomposition_score.hpp"
@@ -114,6 +116,34 @@ TEST(Decompose, SyntheticSessionIsFittedBelowTheThresholdAndMatchesTruth) {
     EXPECT_LT(norm(gap), 2e-3);
   }
   ASSERT_EQ(d.targets.size(), d.submovements.size());
+}
+
+// What `chaserig fit` reads back from a recording: times written to the microsecond. Fitted on
+// the exact rate's grid, they fit as the exact times do; on a grid drifting against them
+// (239.98 Hz, from the median step) the noise was estimated at 0.3 mm, every window then sat at
+// three times it, and the 10-minute simulated session lost 32 spurious pulses' worth of F1.
+TEST(Decompose, TimesWrittenToTheMicrosecondAreFittedAsExactOnes) {
+  constexpr double kDuration_s = 60.0;
+  const synthetic::SyntheticSession s =
+      synthetic::simulate_session(ModelParams{}, 7, {.duration_s = kDuration_s});
+  const RawTrajectory exact = synthetic::sample_trajectory(s, kDuration_s, {.seed = 7});
+  RawTrajectory written = exact;
+  for (double& t : written.t_s) t = std::round(t * 1e6) / 1e6;
+  testing::ScoreOptions so;
+  so.begin_s = 0.5;
+  so.end_s = kDuration_s - 1.6;
+  testing::ScoreTally exact_tally, written_tally;
+  const Decomposition e = decompose(exact);
+  const Decomposition w = decompose(written);
+  testing::score(s.reaches, e.submovements, exact.t_s, so, exact_tally);
+  testing::score(s.reaches, w.submovements, written.t_s, so, written_tally);
+  EXPECT_NEAR(w.position_noise_m, 0.5e-3, 0.02e-3);
+  EXPECT_NEAR(w.position_noise_m, e.position_noise_m, 0.005e-3);
+  EXPECT_GE(written_tally.f1(), exact_tally.f1() - 0.002);
+  EXPECT_GE(testing::ScoreTally::r2(written_tally.duration),
+            testing::ScoreTally::r2(exact_tally.duration) - 0.002);
+  EXPECT_GE(testing::ScoreTally::r2(written_tally.amplitude),
+            testing::ScoreTally::r2(exact_tally.amplitude) - 0.002);
 }
 
 TEST(Decompose, InputWithoutMovementIsAClearError) {

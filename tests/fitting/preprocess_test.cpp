@@ -63,20 +63,48 @@ TEST(Butterworth, FiltfiltIsZeroPhaseAndKeepsRampsAtTheEdges) {
   for (std::size_t i = 0; i < ramp.size(); ++i) EXPECT_NEAR(r[i], ramp[i], 1e-6) << i;
 }
 
-TEST(Preprocess, ResamplesIrregularTimesToTheMedianRate) {
-  RawTrajectory r = line(500, 250.0, 0.2);
+TEST(Preprocess, ResamplesIrregularTimesToTheirMeanRate) {
+  RawTrajectory r = line(501, 250.0, 0.2);  // first and last sample on time
   for (std::size_t i = 1; i < r.t_s.size(); i += 2) r.t_s[i] += 0.0004;  // jitter
   for (std::size_t i = 0; i < r.t_s.size(); ++i) r.position_m[i][0] = 0.2 * r.t_s[i];
   const Preprocessed p = preprocess(r);
   ASSERT_EQ(p.segments.size(), 1u);
   const Segment& s = p.segments[0];
-  EXPECT_GT(p.sample_rate_hz, 200.0);
-  EXPECT_LT(p.sample_rate_hz, 300.0);
+  EXPECT_NEAR(p.sample_rate_hz, 250.0, 0.01);  // steps of 4.4 and 3.6 ms: neither is the median
   for (std::size_t i = 0; i < s.size(); ++i) {
     EXPECT_NEAR(s.position_m[i][0], 0.2 * s.time_at(i), 1e-12);
     EXPECT_NEAR(s.velocity_mps[i][0], 0.2, 1e-4);
     EXPECT_NEAR(s.speed_mps[i], 0.2, 1e-4);
   }
+}
+
+// Times as the recorder writes them, to the microsecond: 1/240 s rounds to 4.167 or 4.166 ms, and
+// a grid at 1 / 4.167 ms = 239.98 Hz drifts a sample against them every minute, blending
+// neighbours. The rate stays 240 Hz, and the noise estimated from the grid is the tracker's.
+TEST(Preprocess, TimesRoundedToTheMicrosecondKeepTheirRateAndNoise) {
+  RawTrajectory r = line(240 * 120, 240.0, 0.0);
+  Rng rng(11);
+  for (std::size_t i = 0; i < r.t_s.size(); ++i) {
+    r.t_s[i] = std::round(r.t_s[i] * 1e6) / 1e6;
+    for (double& x : r.position_m[i]) x = 0.3 + rng.normal(0.0, 0.5e-3);
+  }
+  const Preprocessed p = preprocess(r);
+  EXPECT_NEAR(p.sample_rate_hz, 240.0, 240.0 * 1e-6);
+  ASSERT_EQ(p.segments.size(), 1u);
+  EXPECT_NEAR(estimate_position_noise_m(p.segments[0]), 0.5e-3, 0.02e-3);
+  EXPECT_TRUE(p.warnings.empty()) << p.warnings.front();
+}
+
+// A coarser clock (milliseconds at 240 Hz: steps of 4 and 5 ms) and a dropped sample: the rate is
+// the mean of the regular steps, the dropped sample's double step left out.
+TEST(Preprocess, TimesOnAMillisecondClockKeepTheirRate) {
+  RawTrajectory r = line(240 * 60, 240.0, 0.1);
+  for (double& t : r.t_s) t = std::round(t * 1e3) / 1e3;
+  r.t_s.erase(r.t_s.begin() + 1000);
+  r.position_m.erase(r.position_m.begin() + 1000);
+  const Preprocessed p = preprocess(r);
+  EXPECT_NEAR(p.sample_rate_hz, 240.0, 0.01);
+  EXPECT_THAT(p.warnings, testing::Contains(testing::HasSubstr("jitter in the sample times")));
 }
 
 TEST(Preprocess, BridgesShortGapsAndSplitsAtLongOnes) {
