@@ -40,6 +40,15 @@ TEST(FitCommands, SessionToFitJsonToModel) {
   }
   EXPECT_EQ(m["start"].size(), 3u);
   EXPECT_EQ(fit["targets"].size(), fit["submovements"].size());
+  // The recording read back (times to the microsecond) shows the simulated tracker's noise, and
+  // the fit finds the simulated reaches, not noise: 331 pulses for 286 reaches when the grid's
+  // rate was the median step's 239.98 Hz and the noise seemed 0.3 mm.
+  EXPECT_NEAR(fit["position_noise_m"].get<double>(), 0.5e-3, 0.025e-3);
+  const auto truth = read_json_file(d +
+                                    "/derivatives/chaserig-sim/sub-1/ses-a/"
+                                    "sub-1_ses-a_task-chase_truth.json");
+  const auto reaches = static_cast<double>(truth["reaches"].size());
+  EXPECT_NEAR(static_cast<double>(fit["submovements"].size()), reaches, 0.03 * reaches);
   const auto& s = fit["stimuli"][0];
   for (const char* key : {"index", "onset", "position", "reaction_time", "reached"}) {
     EXPECT_TRUE(s.contains(key)) << key;
