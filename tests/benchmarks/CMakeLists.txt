@@ -3,6 +3,9 @@ chaserig_benchmark(recorder SOURCES recorder_bench.cpp LIBS chaserig_experiments
 # The decomposition: accuracy against synthetic ground truth (a table) and speed (Google Benchmark).
 chaserig_benchmark(decompose_accuracy SOURCES decompose_accuracy.cpp
   LIBS chaserig_synthetic_chasing chaserig_fitting)
+# The same through the files and commands a user runs: chaserig generate, then chaserig fit.
+chaserig_benchmark(recorded_accuracy SOURCES recorded_accuracy.cpp
+  LIBS chaserig_synthetic_chasing chaserig_fitting)
 chaserig_benchmark(decompose_speed SOURCES decompose_speed.cpp
   LIBS chaserig_synthetic_chasing chaserig_fitting)
 chaserig_benchmark(model_recovery

@@ -13,9 +13,8 @@
 
 #include "fitting/core/statistics.hpp"
 #include "fitting/decompose.hpp"
-#include "fitting/submovement_uncertainty.hpp"
+#include "tests/fitting/accuracy_conditions.hpp"
 #include "tests/fitting/decomposition_score.hpp"
-#include "tests/fitting/parameter_sets.hpp"
 #include "tests/fitting/synthetic_chasing.hpp"
 #include "tests/fitting/truth_started_fit.hpp"
 
@@ -23,55 +22,11 @@ namespace {
 
 using namespace chaserig::fitting;
 
-struct Condition {
-  std::string name;
-  ModelParams params;
-  double rate_hz, noise_m;
-};
-
 double cpu_s() { return static_cast<double>(std::clock()) / CLOCKS_PER_SEC; }
-
-// The duration R^2 an unbiased fit at the Cramér-Rao bound would reach on this session: 1 - the
-// sum of the bound's duration variances over the spread of the true durations (the scored
-// reaches of at least 1 cm), from the true submovements and the tracker's noise.
-double duration_r2_ceiling(const synthetic::SyntheticSession& s, double duration_s, double rate_hz,
-                           double noise_m, const testing::ScoreOptions& so) {
-  Segment grid;
-  grid.dt_s = 1.0 / rate_hz;
-  grid.position_m.resize(static_cast<std::size_t>(duration_s * rate_hz));
-  const std::vector<StandardErrors> crb = cramer_rao_bound(grid, s.submovements, noise_m);
-  std::vector<double> d, var;
-  for (std::size_t k = 0; k < s.submovements.size(); ++k) {
-    const Submovement& m = s.submovements[k];
-    if (m.amplitude_m < so.min_amplitude_m || m.onset_s < so.begin_s || m.onset_s >= so.end_s ||
-        !std::isfinite(crb[k].duration_s)) {
-      continue;
-    }
-    d.push_back(m.duration_s);
-    var.push_back(crb[k].duration_s * crb[k].duration_s);
-  }
-  double mean = 0.0, tot = 0.0, err = 0.0;
-  for (double x : d) mean += x / static_cast<double>(d.size());
-  for (std::size_t i = 0; i < d.size(); ++i) {
-    tot += (d[i] - mean) * (d[i] - mean);
-    err += var[i];
-  }
-  return tot > 0.0 ? 1.0 - err / tot : 0.0;
-}
 
 struct PerSeed {
   std::vector<double> f1, duration, amplitude, speed, ceiling;
 };
-
-// The floors for one session: F1 0.99, duration R^2 0.98, amplitude 0.99, speed 0.999 on
-// trackers of at most 0.5 mm noise; duration R^2 within 0.01 of the session's CRB on the 1 mm ones.
-// A count of such seeds moves less with the search's chaos than the worst seed does.
-bool short_of_floors(const testing::ScoreTally& t, double ceiling, double noise_m) {
-  using testing::ScoreTally;
-  if (noise_m > 0.75e-3) return ceiling - ScoreTally::r2(t.duration) > 0.01;
-  return t.f1() < 0.99 || ScoreTally::r2(t.duration) < 0.98 || ScoreTally::r2(t.amplitude) < 0.99 ||
-         ScoreTally::r2(t.speed) < 0.999;
-}
 
 double worst(const std::vector<double>& v) { return *std::min_element(v.begin(), v.end()); }
 using chaserig::median;
@@ -92,25 +47,7 @@ int main(int argc, char** argv) {
   if (argc > 8) base.max_iterations = std::stoi(argv[8]);
   if (argc > 9) base.window_s = std::stod(argv[9]);
   if (argc > 10) base.commit_s = std::stod(argv[10]);
-  const ModelParams paper;
-  const ModelParams fast = synthetic::model_params(0.12, 0.30, 0.25, 0.06, 0.3, 0.03, 0.05);
-  const ModelParams slow = synthetic::model_params(0.22, 0.60, 0.45, 0.20, 0.6, 0.08, 0.10);
-  const ModelParams precise = synthetic::model_params(0.18, 0.45, 0.30, 0.10, 0.2, 0.02, 0.04);
-  // Corners of the range labs report (a 0.2-0.6 s/m, b 0.2-0.45 s, eps_reach 0.05-0.15 s):
-  // quick and sluggish subjects, and the two mixed corners.
-  const ModelParams quick = synthetic::model_params(0.15, 0.20, 0.20, 0.05, 0.3, 0.03, 0.05);
-  const ModelParams sluggish = synthetic::model_params(0.20, 0.60, 0.45, 0.15, 0.4, 0.05, 0.08);
-  const ModelParams steep = synthetic::model_params(0.18, 0.60, 0.20, 0.05, 0.3, 0.03, 0.05);
-  const ModelParams flat = synthetic::model_params(0.18, 0.20, 0.45, 0.15, 0.4, 0.05, 0.08);
-  const std::vector<Condition> conditions = {
-      {"paper 240Hz 0.5mm", paper, 240, 0.5e-3}, {"fast 240Hz 0.5mm", fast, 240, 0.5e-3},
-      {"slow 240Hz 0.5mm", slow, 240, 0.5e-3},   {"precise 240Hz 0.5mm", precise, 240, 0.5e-3},
-      {"paper 120Hz 1mm", paper, 120, 1e-3},     {"fast 120Hz 1mm", fast, 120, 1e-3},
-      {"paper 250Hz 0.3mm", paper, 250, 0.3e-3}, {"slow 250Hz 0.3mm", slow, 250, 0.3e-3},
-      {"quick 240Hz 0.5mm", quick, 240, 0.5e-3}, {"sluggish 240Hz 0.5mm", sluggish, 240, 0.5e-3},
-      {"steep 240Hz 0.5mm", steep, 240, 0.5e-3}, {"flat 240Hz 0.5mm", flat, 240, 0.5e-3},
-      {"quick 360Hz 0.5mm", quick, 360, 0.5e-3}, {"sluggish 100Hz 0.5mm", sluggish, 100, 0.5e-3},
-  };
+  const std::vector<testing::Condition> conditions = testing::accuracy_conditions();
   // Only rows whose "condition method" contains this (e.g. "vector"), when given.
   const std::string only = argc > 11 ? argv[11] : "";
   if (argc > 12) base.converged_gain_fraction = std::stod(argv[12]);
@@ -129,7 +66,7 @@ int main(int argc, char** argv) {
       "F1 w/med", "dur w/med", "amp w/med", "speed w/med", "CRB", "ms/s", "worst dur seed",
       "| below CRB: worst (seed)", "| seeds short of the floors",
       "| of them the truth-started fit");
-  for (const Condition& c : conditions) {
+  for (const testing::Condition& c : conditions) {
     for (Method method : {Method::Vector, Method::Paper}) {
       if ((c.name + " " + method_name(method)).find(only) == std::string::npos) continue;
       testing::ScoreTally tally;
@@ -158,15 +95,16 @@ int main(int argc, char** argv) {
         per.duration.push_back(testing::ScoreTally::r2(one.duration));
         per.amplitude.push_back(testing::ScoreTally::r2(one.amplitude));
         per.speed.push_back(testing::ScoreTally::r2(one.speed));
-        per.ceiling.push_back(duration_r2_ceiling(s, duration_s, c.rate_hz, c.noise_m, so));
+        per.ceiling.push_back(
+            testing::duration_r2_ceiling(s.submovements, duration_s, c.rate_hz, c.noise_m, so));
         // A session is limited by its data, not by the search, where even the refit started at
         // the truth misses a floor.
-        if (short_of_floors(one, per.ceiling.back(), c.noise_m)) {
+        if (testing::short_of_floors(one, per.ceiling.back(), c.noise_m)) {
           ++short_of_floors_count;
           testing::ScoreTally at_truth;
           testing::score(s.reaches, testing::truth_started_fit(raw, s.submovements), raw.t_s, so,
                          at_truth);
-          truth_started_short += short_of_floors(at_truth, per.ceiling.back(), c.noise_m);
+          truth_started_short += testing::short_of_floors(at_truth, per.ceiling.back(), c.noise_m);
         }
       }
       // The 120 Hz criterion is per session: how far each seed's duration R^2 lies below
