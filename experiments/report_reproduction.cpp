@@ -23,7 +23,7 @@ std::string number(double v, int significant) {
   return s.str();
 }
 
-// The recording's nominal rate (its sidecar), else the median rate of its samples.
+// The recording's nominal rate (its sidecar), else 240 Hz, the recorder's default.
 double rate_of(const acquisition::MotionRecording& rec) {
   if (rec.sidecar.is_object() && rec.sidecar.contains("SamplingFrequency") &&
       rec.sidecar["SamplingFrequency"].is_number()) {
