@@ -85,8 +85,8 @@ void add_import_command(CLI::App& app) {
     const auto r = acquisition::import_csv(a->file, o, out);
     for (const auto& w : r.warnings) std::cerr << "chaserig: warning: " << w << "\n";
     std::cout << "motion    " << r.paths.motion_tsv().string() << "\n"
-              << "imported  " << r.rows << " rows over " << r.duration_s << " s ("
-              << r.median_rate_hz << " Hz median), " << r.invalid << " invalid\n";
+              << "imported  " << r.rows << " rows over " << r.duration_s << " s (" << r.rate_hz
+              << " Hz), " << r.invalid << " invalid\n";
   });
 }
 

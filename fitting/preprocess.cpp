@@ -9,6 +9,7 @@
 #include <stdexcept>
 
 #include "fitting/butterworth.hpp"
+#include "fitting/core/sample_rate.hpp"
 #include "fitting/core/statistics.hpp"
 #include "fitting/drift.hpp"
 #include "fitting/spike_filter.hpp"
@@ -24,32 +25,6 @@ std::string fmt(double v) {
 
 bool finite(const Vec3& p) {
   return std::isfinite(p[0]) && std::isfinite(p[1]) && std::isfinite(p[2]);
-}
-
-// The rate of the samples' regular intervals: their mean over the intervals within half a step
-// of the median one. Not the median itself: times written to the microsecond (as the recorder
-// writes them) make every step off by up to the rounding, and 1 / 0.004167 s is 239.98 Hz, a
-// grid that drifts a sample against the recording every minute. Its interpolation then blends
-// neighbouring samples, which hides up to 7/8 of the noise from the third differences it is
-// estimated by (0.3 mm for a 0.5 mm tracker) but none of the low-passed noise the fit sees
-// (10-minute simulated session: F1 0.988, duration R^2 0.954; at the mean rate 1.000 and 0.992).
-// Half a step either way keeps steps rounded to a coarser clock (4 and 5 ms at 240 Hz) and leaves
-// out dropped samples and gaps.
-double mean_rate(std::span<const TimedPosition> samples) {
-  std::vector<double> steps;
-  steps.reserve(samples.size());
-  for (std::size_t i = 1; i < samples.size(); ++i) {
-    steps.push_back(samples[i].t_s - samples[i - 1].t_s);
-  }
-  const double typical = median(steps);
-  double sum = 0.0;
-  std::size_t regular = 0;
-  for (const double d : steps) {
-    if (std::abs(d - typical) > 0.5 * typical) continue;
-    sum += d;
-    ++regular;
-  }
-  return static_cast<double>(regular) / sum;
 }
 
 // Central differences inside, one-sided at the two ends.
@@ -151,7 +126,17 @@ Preprocessed preprocess(const RawTrajectory& raw, const PreprocessOptions& optio
                              " valid samples (need at least 2)");
   }
 
-  const double rate = options.sample_rate_hz != 0.0 ? options.sample_rate_hz : mean_rate(samples);
+  // Not the median step: on a grid a little off the recording's rate (times to the microsecond
+  // read as 239.98 Hz for 240) the interpolation blends neighbouring samples, hiding up to 7/8
+  // of the noise from the third differences it is estimated by but none of the low-passed noise
+  // the fit sees (a recorded 10-minute session: F1 0.988, duration R^2 0.954; 1.000 and 0.992 at
+  // the mean rate).
+  double rate = options.sample_rate_hz;
+  if (rate == 0.0) {
+    std::vector<double> times(samples.size());
+    for (std::size_t i = 0; i < samples.size(); ++i) times[i] = samples[i].t_s;
+    rate = mean_step_rate_hz(times);
+  }
   {  // before spikes are dropped, whose places would look like jitter
     const double step = 1.0 / rate;
     std::size_t jittered = 0, intervals = 0;

@@ -9,7 +9,7 @@
 #include "acquisition/dataset/session_reader.hpp"
 #include "fitting/core/delimited_text.hpp"
 #include "fitting/core/errors.hpp"
-#include "fitting/core/statistics.hpp"
+#include "fitting/core/sample_rate.hpp"
 
 namespace chaserig::acquisition {
 
@@ -95,20 +95,19 @@ CsvImportResult import_csv(const std::filesystem::path& csv, const CsvImportOpti
 
   CsvImportResult r;
   r.paths = out;
-  std::vector<double> dt;
-  for (std::size_t i = 1; i < t_s.size(); ++i) dt.push_back(t_s[i] - t_s[i - 1]);
-  const double median_dt = median(std::move(dt));
-  if (!(median_dt > 0.0)) {
+  // The sidecar's SamplingFrequency: the mean rate of the regular steps (times on a millisecond
+  // clock, 4 and 5 ms at 240 Hz, have a median rate of 250 Hz).
+  r.rate_hz = mean_step_rate_hz(t_s);
+  if (!(r.rate_hz > 0.0)) {
     throw InputError(csv.string() + ": time column " + std::to_string(o.time_col) +
                      " does not advance (median step 0)");
   }
-  r.median_rate_hz = 1.0 / median_dt;
   // Hand trackers sample at tens of Hz to a few kHz; outside that, the time unit is wrong (a
   // millisecond column read as seconds gives 1000 times too low a rate).
-  if (r.median_rate_hz > kMaxPlausibleRate_hz || r.median_rate_hz < kMinPlausibleRate_hz) {
+  if (r.rate_hz > kMaxPlausibleRate_hz || r.rate_hz < kMinPlausibleRate_hz) {
     char rate[32];
-    std::snprintf(rate, sizeof rate, "%.6g", r.median_rate_hz);
-    r.warnings.push_back("median sample rate " + std::string(rate) +
+    std::snprintf(rate, sizeof rate, "%.6g", r.rate_hz);
+    r.warnings.push_back("sample rate " + std::string(rate) +
                          " Hz is implausible for a motion tracker (expected 20 Hz to 10 kHz): "
                          "check --time-unit (s or ms)");
   }
@@ -124,7 +123,7 @@ CsvImportResult import_csv(const std::filesystem::path& csv, const CsvImportOpti
   SessionMetadata meta;
   meta.tracking_system_name = "imported from " + csv.filename().string();
   meta.manufacturer = "n/a";
-  meta.nominal_rate_hz = r.median_rate_hz;
+  meta.nominal_rate_hz = r.rate_hz;
   meta.position_frame = o.position_frame;
   meta.chaserig = {{"ImportedFrom", csv.string()}, {"Frame", frame_note(o.position_frame)}};
   SessionWriter writer(out, meta);

@@ -20,7 +20,7 @@ struct CsvImportOptions {
   PositionFrame position_frame = PositionFrame::Unknown;  // as the operator states it
 };
 
-// A median rate outside these warns that the time unit is probably wrong.
+// A rate outside these warns that the time unit is probably wrong.
 inline constexpr double kMinPlausibleRate_hz = 20.0;
 inline constexpr double kMaxPlausibleRate_hz = 10000.0;
 
@@ -29,7 +29,7 @@ struct CsvImportResult {
   std::size_t rows = 0;
   std::size_t invalid = 0;  // rows with a missing or non-finite position
   double duration_s = 0.0;
-  double median_rate_hz = 0.0;
+  double rate_hz = 0.0;               // the mean rate of the regular steps (mean_step_rate_hz)
   std::vector<std::string> warnings;  // implausible units, irregular timing
 };
 

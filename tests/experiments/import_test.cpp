@@ -29,6 +29,9 @@ TEST(ImportCsv, RealTrackerRecordingBecomesASession) {
   EXPECT_EQ(rec.latency_s[0], 0.0);
   EXPECT_NEAR(rec.finger_m[0][0], 0.30235247, 1e-7);  // 30.235247 cm
   EXPECT_NEAR(rec.latency_s.back(), 5516.4439 - 5513.8121, 1e-4);
+  // Its times are on a millisecond clock, steps of 4 and 5 ms: the rate is their mean, 240 Hz,
+  // not the 4 ms median's 250 Hz.
+  EXPECT_NEAR(rec.sidecar["SamplingFrequency"].get<double>(), 240.0, 1.0);
 }
 
 TEST(ImportCsv, BadFilesGiveFileAndLine) {
@@ -70,14 +73,12 @@ TEST(ImportCsv, ImplausibleRatesWarnNamingTheRate) {
   // A millisecond column at 1 kHz read as seconds: 1 Hz.
   auto r = import(1.0, "s1");
   EXPECT_EQ(r.exit_code, 0) << r.output;
-  EXPECT_NE(r.output.find("median sample rate 1 Hz is implausible"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("sample rate 1 Hz is implausible"), std::string::npos) << r.output;
   EXPECT_NE(r.output.find("check --time-unit"), std::string::npos) << r.output;
   r = import(0.1, "s2");
-  EXPECT_NE(r.output.find("median sample rate 10 Hz is implausible"), std::string::npos)
-      << r.output;
+  EXPECT_NE(r.output.find("sample rate 10 Hz is implausible"), std::string::npos) << r.output;
   r = import(1e-5, "s3");
-  EXPECT_NE(r.output.find("median sample rate 100000 Hz is implausible"), std::string::npos)
-      << r.output;
+  EXPECT_NE(r.output.find("sample rate 100000 Hz is implausible"), std::string::npos) << r.output;
   r = import(0.02, "s4");
   EXPECT_EQ(r.output.find("implausible"), std::string::npos) << r.output;
 }
