@@ -139,7 +139,7 @@ int main(int argc, char** argv) {
       seeds, first_seed, duration_s);
   std::printf("%-20s %13s %13s %13s %15s %6s %16s %6s %s\n", "condition", "F1 w/med", "dur w/med",
               "amp w/med", "speed w/med", "CRB", "se on/dur/amp", "ms/s",
-              "| seeds short of the floors");
+              "| seeds short of the floors (which)");
   for (const testing::Condition& c : testing::accuracy_conditions()) {
     if (c.name.find(only) == std::string::npos) continue;
     const fs::path model = work / "model.json";
@@ -148,6 +148,7 @@ int main(int argc, char** argv) {
     Coverage coverage;
     double cpu_s = 0.0;
     int short_count = 0;
+    std::string short_seeds;  // which, for a closer look
     for (int seed = first_seed; seed < first_seed + seeds; ++seed) {
       const fs::path ds = work / ("ds" + std::to_string(seed));
       const std::string sub = "sub-r", ses = "ses-" + std::to_string(seed);
@@ -176,18 +177,23 @@ int main(int argc, char** argv) {
       speed.push_back(testing::ScoreTally::r2(one.speed));
       ceiling.push_back(
           testing::duration_r2_ceiling(truth.submovements, duration_s, c.rate_hz, c.noise_m, so));
-      short_count += testing::short_of_floors(one, ceiling.back(), c.noise_m);
+      if (testing::short_of_floors(one, ceiling.back(), c.noise_m)) {
+        ++short_count;
+        short_seeds += ' ';
+        short_seeds += std::to_string(seed);
+      }
       coverage.add(truth, fit, so);
       fs::remove_all(ds);
     }
     using chaserig::median;
     std::printf(
         "%-20s %6.3f/%6.3f %6.3f/%6.3f %6.3f/%6.3f %7.4f/%7.4f %6.3f %4.2f/%4.2f/%4.2f %6.3f | "
-        "%d\n",
+        "%d%s%s%s\n",
         c.name.c_str(), worst(f1), median(f1), worst(duration), median(duration), worst(amplitude),
         median(amplitude), worst(speed), median(speed), median(ceiling),
         coverage.share(coverage.onset), coverage.share(coverage.duration),
-        coverage.share(coverage.amplitude), 1e3 * cpu_s / (seeds * duration_s), short_count);
+        coverage.share(coverage.amplitude), 1e3 * cpu_s / (seeds * duration_s), short_count,
+        short_seeds.empty() ? "" : " (seeds", short_seeds.c_str(), short_seeds.empty() ? "" : ")");
     std::fflush(stdout);
   }
   fs::remove_all(work);
