@@ -72,6 +72,16 @@ void forward(const double* l, std::size_t n, double* x, std::size_t m) {
   }
 }
 
+// x <- L'^-1 x for one right-hand side (L from cholesky above).
+void backward(const double* l, std::size_t n, double* x) {
+  for (std::size_t j = n; j-- > 0;) {
+    const double* lj = l + j * n;
+    double v = x[j];
+    for (std::size_t i = j + 1; i < n; ++i) v -= lj[i] * x[i];
+    x[j] = v / lj[j];
+  }
+}
+
 }  // namespace
 
 PulseFit::PulseFit(double t0_s, double dt_s, std::vector<double> y, const PulseFitConfig& config)
@@ -493,9 +503,19 @@ double PulseFit::refine(std::vector<Pulse>& pulses, double free_from_s, double f
       Eigen::MatrixXd& aug = lm_.aug;
       aug = jtj;
       for (Eigen::Index i = 0; i < np; ++i) aug(i, i) += mu * std::max(jtj(i, i), floor);
-      lm_.aug_ldlt.compute(aug);
       Eigen::VectorXd& delta = lm_.delta;
-      delta = lm_.aug_ldlt.solve(-jtr);
+      delta = -jtr;
+      // The damped system is positive definite: a plain Cholesky, where the pivoting LDLT of a
+      // general library costs several times as much on these few rows.
+      if (cholesky(aug.data(), static_cast<std::size_t>(np))) {
+        forward(aug.data(), static_cast<std::size_t>(np), delta.data(), 1);
+        backward(aug.data(), static_cast<std::size_t>(np), delta.data());
+      } else {
+        aug = jtj;
+        for (Eigen::Index i = 0; i < np; ++i) aug(i, i) += mu * std::max(jtj(i, i), floor);
+        lm_.aug_ldlt.compute(aug);
+        delta = lm_.aug_ldlt.solve(-jtr);
+      }
       std::vector<Pulse>& trial = lm_.trial;
       trial = current;
       for (std::size_t j = 0; j < k; ++j) {
