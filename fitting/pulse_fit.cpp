@@ -314,12 +314,17 @@ double PulseFit::solve_sampled(std::vector<Pulse>& pulses) {
   // A pulse that left the window has an empty column; the ridge keeps its coefficient at zero.
   const double ridge = 1e-10 * (b > 0 ? gram_.diagonal().maxCoeff() : 0.0) + 1e-300;
   gram_.diagonal().array() += ridge;  // only its factorisation is kept
-  gram_ldlt_.compute(gram_);
-  if (b > 0) {
-    coef_.resize(ix(b), c_);
+  // A plain Cholesky, kept for refine's step; the pivoting LDLT only where a pivot fails (nearly
+  // collinear columns, as where a pulse left the window).
+  gram_chol_ = gram_;
+  gram_is_cholesky_ = b > 0 && cholesky(gram_chol_.data(), b);
+  coef_ = rhs_;
+  if (gram_is_cholesky_) {
+    forward(gram_chol_.data(), b, coef_.data(), static_cast<std::size_t>(c_));
+    for (int c = 0; c < c_; ++c) backward(gram_chol_.data(), b, coef_.col(c).data());
+  } else if (b > 0) {
+    gram_ldlt_.compute(gram_);
     coef_ = gram_ldlt_.solve(rhs_);
-  } else {
-    coef_ = rhs_;
   }
   for (std::size_t i = 0; i < pulses.size(); ++i) {
     for (int c = 0; c < c_; ++c) pulses[i].coef[static_cast<std::size_t>(c)] = coef_(ix(i), c);
@@ -466,11 +471,8 @@ double PulseFit::refine(std::vector<Pulse>& pulses, double free_from_s, double f
     // Kaufman's Jacobian J_j = -P_perp g_j a_k': J'J = (Q - H' G^-1 H) .* (a_k . a_l), and since
     // the residual is orthogonal to the columns, J'r_j = -a_k . (g_j' y - H_j' coef).
     const Eigen::MatrixXd gr = gy - h.transpose() * coef_;
-    // The Gram matrix's factor only here: a rejected trial's solve needs none.
-    gram_chol_ = gram_;
-    const bool gram_is_cholesky = cholesky(gram_chol_.data(), b);
     Eigen::MatrixXd& jtj = lm_.jtj;
-    if (gram_is_cholesky) {  // H' G^-1 H = W'W with W = L^-1 H
+    if (gram_is_cholesky_) {  // H' G^-1 H = W'W with W = L^-1 H
       Eigen::MatrixXd& w = lm_.w;
       w = h;
       forward(gram_chol_.data(), b, w.data(), static_cast<std::size_t>(np));

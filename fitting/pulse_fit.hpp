@@ -110,7 +110,8 @@ class PulseFit {
   Eigen::MatrixXd rhs_;
   Eigen::MatrixXd coef_;  // one row per column, one column per channel
   Eigen::LDLT<Eigen::MatrixXd> gram_ldlt_;
-  Eigen::MatrixXd gram_chol_;  // refine's Cholesky factor L of gram_ (lower)
+  Eigen::MatrixXd gram_chol_;      // the last solve's Cholesky factor L of gram_ (lower), if any
+  bool gram_is_cholesky_ = false;  // else gram_ldlt_ holds its factorisation
   std::array<double, 3> constant_{};
   // refine's working storage, kept so that its iterations and trial steps do not allocate.
   struct Workspace {
