@@ -129,8 +129,8 @@ Preprocessed preprocess(const RawTrajectory& raw, const PreprocessOptions& optio
   // Not the median step: on a grid a little off the recording's rate (times to the microsecond
   // read as 239.98 Hz for 240) the interpolation blends neighbouring samples, hiding up to 7/8
   // of the noise from the third differences it is estimated by but none of the low-passed noise
-  // the fit sees (a recorded 10-minute session: F1 0.988, duration R^2 0.954; 1.000 and 0.992 at
-  // the mean rate).
+  // the fit sees (bench_recorded_accuracy: 72 of 280 recorded sessions short of the floors, 19
+  // at the mean rate).
   double rate = options.sample_rate_hz;
   if (rate == 0.0) {
     std::vector<double> times(samples.size());

@@ -121,7 +121,7 @@ TEST(Decompose, SyntheticSessionIsFittedBelowTheThresholdAndMatchesTruth) {
 // What `chaserig fit` reads back from a recording: times written to the microsecond. Fitted on
 // the exact rate's grid, they fit as the exact times do; on a grid drifting against them
 // (239.98 Hz, from the median step) the noise was estimated at 0.3 mm, every window then sat at
-// three times it, and the 10-minute simulated session lost 32 spurious pulses' worth of F1.
+// three times it, and the greedy added pulses for noise.
 TEST(Decompose, TimesWrittenToTheMicrosecondAreFittedAsExactOnes) {
   constexpr double kDuration_s = 60.0;
   const synthetic::SyntheticSession s =
