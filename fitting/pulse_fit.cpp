@@ -314,8 +314,8 @@ double PulseFit::solve_sampled(std::vector<Pulse>& pulses) {
   // A pulse that left the window has an empty column; the ridge keeps its coefficient at zero.
   const double ridge = 1e-10 * (b > 0 ? gram_.diagonal().maxCoeff() : 0.0) + 1e-300;
   gram_.diagonal().array() += ridge;  // only its factorisation is kept
-  // A plain Cholesky, kept for refine's step; the pivoting LDLT only where a pivot fails (nearly
-  // collinear columns, as where a pulse left the window).
+  // A plain Cholesky, kept for refine's step; the pivoting LDLT only where a pivot fails (columns
+  // so nearly collinear that rounding outweighs the ridge).
   gram_chol_ = gram_;
   gram_is_cholesky_ = b > 0 && cholesky(gram_chol_.data(), b);
   coef_ = rhs_;
