@@ -391,6 +391,7 @@ double PulseFit::refine(std::vector<Pulse>& pulses, double free_from_s, double f
   project(pulses);
   double sse = solve(pulses);
   double mu = 1e-3;
+  double nu = 2.0;  // the damping's growth on the next rejected step (Nielsen's rule)
   bool state_is_current = true;
   for (int iter = 0; iter < config_.max_iterations; ++iter) {
     std::vector<std::size_t>& free = lm_.free;  // pulses whose timings move, in onset order
@@ -526,6 +527,12 @@ double PulseFit::refine(std::vector<Pulse>& pulses, double free_from_s, double f
       }
       project(trial);
       step = delta.cwiseAbs().maxCoeff();
+      // The reduction the step's linear model predicts, (J d)'(J d) + 2 mu d'D d > 0.
+      double predicted = 0.0;
+      for (Eigen::Index i = 0; i < np; ++i) {
+        predicted -= delta(i) * jtr(i);
+        predicted += mu * std::max(jtj(i, i), floor) * delta(i) * delta(i);
+      }
       const double trial_sse = solve(trial);
       state_is_current = false;
       if (trial_sse < sse) {
@@ -533,12 +540,15 @@ double PulseFit::refine(std::vector<Pulse>& pulses, double free_from_s, double f
         pulses = trial;
         sse = trial_sse;
         state_is_current = true;
-        mu = std::max(mu / 3.0, 1e-9);
+        const double rho = predicted > 0.0 ? gain / predicted : 1.0;
+        mu = std::max(mu * std::max(1.0 / 3.0, 1.0 - std::pow(2.0 * rho - 1.0, 3)), 1e-9);
+        nu = 2.0;
         accepted = true;
         if (gain <= 1e-7 * sse || gain <= config_.converged_gain) step = 0.0;  // converged
         break;
       }
-      mu *= 4.0;
+      mu *= nu;
+      nu *= 2.0;
       if (step < 1e-7) break;
     }
     if (!accepted || step < 1e-7) break;
