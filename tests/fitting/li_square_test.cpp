@@ -99,7 +99,7 @@ TEST_P(LiSquare, FitsBelowTheThresholdWithPlausibleSubmovements) {
     o.method = method;
     const Decomposition d = decompose(raw, o);
     // A drawing hand is not an exact sum of minimum-jerk pulses: on all 20 recordings the
-    // vector fit ends at 1.1e-4..4.9e-3 (RMS error 1-6% of the peak speed), the paper's below,
+    // vector fit ends at 1.2e-4..5.0e-3 (RMS error 1-6% of the peak speed), the paper's below,
     // under the default threshold. (Each file is ~2 s of rest, then one fast stroke.)
     EXPECT_LE(d.e_normalized, o.threshold) << method_name(method);
     // Submovements, not one per sample and not one per trial.
