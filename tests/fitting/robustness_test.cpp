@@ -139,12 +139,17 @@ TEST_F(Faults, DriftOfCentimetresIsDetectedSizedAndSubtracted) {
   // One 30 s block, so its mean velocity over the session: 5 cm from the start at the end.
   EXPECT_NEAR(drift_warned_m(s.fit), 0.05, 0.01);
   expect_as_accurate(s);
-  // Subtracted: the reach targets stay where the hand went, not where the marker slid to.
-  ASSERT_FALSE(s.fit.targets.empty());
-  const Vec3 last_raw = raw.position_m.back();
-  const Vec3 last_clean = clean_.position_m.back();
-  EXPECT_LT(norm(s.fit.targets.back().position_m - last_clean),
-            norm(s.fit.targets.back().position_m - last_raw));
+  // Subtracted: the reach targets stay where the hand went, not where the marker slid to. Judged
+  // at the last reach that ended inside the recording: one cut by its end aims past the last
+  // sample, where the hand never was.
+  std::size_t k = s.fit.submovements.size();
+  while (k > 0 && s.fit.submovements[k - 1].end_s() > raw.t_s.back()) --k;
+  ASSERT_GT(k, 0u);
+  ASSERT_EQ(s.fit.targets.size(), s.fit.submovements.size());
+  const auto at_end =
+      static_cast<std::size_t>(std::lround(s.fit.submovements[k - 1].end_s() * kRate_hz));
+  const Vec3 target = s.fit.targets[k - 1].position_m;
+  EXPECT_LT(norm(target - clean_.position_m[at_end]), norm(target - raw.position_m[at_end]));
 }
 
 // A hand moving at 2 m/s when the recording starts, across a 0.2 s gap and when it ends: the
