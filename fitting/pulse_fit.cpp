@@ -501,11 +501,17 @@ double PulseFit::refine(std::vector<Pulse>& pulses, double free_from_s, double f
     current = pulses;
     bool accepted = false;
     double step = 0.0;
+    // Marquardt's scaling D of the damping: J'J's diagonal, floored.
     const double floor = 1e-12 * (1.0 + jtj.diagonal().maxCoeff());
-    while (mu < 1e10) {
-      Eigen::MatrixXd& aug = lm_.aug;
+    Eigen::VectorXd& scale = lm_.scale;
+    scale = jtj.diagonal().cwiseMax(floor);
+    Eigen::MatrixXd& aug = lm_.aug;
+    const auto damped = [&] {  // J'J + mu D into aug
       aug = jtj;
-      for (Eigen::Index i = 0; i < np; ++i) aug(i, i) += mu * std::max(jtj(i, i), floor);
+      aug.diagonal() += mu * scale;
+    };
+    while (mu < 1e10) {
+      damped();
       Eigen::VectorXd& delta = lm_.delta;
       delta = -jtr;
       // The damped system is positive definite: a plain Cholesky, where the pivoting LDLT of a
@@ -514,8 +520,7 @@ double PulseFit::refine(std::vector<Pulse>& pulses, double free_from_s, double f
         forward(aug.data(), static_cast<std::size_t>(np), delta.data(), 1);
         backward(aug.data(), static_cast<std::size_t>(np), delta.data());
       } else {
-        aug = jtj;
-        for (Eigen::Index i = 0; i < np; ++i) aug(i, i) += mu * std::max(jtj(i, i), floor);
+        damped();  // the failed factorisation spoilt it
         lm_.aug_ldlt.compute(aug);
         delta = lm_.aug_ldlt.solve(-jtr);
       }
@@ -531,7 +536,7 @@ double PulseFit::refine(std::vector<Pulse>& pulses, double free_from_s, double f
       double predicted = 0.0;
       for (Eigen::Index i = 0; i < np; ++i) {
         predicted -= delta(i) * jtr(i);
-        predicted += mu * std::max(jtj(i, i), floor) * delta(i) * delta(i);
+        predicted += mu * scale(i) * delta(i) * delta(i);
       }
       const double trial_sse = solve(trial);
       state_is_current = false;

@@ -117,7 +117,7 @@ class PulseFit {
   struct Workspace {
     std::vector<std::size_t> free;
     Eigen::MatrixXd h, q, gy, w, jtj, ab, aug;
-    Eigen::VectorXd jtr, delta;
+    Eigen::VectorXd jtr, delta, scale;
     Eigen::LDLT<Eigen::MatrixXd> aug_ldlt;
     std::vector<Pulse> current, trial;
   };
