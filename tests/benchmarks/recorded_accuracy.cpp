@@ -83,32 +83,6 @@ std::vector<double> sample_times(const fs::path& motion) {
   return t;
 }
 
-// How often the truth lies within one standard error of the fitted value, over the scored true
-// reaches whose nearest fitted onset is within the match window.
-struct Coverage {
-  int pairs = 0, onset = 0, duration = 0, amplitude = 0;
-  void add(const Truth& truth, const std::vector<Submovement>& fit,
-           const testing::ScoreOptions& so) {
-    for (const Submovement& m : truth.submovements) {
-      if (m.amplitude_m < so.min_amplitude_m || m.onset_s < so.begin_s || m.onset_s >= so.end_s) {
-        continue;
-      }
-      const auto near = std::min_element(fit.begin(), fit.end(), [&](const auto& a, const auto& b) {
-        return std::abs(a.onset_s - m.onset_s) < std::abs(b.onset_s - m.onset_s);
-      });
-      if (near == fit.end() || !near->se ||
-          std::abs(near->onset_s - m.onset_s) > so.match_window_s) {
-        continue;
-      }
-      ++pairs;
-      onset += std::abs(near->onset_s - m.onset_s) <= near->se->onset_s;
-      duration += std::abs(near->duration_s - m.duration_s) <= near->se->duration_s;
-      amplitude += std::abs(near->amplitude_m - m.amplitude_m) <= near->se->amplitude_m;
-    }
-  }
-  double share(int n) const { return pairs > 0 ? static_cast<double>(n) / pairs : 0.0; }
-};
-
 double worst(const std::vector<double>& v) { return *std::min_element(v.begin(), v.end()); }
 
 }  // namespace
@@ -145,7 +119,7 @@ int main(int argc, char** argv) {
     const fs::path model = work / "model.json";
     chaserig::write_json_atomically(model, model_to_json(c.params));
     std::vector<double> f1, duration, amplitude, speed, ceiling;
-    Coverage coverage;
+    testing::SeCoverage coverage;
     double cpu_s = 0.0;
     int short_count = 0;
     std::string short_seeds;  // which, for a closer look
@@ -182,7 +156,7 @@ int main(int argc, char** argv) {
         short_seeds += ' ';
         short_seeds += std::to_string(seed);
       }
-      coverage.add(truth, fit, so);
+      coverage.add(truth.reaches, fit, so);
       fs::remove_all(ds);
     }
     using chaserig::median;

@@ -93,4 +93,32 @@ inline void score(const std::vector<PlannedReach>& truth, const std::vector<Subm
   }
 }
 
+// How often the truth lies within one standard error of the fit: over the scored true reaches
+// whose nearest fitted onset is within the match window (and that has standard errors), the
+// shares of onsets, durations and amplitudes within that fit's errors. About 0.68 is right.
+struct SeCoverage {
+  int pairs = 0, onset = 0, duration = 0, amplitude = 0;
+
+  void add(const std::vector<PlannedReach>& truth, const std::vector<Submovement>& found,
+           const ScoreOptions& o) {
+    for (const PlannedReach& r : truth) {
+      const double amp = norm(r.displacement);
+      if (amp < o.min_amplitude_m || r.onset_s < o.begin_s || r.onset_s >= o.end_s) continue;
+      const auto near =
+          std::min_element(found.begin(), found.end(), [&](const auto& a, const auto& b) {
+            return std::abs(a.onset_s - r.onset_s) < std::abs(b.onset_s - r.onset_s);
+          });
+      if (near == found.end() || !near->se ||
+          std::abs(near->onset_s - r.onset_s) > o.match_window_s) {
+        continue;
+      }
+      ++pairs;
+      onset += std::abs(near->onset_s - r.onset_s) <= near->se->onset_s;
+      duration += std::abs(near->duration_s - r.duration_s) <= near->se->duration_s;
+      amplitude += std::abs(near->amplitude_m - amp) <= near->se->amplitude_m;
+    }
+  }
+  double share(int n) const { return pairs > 0 ? static_cast<double>(n) / pairs : 0.0; }
+};
+
 }  // namespace chaserig::fitting::testing

@@ -8,6 +8,7 @@
 
 #include "fitting/decompose.hpp"
 #include "fitting/submovement_uncertainty.hpp"
+#include "tests/fitting/decomposition_score.hpp"
 #include "tests/fitting/synthetic_chasing.hpp"
 
 namespace chaserig::fitting {
@@ -43,36 +44,25 @@ TEST(StandardErrors, ScaleWithTheNoiseAndShrinkWithTheRate) {
 // the noise model does not know of, so the band is widened below to 0.58; a fraction above 0.80
 // would mean the errors are inflated.
 TEST(StandardErrors, CoverTheSimulatorsTruthAboutTwoThirdsOfTheTime) {
-  int n = 0, onset = 0, duration = 0, amplitude = 0;
+  testing::SeCoverage coverage;
+  testing::ScoreOptions so;
+  so.begin_s = 0.5;
+  so.end_s = 58.4;
   for (std::uint64_t seed = 1; seed <= 4; ++seed) {
     const synthetic::SyntheticSession s =
         synthetic::simulate_session(ModelParams{}, seed, {.duration_s = 60.0});
     const RawTrajectory raw =
         synthetic::sample_trajectory(s, 60.0, {.rate_hz = 240.0, .noise_m = 0.5e-3, .seed = seed});
-    const Decomposition d = decompose(raw);
-    for (const PlannedReach& r : s.reaches) {
-      const double amp = norm(r.displacement);
-      if (amp < 0.01 || r.onset_s < 0.5 || r.onset_s > 58.4) continue;
-      const Submovement* best = nullptr;
-      for (const Submovement& m : d.submovements) {
-        if (std::abs(m.onset_s - r.onset_s) < 0.04 &&
-            (best == nullptr ||
-             std::abs(m.onset_s - r.onset_s) < std::abs(best->onset_s - r.onset_s))) {
-          best = &m;
-        }
-      }
-      if (best == nullptr || !best->se) continue;
-      ++n;
-      onset += std::abs(best->onset_s - r.onset_s) <= best->se->onset_s;
-      duration += std::abs(best->duration_s - r.duration_s) <= best->se->duration_s;
-      amplitude += std::abs(best->amplitude_m - amp) <= best->se->amplitude_m;
-    }
+    coverage.add(s.reaches, decompose(raw).submovements, so);
   }
+  const int n = coverage.pairs;
   ASSERT_GE(n, 400);
-  const auto frac = [&](int k) { return static_cast<double>(k) / n; };
-  std::printf("%d reaches: within 1 SE onset %.3f duration %.3f amplitude %.3f\n", n, frac(onset),
-              frac(duration), frac(amplitude));
-  for (double f : {frac(onset), frac(duration), frac(amplitude)}) {
+  const double onset = coverage.share(coverage.onset);
+  const double duration = coverage.share(coverage.duration);
+  const double amplitude = coverage.share(coverage.amplitude);
+  std::printf("%d reaches: within 1 SE onset %.3f duration %.3f amplitude %.3f\n", n, onset,
+              duration, amplitude);
+  for (double f : {onset, duration, amplitude}) {
     EXPECT_GE(f, 0.58);
     EXPECT_LE(f, 0.80);
   }
