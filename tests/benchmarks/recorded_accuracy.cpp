@@ -17,6 +17,7 @@
 #include "fitting/fit_file.hpp"
 #include "fitting/model_params.hpp"
 #include "tests/fitting/accuracy_conditions.hpp"
+#include "tests/fitting/synthetic_chasing.hpp"
 
 namespace {
 
@@ -64,13 +65,7 @@ Truth read_truth(const fs::path& path) {
     p.displacement = vec3(r.at("displacement"));
     p.corrective = r.at("corrective");
     t.reaches.push_back(p);
-    Submovement m;
-    m.onset_s = p.onset_s;
-    m.duration_s = p.duration_s;
-    m.start_m = p.start;
-    m.displacement_m = p.displacement;
-    m.amplitude_m = norm(p.displacement);
-    t.submovements.push_back(m);
+    t.submovements.push_back(synthetic::to_submovement(p));
   }
   return t;
 }

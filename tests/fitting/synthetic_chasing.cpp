@@ -42,10 +42,12 @@ SyntheticSession simulate_session(const ModelParams& params, std::uint64_t seed,
     session.stimuli.push_back({i, t, {px, py, 0.0}});
   }
   subject.advance_to(spec.duration_s + 5.0);
-  for (const auto& r : session.reaches) {
-    session.submovements.push_back(make_submovement(r.onset_s, r.duration_s, r.start, r.end()));
-  }
+  for (const auto& r : session.reaches) session.submovements.push_back(to_submovement(r));
   return session;
+}
+
+Submovement to_submovement(const PlannedReach& r) {
+  return make_submovement(r.onset_s, r.duration_s, r.start, r.end());
 }
 
 RawTrajectory sample_trajectory(const SyntheticSession& session, double duration_s,

@@ -33,6 +33,8 @@ struct SyntheticSession {
 
 SyntheticSession simulate_session(const ModelParams& params, std::uint64_t seed,
                                   const SessionSpec& spec = {});
+// A reach as the submovement a perfect decomposition gives (SyntheticSession::submovements).
+Submovement to_submovement(const PlannedReach& r);
 
 struct Sampling {
   double rate_hz = 240.0;
