@@ -9,6 +9,7 @@
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <stdexcept>
 #include <string>
 #include <vector>
 
@@ -29,8 +30,7 @@ using chaserig::Vec3;
 // Runs a command with its output discarded; a failure ends the benchmark, naming the command.
 void run(const std::string& command) {
   if (std::system((command + " > /dev/null 2>&1").c_str()) != 0) {
-    std::fprintf(stderr, "bench_recorded_accuracy: failed: %s\n", command.c_str());
-    std::exit(1);
+    throw std::runtime_error("failed: " + command);
   }
 }
 
@@ -74,32 +74,58 @@ Truth read_truth(const fs::path& path) {
 std::vector<double> sample_times(const fs::path& motion) {
   std::ifstream in(motion);
   std::vector<double> t;
-  for (std::string line; std::getline(in, line);) t.push_back(std::stod(line));
+  std::size_t row = 0;
+  for (std::string line; std::getline(in, line);) {
+    ++row;
+    char* end = nullptr;
+    t.push_back(std::strtod(line.c_str(), &end));
+    if (end == line.c_str()) {
+      throw std::runtime_error(motion.string() + ": row " + std::to_string(row) +
+                               ": no time in the first column");
+    }
+  }
   return t;
 }
+
+// A positive whole number or a positive number of seconds from the command line, by name.
+double positive_arg(const char* text, const char* name) {
+  char* end = nullptr;
+  const double v = std::strtod(text, &end);
+  if (end == text || *end != '\0' || !(v > 0.0)) {
+    throw std::invalid_argument(std::string(name) + " must be a positive number, not '" + text +
+                                "'");
+  }
+  return v;
+}
+
+// The temporary folder of the generated sessions, removed however the benchmark ends.
+struct WorkDir {
+  fs::path path;
+  WorkDir() {
+    std::string name = (fs::temp_directory_path() / "chaserig-recorded-XXXXXX").string();
+    if (mkdtemp(name.data()) == nullptr) throw std::runtime_error("mkdtemp failed in /tmp");
+    path = name;
+  }
+  ~WorkDir() {
+    std::error_code ignored;
+    fs::remove_all(path, ignored);
+  }
+  WorkDir(const WorkDir&) = delete;
+  WorkDir& operator=(const WorkDir&) = delete;
+};
 
 double worst(const std::vector<double>& v) { return *std::min_element(v.begin(), v.end()); }
 
 }  // namespace
 
-int main(int argc, char** argv) {
-  if (argc < 2) {
-    std::fprintf(stderr,
-                 "usage: bench_recorded_accuracy CHASERIG_EXE [SEEDS] [DURATION_S] [FIRST_SEED] "
-                 "[FILTER]\n");
-    return 2;
-  }
+int bench(int argc, char** argv) {
   const std::string exe = fs::absolute(argv[1]).string();
-  const int seeds = argc > 2 ? std::stoi(argv[2]) : 10;
-  const double duration_s = argc > 3 ? std::stod(argv[3]) : 60.0;
-  const int first_seed = argc > 4 ? std::stoi(argv[4]) : 1;
+  const int seeds = argc > 2 ? static_cast<int>(positive_arg(argv[2], "SEEDS")) : 10;
+  const double duration_s = argc > 3 ? positive_arg(argv[3], "DURATION_S") : 60.0;
+  const int first_seed = argc > 4 ? static_cast<int>(positive_arg(argv[4], "FIRST_SEED")) : 1;
   const std::string only = argc > 5 ? argv[5] : "";  // conditions whose name contains this
-  std::string dir_template = (fs::temp_directory_path() / "chaserig-recorded-XXXXXX").string();
-  if (mkdtemp(dir_template.data()) == nullptr) {
-    std::perror("bench_recorded_accuracy: mkdtemp");
-    return 1;
-  }
-  const fs::path work = dir_template;
+  const WorkDir dir;
+  const fs::path& work = dir.path;
   std::printf(
       "%d seeds (from %d) x %.0f s per condition, through chaserig generate and chaserig fit; "
       "submovements >= 1 cm; match = onset within 40 ms\n"
@@ -165,6 +191,20 @@ int main(int argc, char** argv) {
         short_seeds.empty() ? "" : " (seeds", short_seeds.c_str(), short_seeds.empty() ? "" : ")");
     std::fflush(stdout);
   }
-  fs::remove_all(work);
   return 0;
+}
+
+int main(int argc, char** argv) {
+  if (argc < 2) {
+    std::fprintf(stderr,
+                 "usage: bench_recorded_accuracy CHASERIG_EXE [SEEDS] [DURATION_S] [FIRST_SEED] "
+                 "[FILTER]\n");
+    return 2;
+  }
+  try {
+    return bench(argc, argv);
+  } catch (const std::exception& e) {  // a bad argument, an unreadable truth or fit file
+    std::fprintf(stderr, "bench_recorded_accuracy: %s\n", e.what());
+    return 1;
+  }
 }
