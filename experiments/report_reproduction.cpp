@@ -6,6 +6,7 @@
 
 #include "experiments/session_generate.hpp"
 #include "fitting/core/json_file.hpp"
+#include "fitting/core/sample_rate.hpp"
 #include "fitting/preprocess.hpp"
 
 namespace chaserig::experiments {
@@ -23,14 +24,16 @@ std::string number(double v, int significant) {
   return s.str();
 }
 
-// The recording's nominal rate (its sidecar), else 240 Hz, the recorder's default.
+// The recording's nominal rate (its sidecar), else the mean rate of its samples' regular steps,
+// else 240 Hz, the recorder's default.
 double rate_of(const acquisition::MotionRecording& rec) {
   if (rec.sidecar.is_object() && rec.sidecar.contains("SamplingFrequency") &&
       rec.sidecar["SamplingFrequency"].is_number()) {
     const double hz = rec.sidecar["SamplingFrequency"].get<double>();
     if (hz > 0) return hz;
   }
-  return 240.0;
+  const double measured = mean_step_rate_hz(rec.latency_s);
+  return measured > 0.0 ? measured : 240.0;
 }
 
 std::string path_rows(const SessionAnalysis& s, const TimeWindow& w) {
