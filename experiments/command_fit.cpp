@@ -28,7 +28,7 @@ void add_fit_command(CLI::App& app) {
   auto* cmd = app.add_subcommand("fit", "Decompose a session (or every session of a dataset)");
   struct Args {
     std::string input, events, method = "vector", out;
-    double threshold = -1;
+    double threshold = -1, velocity_fit_rate_hz = fitting::DecomposeOptions{}.velocity_fit_rate_hz;
     bool allow_capture_frame = false, no_overlap_moves = false;
     std::string shard;
   };
@@ -50,6 +50,10 @@ void add_fit_command(CLI::App& app) {
   cmd->add_flag("--no-overlap-moves", a->no_overlap_moves,
                 "Skip re-trying overlapping pulses (README: Overlapping reaches): about half the "
                 "CPU, at the worst-seed accuracy of the plain greedy fit");
+  cmd->add_option("--velocity-fit-rate", a->velocity_fit_rate_hz,
+                  "Hz: the velocity fits run on every m-th sample, m = rate / HZ rounded down "
+                  "(default 80; 0: every sample; README: Start-up and speed)")
+      ->check(CLI::Range(0.0, 1e6));
   cmd->add_option("--shard", a->shard,
                   "K/N: fit only the K-th of N disjoint slices of the dataset's sessions "
                   "(1 <= K <= N; e.g. one Slurm array task each)")
@@ -65,6 +69,7 @@ void add_fit_command(CLI::App& app) {
     o.method = a->method == "paper" ? fitting::Method::Paper : fitting::Method::Vector;
     if (a->threshold >= 0) o.threshold = a->threshold;
     o.refit_overlaps = !a->no_overlap_moves;
+    o.velocity_fit_rate_hz = a->velocity_fit_rate_hz;
     if (fs::is_directory(a->input)) {
       const DatasetShard shard = a->shard.empty() ? DatasetShard{} : *parse_dataset_shard(a->shard);
       auto progress = Progress::on_stderr("fit", "sessions");

@@ -55,6 +55,7 @@ nlohmann::json fit_json(fitting::Decomposition& d, const std::vector<fitting::St
       {"method", fitting::method_name(d.method)},
       {"threshold", d.threshold},
       {"overlap_moves", d.refit_overlaps},
+      {"velocity_fit_rate_hz", d.velocity_fit_rate_hz},
       {"e_normalized", d.e_normalized},
       {"submovements", fitting::submovements_to_json(d.submovements)},
       {"targets", targets},

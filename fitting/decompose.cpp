@@ -28,11 +28,13 @@ void check(const DecomposeOptions& o) {
                   o.window_threshold >= 0.0 && o.extra_passes >= 0 &&
                   o.max_pulses_per_window >= 1 && o.max_iterations >= 1 &&
                   o.converged_gain_fraction >= 0.0 && o.noise_gain_factor >= 0.0 &&
-                  o.cancellation_weight >= 0.0;
+                  o.cancellation_weight >= 0.0 && o.velocity_fit_rate_hz >= 0.0 &&
+                  std::isfinite(o.velocity_fit_rate_hz);
   if (!ok) {
     throw std::invalid_argument(
         "decompose: options need 0 < min_duration_s <= max_duration_s, commit_s > 0, window_s >= "
-        "commit_s + max_duration_s / 2, and non-negative threshold, spacing and weights");
+        "commit_s + max_duration_s / 2, and non-negative threshold, spacing, weights and "
+        "velocity_fit_rate_hz");
   }
 }
 
@@ -74,8 +76,11 @@ Decomposition decompose_pass(const RawTrajectory& raw, const DecomposeOptions& o
   d.refit_overlaps = options.refit_overlaps;
   d.warnings = std::move(pre.warnings);
   const double gain = velocity_noise_gain(options.preprocess, pre.sample_rate_hz);
-  // Fitting m parameters to low-passed noise removes about m correlation lengths of its energy.
-  const double correlation = pre.sample_rate_hz / (2.0 * options.preprocess.cutoff_hz);
+  // Fitting m parameters to low-passed noise removes about m correlation lengths of its energy,
+  // counted in samples of the velocity fits' grid.
+  d.velocity_fit_rate_hz =
+      pre.sample_rate_hz / static_cast<double>(velocity_fit_stride(options, pre.sample_rate_hz));
+  const double correlation = d.velocity_fit_rate_hz / (2.0 * options.preprocess.cutoff_hz);
   const int params = options.method == Method::Vector ? 5 : 3;
 
   double peak = 0.0;
@@ -164,6 +169,15 @@ Decomposition decompose(const RawTrajectory& raw, const DecomposeOptions& option
                             fmt(options.threshold));
   }
   return best;
+}
+
+std::size_t velocity_fit_stride(const DecomposeOptions& o, double rate_hz) {
+  // The paper's speed fit keeps every sample: a speed has a corner wherever the velocity
+  // reverses, and so is not band-limited like the velocity.
+  if (!(o.velocity_fit_rate_hz > 0.0) || o.method == Method::Paper) return 1;
+  // A rate read back from its step (1 / (1 / 200)) may fall a hair below a whole multiple.
+  return std::max<std::size_t>(1,
+                               static_cast<std::size_t>(rate_hz / o.velocity_fit_rate_hz + 1e-6));
 }
 
 std::vector<BatchItem> decompose_batch(const std::vector<RawTrajectory>& raws,

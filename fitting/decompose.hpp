@@ -51,6 +51,15 @@ struct DecomposeOptions {
   // After adding a pulse only pulses within this of it are refined; all are refined together
   // once per window.
   double local_refine_s = 0.5;
+  // Vector method: the velocity fits run on every m-th sample, m = floor(rate /
+  // velocity_fit_rate_hz) (at least 1; 0: every sample). The velocities are low-passed at
+  // cutoff_hz (10 Hz; a 4th-order filter run both ways is down 96 dB at 40 Hz), so an 80 Hz grid
+  // still holds all they say: 240 and 250 Hz trackers are fitted on every third sample, 360 Hz on
+  // every fourth, 120 Hz and below on all. Benchmark (bench_decompose_accuracy, seeds 1-100, 14
+  // conditions): 69 of 1,400 sessions short of the floors against 72 on every sample, 100 Hz 74,
+  // 60 Hz 72, for 0.70x the CPU at 240 Hz. The positions' fits, whose noise is white, and the
+  // paper's speed fit keep every sample.
+  double velocity_fit_rate_hz = 80.0;
   // A new pulse must lower the squared error by this many times what fitting its parameters to
   // pure noise would (noise estimated from the positions), else adding pulses "no longer helps".
   double noise_gain_factor = 4.0;
@@ -85,7 +94,8 @@ struct ReachTarget {
 struct Decomposition {
   Method method = Method::Vector;
   double threshold = 0.0;
-  bool refit_overlaps = true;  // the options' refit_overlaps, for the record
+  bool refit_overlaps = true;         // the options' refit_overlaps, for the record
+  double velocity_fit_rate_hz = 0.0;  // the rate of the grid the velocity fits ran on
   // Eq. 7 made dimensionless: E / ((tf - t0) * max|v|^2), with E = integral of |v - v_model|^2 dt
   // (eq. 6) over all segments, tf - t0 their total length and max|v| the peak observed speed.
   // v is the tangential speed for Method::Paper and the velocity vector for Method::Vector (then
@@ -97,6 +107,10 @@ struct Decomposition {
   std::vector<Segment> segments;  // the preprocessed input
   double position_noise_m = 0.0;  // estimated white noise per axis
 };
+
+// The step, in samples of a `rate_hz` recording, of the grid the velocity fits run on
+// (DecomposeOptions::velocity_fit_rate_hz).
+std::size_t velocity_fit_stride(const DecomposeOptions& o, double rate_hz);
 
 // Throws what preprocess() throws, and std::runtime_error when no segment shows movement.
 Decomposition decompose(const RawTrajectory& raw, const DecomposeOptions& options = {});

@@ -259,7 +259,7 @@ double SegmentDecomposer::split_long(PulseFit& fit, std::vector<Pulse>& pulses, 
   const double t0 = fit.time_at(0);
   const auto index = [&](double t_s) {
     return static_cast<std::size_t>(
-        std::clamp(std::round((t_s - t0) / seg_.dt_s), 0.0, static_cast<double>(n)));
+        std::clamp(std::round((t_s - t0) / fit.dt_s()), 0.0, static_cast<double>(n)));
   };
   bool tried = false;
   for (std::size_t k = 0; k < pulses.size(); ++k) {

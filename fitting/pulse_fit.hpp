@@ -58,6 +58,7 @@ class PulseFit {
 
   std::size_t size() const { return n_; }
   double time_at(std::size_t i) const { return t0_s_ + static_cast<double>(i) * dt_s_; }
+  double dt_s() const { return dt_s_; }
   const PulseFitConfig& config() const { return config_; }
 
  private:

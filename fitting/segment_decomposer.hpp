@@ -50,7 +50,8 @@ class SegmentDecomposer {
         sigma_(sigma),
         noise_var_(noise_var),
         cancellation_weight_(o.cancellation_weight),
-        movement_diameter_(movement_diameter(seg.filtered_position_m)) {}
+        movement_diameter_(movement_diameter(seg.filtered_position_m)),
+        stride_(velocity_fit_stride(o, 1.0 / seg.dt_s)) {}
 
   SegmentFit run();
 
@@ -140,6 +141,7 @@ class SegmentDecomposer {
   double cancellation_weight_;  // o_.cancellation_weight, or 0 for a fit without the term
   bool term_decided_ = false;   // a decision of the window's search went otherwise for the term
   double movement_diameter_;    // of the whole segment's low-passed positions (a lower bound)
+  std::size_t stride_;          // the velocity fits' grid step, in samples
   int oversized_dropped_ = 0;
   int oversized_kept_ = 0;  // windows whose fit needs a pulse larger than the movement
   double window_from_s_ = 0.0, window_to_s_ = 0.0;  // the window being fitted

@@ -85,8 +85,8 @@ PulseFitConfig SegmentDecomposer::config(PulseBasis basis, int channels, bool co
 
 std::vector<double> SegmentDecomposer::velocity_data(std::size_t i0, std::size_t i1) const {
   std::vector<double> y;
-  y.reserve((i1 - i0) * static_cast<std::size_t>(channels_));
-  for (std::size_t i = i0; i < i1; ++i) {
+  y.reserve((i1 - i0) / stride_ * static_cast<std::size_t>(channels_) + 3);
+  for (std::size_t i = i0; i < i1; i += stride_) {
     const double t = seg_.time_at(i);
     if (vector_) {
       Vec3 v = seg_.velocity_mps[i];
@@ -177,7 +177,7 @@ bool SegmentDecomposer::seed(const PulseFit& fit, const std::vector<bool>& exclu
   while (lo > 0 && along(lo - 1) > 0.5 * peak) --lo;
   while (hi + 1 < n && along(hi + 1) > 0.5 * peak) ++hi;
   // A minimum-jerk bell is above half its peak for 0.541 of its duration.
-  const double fwhm = static_cast<double>(hi - lo + 1) * seg_.dt_s;
+  const double fwhm = static_cast<double>(hi - lo + 1) * fit.dt_s();
   p.duration_s =
       std::clamp(fwhm / 0.541, o_.min_duration_s, std::min(o_.max_duration_s, kMaxSeedDuration_s));
   p.onset_s = std::clamp(fit.time_at(best) - 0.5 * p.duration_s, p.onset_min_s, p.onset_max_s);
@@ -259,9 +259,9 @@ int SegmentDecomposer::grow(PulseFit& fit, std::vector<Pulse>& pulses, double& s
         decide(obj - cand_obj < min_gain_, sse - cand_sse < min_gain_)) {
       // Not worth a pulse here: look elsewhere once more, then stop.
       const auto a =
-          static_cast<std::size_t>(std::max(0.0, std::floor((s.onset_s - t0) / seg_.dt_s)));
+          static_cast<std::size_t>(std::max(0.0, std::floor((s.onset_s - t0) / fit.dt_s())));
       const auto b = static_cast<std::size_t>(
-          std::max(0.0, std::ceil((s.onset_s + s.duration_s - t0) / seg_.dt_s)));
+          std::max(0.0, std::ceil((s.onset_s + s.duration_s - t0) / fit.dt_s())));
       for (std::size_t i = a; i < std::min(b, excluded.size()); ++i) excluded[i] = true;
       ++rejected;
       fit.solve(pulses);
@@ -343,7 +343,7 @@ void SegmentDecomposer::fit_window(std::size_t i0, std::size_t i1, bool first, b
     for (const Pulse& p : carry) onset_min = std::min(onset_min, p.onset_s);
   }
   const double onset_max = t1 - 0.05;
-  PulseFit fit(t0, seg_.dt_s, velocity_data(i0, i1),
+  PulseFit fit(t0, seg_.dt_s * static_cast<double>(stride_), velocity_data(i0, i1),
                config(PulseBasis::Velocity, channels_, false));
   std::vector<Pulse> pulses = carry;
   for (Pulse& p : pulses) {
@@ -356,8 +356,8 @@ void SegmentDecomposer::fit_window(std::size_t i0, std::size_t i1, bool first, b
   unpenalised_best_cost_ = std::numeric_limits<double>::infinity();
   term_decided_ = false;
   const int dropped_before = oversized_dropped_, kept_before = oversized_kept_;
-  const double sse = fit_velocity(fit, pulses, i1 - i0, onset_min, onset_max);
-  const double noise_sse = static_cast<double>((i1 - i0) * channels_) * noise_var_;
+  const double sse = fit_velocity(fit, pulses, fit.size(), onset_min, onset_max);
+  const double noise_sse = static_cast<double>(fit.size() * channels_) * noise_var_;
   // The cancellation term keeps spurious cancelling pairs out, but where a target jumps back
   // mid-reach the true pulses are such a pair, and the penalised search patches them with a
   // run of small, strongly overlapping pulses instead, or stops far from the data where a
@@ -395,7 +395,7 @@ void SegmentDecomposer::fit_window(std::size_t i0, std::size_t i1, bool first, b
     if (term_decided_) {
       plain = start;
       cancellation_weight_ = 0.0;
-      plain_sse = fit_velocity(fit, plain, i1 - i0, onset_min, onset_max);
+      plain_sse = fit_velocity(fit, plain, fit.size(), onset_min, onset_max);
       cancellation_weight_ = o_.cancellation_weight;
     } else {
       // The term decided nothing: the fit without it is this one, with the same oversized
@@ -417,7 +417,7 @@ void SegmentDecomposer::fit_window(std::size_t i0, std::size_t i1, bool first, b
       const int plain_dropped = oversized_dropped_, plain_kept = oversized_kept_;
       std::vector<Pulse> continued = pulses;
       cancellation_weight_ = 0.0;
-      const double continued_sse = fit_velocity(fit, continued, i1 - i0, onset_min, onset_max);
+      const double continued_sse = fit_velocity(fit, continued, fit.size(), onset_min, onset_max);
       cancellation_weight_ = o_.cancellation_weight;
       if (penalised(continued_sse, continued.size()) < penalised(plain_sse, plain.size())) {
         plain = std::move(continued);

@@ -31,6 +31,7 @@ TEST(FitCommands, SessionToFitJsonToModel) {
   }
   EXPECT_EQ(fit["method"], "vector");
   EXPECT_EQ(fit["overlap_moves"], true);
+  EXPECT_NEAR(fit["velocity_fit_rate_hz"].get<double>(), 80.0, 1.0);  // every third sample of 240
   EXPECT_LE(fit["e_normalized"].get<double>(), fit["threshold"].get<double>());
   ASSERT_GT(fit["submovements"].size(), 100u);
   const auto& m = fit["submovements"][0];

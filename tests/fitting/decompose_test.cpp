@@ -10,6 +10,7 @@
 #include "fitting/core/random.hpp"
 #include "fitting/min_jerk.hpp"
 #include "tests/fitting/decomposition_score.hpp"
+#include "tests/fitting/parameter_sets.hpp"
 #include "tests/fitting/synthetic_chasing.hpp"
 
 namespace chaserig::fitting {
@@ -144,6 +145,64 @@ TEST(Decompose, TimesWrittenToTheMicrosecondAreFittedAsExactOnes) {
             testing::ScoreTally::r2(exact_tally.duration) - 0.002);
   EXPECT_GE(testing::ScoreTally::r2(written_tally.amplitude),
             testing::ScoreTally::r2(exact_tally.amplitude) - 0.002);
+}
+
+// The velocity fits run on a grid of at least velocity_fit_rate_hz: every third sample at 240
+// and 250 Hz, every fourth at 360, all of them at 120 Hz and below, and all for the paper's
+// speed fit, whose corners at reversals are not band-limited.
+TEST(Decompose, VelocityFitsRunOnAGridOfAtLeastTheirRate) {
+  DecomposeOptions o;
+  EXPECT_EQ(velocity_fit_stride(o, 240.0), 3u);
+  EXPECT_EQ(velocity_fit_stride(o, 1.0 / (1.0 / 250.0)), 3u);
+  EXPECT_EQ(velocity_fit_stride(o, 360.0), 4u);
+  EXPECT_EQ(velocity_fit_stride(o, 1.0 / (1.0 / 160.0)), 2u);
+  EXPECT_EQ(velocity_fit_stride(o, 120.0), 1u);
+  EXPECT_EQ(velocity_fit_stride(o, 100.0), 1u);
+  o.velocity_fit_rate_hz = 0.0;
+  EXPECT_EQ(velocity_fit_stride(o, 240.0), 1u);
+  o.velocity_fit_rate_hz = 80.0;
+  o.method = Method::Paper;
+  EXPECT_EQ(velocity_fit_stride(o, 240.0), 1u);
+}
+
+// Low-passed at 10 Hz, the velocities hold nothing an 80 Hz grid misses: fitted on every third
+// sample, sessions of three subjects come out as on every sample, the noise test scaled to the
+// grid (a pulse must gain as much against the noise on it), and the grid is recorded.
+TEST(Decompose, ThinnedVelocityGridFitsAsEverySampleDoes) {
+  constexpr double kDuration_s = 60.0;
+  const std::vector<std::pair<ModelParams, std::uint64_t>> subjects = {
+      {ModelParams{}, 3},
+      {ModelParams{}, 11},
+      {synthetic::model_params(0.18, 0.60, 0.20, 0.05, 0.3, 0.03, 0.05), 4}};
+  for (const auto& [params, seed] : subjects) {
+    const synthetic::SyntheticSession s =
+        synthetic::simulate_session(params, seed, {.duration_s = kDuration_s});
+    const RawTrajectory raw = synthetic::sample_trajectory(s, kDuration_s, {.seed = seed});
+    DecomposeOptions every;
+    every.velocity_fit_rate_hz = 0.0;
+    const Decomposition full = decompose(raw, every);
+    const Decomposition thin = decompose(raw);
+    EXPECT_NEAR(full.velocity_fit_rate_hz, 240.0, 1e-6);
+    EXPECT_NEAR(thin.velocity_fit_rate_hz, 80.0, 1e-6);
+    testing::ScoreOptions so;
+    so.begin_s = 0.5;
+    so.end_s = kDuration_s - 1.6;
+    testing::ScoreTally full_tally, thin_tally;
+    testing::score(s.reaches, full.submovements, raw.t_s, so, full_tally);
+    testing::score(s.reaches, thin.submovements, raw.t_s, so, thin_tally);
+    EXPECT_NEAR(thin.e_normalized, full.e_normalized, 0.1 * full.e_normalized) << "seed " << seed;
+    EXPECT_GE(thin_tally.f1(), 0.99) << "seed " << seed;
+    EXPECT_NEAR(static_cast<double>(thin.submovements.size()),
+                static_cast<double>(full.submovements.size()),
+                0.02 * static_cast<double>(full.submovements.size()))
+        << "seed " << seed;
+    EXPECT_GE(testing::ScoreTally::r2(thin_tally.duration),
+              testing::ScoreTally::r2(full_tally.duration) - 0.01)
+        << "seed " << seed;
+    EXPECT_GE(testing::ScoreTally::r2(thin_tally.amplitude),
+              testing::ScoreTally::r2(full_tally.amplitude) - 0.005)
+        << "seed " << seed;
+  }
 }
 
 TEST(Decompose, InputWithoutMovementIsAClearError) {

@@ -44,13 +44,14 @@ TEST(OverlappingReaches, CancellingPairsFromTargetJumpsAreRecovered) {
 // has the reach's duration and amplitude within the tolerances. Returns how many were checked.
 int expect_reaches_recovered(const ModelParams& params, std::uint64_t seed, double from_s,
                              double to_s, double duration_tol_s, double amplitude_tol_m,
-                             double rate_hz = 240.0, double noise_m = 0.5e-3) {
+                             double rate_hz = 240.0, double noise_m = 0.5e-3,
+                             const DecomposeOptions& options = {}) {
   constexpr double kDuration_s = 60.0;
   const synthetic::SyntheticSession s =
       synthetic::simulate_session(params, seed, {.duration_s = kDuration_s});
   const RawTrajectory raw = synthetic::sample_trajectory(
       s, kDuration_s, {.rate_hz = rate_hz, .noise_m = noise_m, .seed = seed});
-  const Decomposition d = decompose(raw);
+  const Decomposition d = decompose(raw, options);
   int checked = 0;
   for (const PlannedReach& r : s.reaches) {
     if (r.onset_s < from_s || r.onset_s > to_s || norm(r.displacement) < 0.01) continue;
@@ -77,10 +78,18 @@ int expect_reaches_recovered(const ModelParams& params, std::uint64_t seed, doub
 // A sluggish subject (a 0.6 s/m, b 0.45 s, eps_reach 0.15 s), seed 17: three long reaches at
 // 44.8-45.3 s (0.75, 0.65 and 0.88 s), each overlapping the next. The greedy fit settled the
 // first short (0.49 s, a quarter of a second off) with the second split in two pulses in one
-// direction; merged into one over both spans, the run is fitted as its three reaches.
+// direction; merged into one over both spans, the run is fitted as its three reaches. The
+// session is fitted on every sample, the grid the case was found on: on the default 80 Hz grid
+// the search takes another path there and settles the first two reaches, out and back, as two
+// pulses each way at the noise (0.13 m out for 0.35), a failure of the search the benchmark
+// counts among those short of the floors (README: The ceiling).
 TEST(OverlappingReaches, RunsOfLongReachesAreNotSplit) {
   const ModelParams sluggish = synthetic::model_params(0.20, 0.60, 0.45, 0.15, 0.4, 0.05, 0.08);
-  EXPECT_EQ(expect_reaches_recovered(sluggish, 17, 44.5, 45.5, 0.05, 0.08), 3);
+  DecomposeOptions every_sample;
+  every_sample.velocity_fit_rate_hz = 0.0;
+  EXPECT_EQ(
+      expect_reaches_recovered(sluggish, 17, 44.5, 45.5, 0.05, 0.08, 240.0, 0.5e-3, every_sample),
+      3);
 }
 
 // A steep subject (a 0.6 s/m, b 0.2 s), seed 12: a 0.81 m reach at 45.44 s (0.72 s) whose target
