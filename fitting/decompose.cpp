@@ -67,14 +67,15 @@ Vec3 anchored_start(const Segment& seg, const std::vector<Submovement>& mine, st
   return start;
 }
 
-// One decomposition pass over every segment with these options.
-Decomposition decompose_pass(const RawTrajectory& raw, const DecomposeOptions& options) {
-  Preprocessed pre = preprocess(raw, options.preprocess);
+// One decomposition pass over every segment with these options; `noise_m` holds each segment's
+// position noise (estimate_position_noise_m). The segments stay with the caller.
+Decomposition decompose_pass(const Preprocessed& pre, const std::vector<double>& noise_m,
+                             const DecomposeOptions& options) {
   Decomposition d;
   d.method = options.method;
   d.threshold = options.threshold;
   d.refit_overlaps = options.refit_overlaps;
-  d.warnings = std::move(pre.warnings);
+  d.warnings = pre.warnings;
   const double gain = velocity_noise_gain(options.preprocess, pre.sample_rate_hz);
   // Fitting m parameters to low-passed noise removes about m correlation lengths of its energy,
   // counted in samples of the velocity fits' grid.
@@ -90,9 +91,10 @@ Decomposition decompose_pass(const RawTrajectory& raw, const DecomposeOptions& o
   double error = 0.0, length = 0.0, noise2 = 0.0;
   std::size_t moving = 0;
   int truncated = 0, oversized = 0, oversized_kept = 0;
-  for (const Segment& s : pre.segments) {
+  for (std::size_t i = 0; i < pre.segments.size(); ++i) {
+    const Segment& s = pre.segments[i];
     const double seg_peak = *std::max_element(s.speed_mps.begin(), s.speed_mps.end());
-    const double sigma = std::max(estimate_position_noise_m(s), options.min_position_noise_m);
+    const double sigma = std::max(noise_m[i], options.min_position_noise_m);
     noise2 += sigma * sigma;
     length += static_cast<double>(s.size()) * s.dt_s;
     if (seg_peak < options.min_peak_speed_mps) {
@@ -117,7 +119,7 @@ Decomposition decompose_pass(const RawTrajectory& raw, const DecomposeOptions& o
       mine.push_back(m);
     }
     for (std::size_t k = 0; k < mine.size(); ++k) mine[k].start_m = anchored_start(s, mine, k);
-    const std::vector<StandardErrors> se = standard_errors(s, mine, estimate_position_noise_m(s));
+    const std::vector<StandardErrors> se = standard_errors(s, mine, noise_m[i]);
     for (std::size_t k = 0; k < se.size(); ++k) mine[k].se = se[k];
     d.submovements.insert(d.submovements.end(), mine.begin(), mine.end());
   }
@@ -147,7 +149,6 @@ Decomposition decompose_pass(const RawTrajectory& raw, const DecomposeOptions& o
   d.position_noise_m = std::sqrt(noise2 / static_cast<double>(pre.segments.size()));
   d.e_normalized = error / (length * peak * peak);
   d.targets = reach_targets(d.submovements);
-  d.segments = std::move(pre.segments);
   return d;
 }
 
@@ -155,12 +156,16 @@ Decomposition decompose_pass(const RawTrajectory& raw, const DecomposeOptions& o
 
 Decomposition decompose(const RawTrajectory& raw, const DecomposeOptions& options) {
   check(options);
-  Decomposition best = decompose_pass(raw, options);
+  // The passes differ only in their noise test, so they share one preprocessing.
+  Preprocessed pre = preprocess(raw, options.preprocess);
+  std::vector<double> noise_m;
+  for (const Segment& s : pre.segments) noise_m.push_back(estimate_position_noise_m(s));
+  Decomposition best = decompose_pass(pre, noise_m, options);
   DecomposeOptions looser = options;
   looser.window_threshold = std::min(options.window_threshold, options.threshold);
   for (int pass = 0; pass < options.extra_passes && best.e_normalized > options.threshold; ++pass) {
     looser.noise_gain_factor *= 0.5;
-    Decomposition d = decompose_pass(raw, looser);
+    Decomposition d = decompose_pass(pre, noise_m, looser);
     if (d.e_normalized >= best.e_normalized) break;  // adding pulses no longer helps
     best = std::move(d);
   }
@@ -168,6 +173,7 @@ Decomposition decompose(const RawTrajectory& raw, const DecomposeOptions& option
     best.warnings.push_back("E_normalized " + fmt(best.e_normalized) + " is above the threshold " +
                             fmt(options.threshold));
   }
+  best.segments = std::move(pre.segments);
   return best;
 }
 
