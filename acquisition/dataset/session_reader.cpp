@@ -136,8 +136,21 @@ MotionRecording read_motion(const fs::path& motion_tsv) {
     }
     fail(motion_tsv, file.line_number(), why);
   };
+  // The columns are sized once from the first row's length: grown by doubling, an hour's columns
+  // were copied and their pages first touched again at every step (a third of reading them).
+  bool sized = false;
   for (std::string_view line; file.next(line);) {
     if (line.empty()) continue;
+    if (!sized) {
+      sized = true;
+      std::error_code ec;
+      const auto bytes = fs::file_size(motion_tsv, ec);
+      const std::size_t rows = ec ? 0 : static_cast<std::size_t>(bytes / (line.size() + 1)) * 9 / 8;
+      rec.latency_s.reserve(rows);
+      rec.finger_m.reserve(rows);
+      rec.valid.reserve(rows);
+      for (auto& column : extra_columns) column.second->reserve(rows);
+    }
     split_fields(line, Delimiter::kTab, f);
     try {
       if (f.size() != names.size()) {

@@ -3,6 +3,7 @@
 
 #include <charconv>
 #include <cmath>
+#include <cstring>
 #include <fstream>
 #include <sstream>
 
@@ -41,16 +42,47 @@ Delimiter detect_delimiter(std::string_view line) {
   return Delimiter::kWhitespace;
 }
 
-LineReader::LineReader(const std::filesystem::path& path) : in_(path, std::ios::binary) {
+LineReader::LineReader(const std::filesystem::path& path)
+    : in_(path, std::ios::binary), block_(kBlock) {
   if (!in_) throw InputError(path.string() + ": cannot open for reading");
 }
 
+bool LineReader::refill() {
+  if (at_end_) return false;
+  in_.read(block_.data(), static_cast<std::streamsize>(kBlock));
+  begin_ = 0;
+  end_ = static_cast<std::size_t>(in_.gcount());
+  at_end_ = end_ < kBlock;
+  return end_ > 0;
+}
+
 bool LineReader::next(std::string_view& line) {
-  if (!std::getline(in_, buffer_)) return false;
+  carry_.clear();
+  for (;;) {
+    const char* from = block_.data() + begin_;
+    const auto* newline = static_cast<const char*>(std::memchr(from, '\n', end_ - begin_));
+    if (newline != nullptr) {
+      const auto length = static_cast<std::size_t>(newline - from);
+      begin_ += length + 1;
+      if (carry_.empty()) {
+        line = std::string_view(from, length);
+      } else {
+        carry_.append(from, length);
+        line = carry_;
+      }
+      torn_ = false;
+      ++line_number_;
+      if (!line.empty() && line.back() == '\r') line.remove_suffix(1);
+      return true;
+    }
+    carry_.append(from, end_ - begin_);
+    begin_ = end_;
+    if (!refill()) break;
+  }
+  if (carry_.empty()) return false;
+  torn_ = true;  // the file ends inside this line
   ++line_number_;
-  torn_ = in_.eof();
-  if (!buffer_.empty() && buffer_.back() == '\r' && !torn_) buffer_.pop_back();
-  line = buffer_;
+  line = carry_;
   return true;
 }
 
