@@ -9,6 +9,7 @@
 #include <stdexcept>
 
 #include "fitting/butterworth.hpp"
+#include "fitting/core/huge_pages.hpp"
 #include "fitting/core/sample_rate.hpp"
 #include "fitting/core/statistics.hpp"
 #include "fitting/drift.hpp"
@@ -44,6 +45,7 @@ Segment make_segment(std::span<const TimedPosition> run, double dt_s,
   seg.t0_s = run.front().t_s;
   seg.dt_s = dt_s;
   const auto n = static_cast<std::size_t>(std::floor((run.back().t_s - seg.t0_s) / dt_s)) + 1;
+  reserve_on_huge_pages(seg.position_m, n);
   seg.position_m.resize(n);
   std::size_t j = 0;
   for (std::size_t i = 0; i < n; ++i) {
@@ -55,8 +57,11 @@ Segment make_segment(std::span<const TimedPosition> run, double dt_s,
     const double w = span > 0.0 ? std::clamp((t - a.t_s) / span, 0.0, 1.0) : 0.0;
     seg.position_m[i] = a.p + w * (b.p - a.p);
   }
-  seg.filtered_position_m.resize(n);
-  seg.velocity_mps.resize(n);
+  for (auto* column : {&seg.filtered_position_m, &seg.velocity_mps}) {
+    reserve_on_huge_pages(*column, n);
+    column->resize(n);
+  }
+  reserve_on_huge_pages(seg.speed_mps, n);
   seg.speed_mps.resize(n);
   std::vector<double> axis(n);
   for (int k = 0; k < 3; ++k) {
@@ -90,7 +95,7 @@ Preprocessed preprocess(const RawTrajectory& raw, const PreprocessOptions& optio
   }
   Preprocessed out;
   std::vector<TimedPosition> samples;
-  samples.reserve(n);
+  reserve_on_huge_pages(samples, n);
   std::size_t non_finite = 0, duplicates = 0;
   for (std::size_t i = 0; i < n; ++i) {
     const double t = raw.t_s[i];

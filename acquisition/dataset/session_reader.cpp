@@ -9,6 +9,7 @@
 
 #include "acquisition/dataset/file_io.hpp"
 #include "fitting/core/delimited_text.hpp"
+#include "fitting/core/huge_pages.hpp"
 
 namespace chaserig::acquisition {
 
@@ -146,10 +147,10 @@ MotionRecording read_motion(const fs::path& motion_tsv) {
       std::error_code ec;
       const auto bytes = fs::file_size(motion_tsv, ec);
       const std::size_t rows = ec ? 0 : static_cast<std::size_t>(bytes / (line.size() + 1)) * 9 / 8;
-      rec.latency_s.reserve(rows);
-      rec.finger_m.reserve(rows);
+      reserve_on_huge_pages(rec.latency_s, rows);
+      reserve_on_huge_pages(rec.finger_m, rows);
       rec.valid.reserve(rows);
-      for (auto& column : extra_columns) column.second->reserve(rows);
+      for (auto& column : extra_columns) reserve_on_huge_pages(*column.second, rows);
     }
     split_fields(line, Delimiter::kTab, f);
     try {

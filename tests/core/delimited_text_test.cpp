@@ -1,8 +1,14 @@
-// The delimited-text reader: lines (CRLF, an unterminated last line), each delimiter, detection,
-// the finite-number parser and the "FILE:LINE: ..." error.
+// The delimited-text reader: lines (CRLF, an unterminated last line, lines across the block
+// reader's blocks), each delimiter, detection, the finite-number parser and the "FILE:LINE: ..."
+// error.
 #include "fitting/core/delimited_text.hpp"
 
 #include <gtest/gtest.h>
+#include <unistd.h>
+
+#include <filesystem>
+#include <fstream>
+#include <utility>
 
 namespace chaserig {
 namespace {
@@ -16,6 +22,57 @@ TEST(DelimitedText, SplitsLinesAndMarksAnUnterminatedLastOne) {
   const auto b = split_lines("a\nb\n");
   EXPECT_EQ(b.lines, (Fields{"a", "b"}));
   EXPECT_TRUE(b.last_complete);
+}
+
+// The lines LineReader gives for a file holding `text`, each with whether it was torn.
+std::vector<std::pair<std::string, bool>> read_all(const std::string& text) {
+  const auto path = std::filesystem::temp_directory_path() /
+                    ("chaserig_lines_" + std::to_string(::getpid()) + ".txt");
+  std::ofstream(path, std::ios::binary) << text;
+  std::vector<std::pair<std::string, bool>> out;
+  LineReader reader(path);
+  for (std::string_view line; reader.next(line);) {
+    out.emplace_back(std::string(line), reader.torn());
+    EXPECT_EQ(reader.line_number(), out.size());
+  }
+  std::filesystem::remove(path);
+  return out;
+}
+
+TEST(DelimitedText, LineReaderGivesLinesAsSplitLinesDoes) {
+  using Lines = std::vector<std::pair<std::string, bool>>;
+  EXPECT_EQ(read_all(""), Lines{});
+  EXPECT_EQ(read_all("\n"), (Lines{{"", false}}));
+  EXPECT_EQ(read_all("a\r\nb\n\nc"), (Lines{{"a", false}, {"b", false}, {"", false}, {"c", true}}));
+  // A torn last line keeps its '\r': it may be half of a "\r\n".
+  EXPECT_EQ(read_all("a\nb\r"), (Lines{{"a", false}, {"b\r", true}}));
+}
+
+// The reader takes the file in blocks of 64 KiB: lines crossing a block's end, one longer than
+// several blocks, and a "\r\n" split between two blocks come out whole.
+TEST(DelimitedText, LineReaderJoinsLinesAcrossItsBlocks) {
+  std::string text;
+  std::vector<std::string> expected;
+  for (int i = 0; text.size() < 300000; ++i) {
+    std::string line =
+        std::to_string(i) + "\t" + std::string(static_cast<std::size_t>(i % 97), 'x');
+    if (i == 500) line = std::string(200000, 'y');  // three blocks long
+    expected.push_back(line);
+    text += line + (i % 3 == 0 ? "\r\n" : "\n");
+  }
+  // A "\r\n" astride the first block's end.
+  const std::size_t block = std::size_t{1} << 16;
+  std::string split = std::string(block - 1, 'z') + "\r\nend\n";
+  const auto lines = read_all(text + split);
+  ASSERT_EQ(lines.size(), expected.size() + 2);
+  for (std::size_t i = 0; i < expected.size(); ++i) {
+    EXPECT_EQ(lines[i].first, expected[i]) << "line " << i + 1;
+    EXPECT_FALSE(lines[i].second);
+  }
+  const auto alone = read_all(split);
+  ASSERT_EQ(alone.size(), 2u);
+  EXPECT_EQ(alone[0].first, std::string(block - 1, 'z'));
+  EXPECT_EQ(alone[1].first, "end");
 }
 
 TEST(DelimitedText, SplitsFieldsByEachDelimiter) {
