@@ -57,8 +57,8 @@ struct DecomposeOptions {
   // still holds all they say: 240 and 250 Hz trackers are fitted on every third sample, 360 Hz on
   // every fourth, 120 Hz and below on all. Benchmark (bench_decompose_accuracy, seeds 1-100, 14
   // conditions): 69 of 1,400 sessions short of the floors against 72 on every sample, 100 Hz 74,
-  // 60 Hz 72, for 0.70x the CPU at 240 Hz. The positions' fits, whose noise is white, and the
-  // paper's speed fit keep every sample.
+  // 60 Hz 72, for 0.63-0.75x its in-process CPU at 240 Hz. The positions' fits, whose noise is
+  // white, and the paper's speed fit keep every sample.
   double velocity_fit_rate_hz = 80.0;
   // A new pulse must lower the squared error by this many times what fitting its parameters to
   // pure noise would (noise estimated from the positions), else adding pulses "no longer helps".

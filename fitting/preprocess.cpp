@@ -45,8 +45,11 @@ Segment make_segment(std::span<const TimedPosition> run, double dt_s,
   seg.t0_s = run.front().t_s;
   seg.dt_s = dt_s;
   const auto n = static_cast<std::size_t>(std::floor((run.back().t_s - seg.t0_s) / dt_s)) + 1;
-  reserve_on_huge_pages(seg.position_m, n);
-  seg.position_m.resize(n);
+  const auto size_column = [n](auto& column) {
+    reserve_on_huge_pages(column, n);
+    column.resize(n);
+  };
+  size_column(seg.position_m);
   std::size_t j = 0;
   for (std::size_t i = 0; i < n; ++i) {
     const double t = seg.time_at(i);
@@ -57,12 +60,9 @@ Segment make_segment(std::span<const TimedPosition> run, double dt_s,
     const double w = span > 0.0 ? std::clamp((t - a.t_s) / span, 0.0, 1.0) : 0.0;
     seg.position_m[i] = a.p + w * (b.p - a.p);
   }
-  for (auto* column : {&seg.filtered_position_m, &seg.velocity_mps}) {
-    reserve_on_huge_pages(*column, n);
-    column->resize(n);
-  }
-  reserve_on_huge_pages(seg.speed_mps, n);
-  seg.speed_mps.resize(n);
+  size_column(seg.filtered_position_m);
+  size_column(seg.velocity_mps);
+  size_column(seg.speed_mps);
   std::vector<double> axis(n);
   for (int k = 0; k < 3; ++k) {
     for (std::size_t i = 0; i < n; ++i) axis[i] = seg.position_m[i][k];
