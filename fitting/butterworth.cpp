@@ -3,6 +3,7 @@
 #include "fitting/butterworth.hpp"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <numbers>
 #include <stdexcept>
@@ -48,28 +49,77 @@ std::vector<Biquad> butterworth_lowpass(int order, double cutoff_hz, double samp
 
 namespace {
 
-// One pass through all sections, each starting in its steady state for the input x[0] (unit DC
-// gain, so every section sees x[0] at rest).
-void filter_in_place(const std::vector<Biquad>& sections, std::vector<double>& x) {
-  if (x.empty()) return;
-  for (const Biquad& s : sections) {
-    double z2 = (s.b2 - s.a2) * x[0];
-    double z1 = (s.b1 - s.a1) * x[0] + z2;
-    for (double& v : x) {
-      const double in = v;
-      const double out = s.b0 * in + z1;
-      z1 = s.b1 * in - s.a1 * out + z2;
-      z2 = s.b2 * in - s.a2 * out;
-      v = out;
+double channel(double v, std::size_t) { return v; }
+double channel(const Vec3& v, std::size_t k) { return v[k]; }
+void set_channel(double& v, std::size_t, double x) { v = x; }
+void set_channel(Vec3& v, std::size_t k, double x) { v[k] = x; }
+
+// The cascade's state per section and channel (direct form II transposed), each section started
+// in the steady state of its first input (unit DC gain, so every section sees that input at rest).
+template <typename T>
+class Cascade {
+ public:
+  static constexpr std::size_t kChannels = sizeof(T) / sizeof(double);
+
+  explicit Cascade(const std::vector<Biquad>& sections) : sections_(sections) {
+    if (sections.size() > kMaxSections) {
+      throw std::invalid_argument("filtfilt: more than " + std::to_string(kMaxSections) +
+                                  " sections");
     }
   }
-}
 
-}  // namespace
+  // The output for a pass's first sample, which sets every section's state.
+  T start(T v) {
+    for (std::size_t s = 0; s < sections_.size(); ++s) {
+      const Biquad& q = sections_[s];
+      for (std::size_t k = 0; k < kChannels; ++k) {
+        z2_[s][k] = (q.b2 - q.a2) * channel(v, k);
+        z1_[s][k] = (q.b1 - q.a1) * channel(v, k) + z2_[s][k];
+      }
+      v = step(s, v);
+    }
+    return v;
+  }
 
-std::vector<double> filtfilt(const std::vector<Biquad>& sections, const std::vector<double>& x) {
+  // All sections on one sample: each section's recursion waits only on its own previous sample,
+  // so the sections and channels of neighbouring samples overlap in the core.
+  T next(T v) {
+    for (std::size_t s = 0; s < sections_.size(); ++s) v = step(s, v);
+    return v;
+  }
+
+ private:
+  static constexpr std::size_t kMaxSections = 8;  // order 16
+
+  T step(std::size_t s, T v) {
+    const Biquad& q = sections_[s];
+    for (std::size_t k = 0; k < kChannels; ++k) {
+      const double in = channel(v, k);
+      const double out = q.b0 * in + z1_[s][k];
+      z1_[s][k] = q.b1 * in - q.a1 * out + z2_[s][k];
+      z2_[s][k] = q.b2 * in - q.a2 * out;
+      set_channel(v, k, out);
+    }
+    return v;
+  }
+
+  const std::vector<Biquad>& sections_;
+  std::array<std::array<double, kChannels>, kMaxSections> z1_{}, z2_{};
+};
+
+// Forward then backward over x padded at both ends by odd reflection, without a padded copy: the
+// forward pass writes the signal's span into `out` and its trailing pad into a small buffer, and
+// the backward pass, which starts at that buffer's end, stops at the signal's first sample (the
+// leading pad's outputs are never read). Every value sees the operations it would in a padded
+// copy filtered section by section.
+template <typename T>
+void filtfilt_into(const std::vector<Biquad>& sections, std::span<const T> x, std::span<T> out) {
   const std::size_t n = x.size();
-  if (n < 2) return x;
+  if (out.size() != n) throw std::invalid_argument("filtfilt: output and input sizes differ");
+  if (n < 2) {
+    std::copy(x.begin(), x.end(), out.begin());
+    return;
+  }
   // Long enough for the slowest pole to decay to 1e-4 (ln 1e-4 ~ -9.2); never longer than the
   // signal can reflect.
   double slowest = 0.0;
@@ -78,17 +128,36 @@ std::vector<double> filtfilt(const std::vector<Biquad>& sections, const std::vec
   }
   const double settle = 9.2 / std::max(1e-6, -std::log(std::min(slowest, 1.0 - 1e-9)));
   const std::size_t pad = std::min<std::size_t>(n - 1, static_cast<std::size_t>(settle) + 8);
-  std::vector<double> y;
-  y.reserve(n + 2 * pad);
-  for (std::size_t i = pad; i >= 1; --i) y.push_back(2.0 * x[0] - x[i]);
-  y.insert(y.end(), x.begin(), x.end());
-  for (std::size_t i = 1; i <= pad; ++i) y.push_back(2.0 * x[n - 1] - x[n - 1 - i]);
-  filter_in_place(sections, y);
-  std::reverse(y.begin(), y.end());
-  filter_in_place(sections, y);
-  std::reverse(y.begin(), y.end());
-  return {y.begin() + static_cast<std::ptrdiff_t>(pad),
-          y.begin() + static_cast<std::ptrdiff_t>(pad + n)};
+  const auto reflect = [](const T& edge, const T& v) {
+    T r = edge;
+    for (std::size_t k = 0; k < Cascade<T>::kChannels; ++k) {
+      set_channel(r, k, 2.0 * channel(edge, k) - channel(v, k));
+    }
+    return r;
+  };
+  Cascade<T> cascade(sections);
+  cascade.start(reflect(x[0], x[pad]));
+  for (std::size_t i = pad - 1; i >= 1; --i) cascade.next(reflect(x[0], x[i]));
+  for (std::size_t i = 0; i < n; ++i) out[i] = cascade.next(x[i]);
+  std::vector<T> tail(pad);
+  for (std::size_t i = 1; i <= pad; ++i) {
+    tail[i - 1] = cascade.next(reflect(x[n - 1], x[n - 1 - i]));
+  }
+  cascade.start(tail[pad - 1]);
+  for (std::size_t i = pad - 1; i-- > 0;) cascade.next(tail[i]);
+  for (std::size_t i = n; i-- > 0;) out[i] = cascade.next(out[i]);
+}
+
+}  // namespace
+
+std::vector<double> filtfilt(const std::vector<Biquad>& sections, const std::vector<double>& x) {
+  std::vector<double> out(x.size());
+  filtfilt_into(sections, std::span<const double>(x), std::span<double>(out));
+  return out;
+}
+
+void filtfilt(const std::vector<Biquad>& sections, std::span<const Vec3> x, std::span<Vec3> out) {
+  filtfilt_into(sections, x, out);
 }
 
 }  // namespace chaserig::fitting

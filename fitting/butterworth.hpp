@@ -2,7 +2,10 @@
 // zero-phase forward-backward filter (filtfilt) with odd-reflection padding and steady-state start.
 #pragma once
 
+#include <span>
 #include <vector>
+
+#include "fitting/core/vec3.hpp"
 
 namespace chaserig::fitting {
 
@@ -19,5 +22,7 @@ std::vector<Biquad> butterworth_lowpass(int order, double cutoff_hz, double samp
 // reflection and each pass starts in the steady state of its first value, so a constant or a ramp
 // passes through unchanged and the edges carry no start-up transient.
 std::vector<double> filtfilt(const std::vector<Biquad>& sections, const std::vector<double>& x);
+// The same on three channels at once, into `out` (x's size; throws std::invalid_argument else).
+void filtfilt(const std::vector<Biquad>& sections, std::span<const Vec3> x, std::span<Vec3> out);
 
 }  // namespace chaserig::fitting

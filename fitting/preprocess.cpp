@@ -28,15 +28,17 @@ bool finite(const Vec3& p) {
   return std::isfinite(p[0]) && std::isfinite(p[1]) && std::isfinite(p[2]);
 }
 
-// Central differences inside, one-sided at the two ends.
-std::vector<double> derivative(const std::vector<double>& x, double dt_s) {
+// Central differences inside, one-sided at the two ends, of x into d (doubles or Vec3).
+template <typename T>
+void derivative(std::span<const T> x, double dt_s, std::span<T> d) {
   const std::size_t n = x.size();
-  std::vector<double> d(n, 0.0);
-  if (n < 2) return d;
+  if (n < 2) {
+    std::fill(d.begin(), d.end(), T{});
+    return;
+  }
   d[0] = (x[1] - x[0]) / dt_s;
   d[n - 1] = (x[n - 1] - x[n - 2]) / dt_s;
   for (std::size_t i = 1; i + 1 < n; ++i) d[i] = (x[i + 1] - x[i - 1]) / (2.0 * dt_s);
-  return d;
 }
 
 Segment make_segment(std::span<const TimedPosition> run, double dt_s,
@@ -63,16 +65,9 @@ Segment make_segment(std::span<const TimedPosition> run, double dt_s,
   size_column(seg.filtered_position_m);
   size_column(seg.velocity_mps);
   size_column(seg.speed_mps);
-  std::vector<double> axis(n);
-  for (int k = 0; k < 3; ++k) {
-    for (std::size_t i = 0; i < n; ++i) axis[i] = seg.position_m[i][k];
-    const std::vector<double> f = filtfilt(filter, axis);
-    const std::vector<double> v = derivative(f, dt_s);
-    for (std::size_t i = 0; i < n; ++i) {
-      seg.filtered_position_m[i][k] = f[i];
-      seg.velocity_mps[i][k] = v[i];
-    }
-  }
+  filtfilt(filter, std::span<const Vec3>(seg.position_m), std::span<Vec3>(seg.filtered_position_m));
+  derivative(std::span<const Vec3>(seg.filtered_position_m), dt_s,
+             std::span<Vec3>(seg.velocity_mps));
   for (std::size_t i = 0; i < n; ++i) seg.speed_mps[i] = norm(seg.velocity_mps[i]);
   return seg;
 }
@@ -268,7 +263,8 @@ double velocity_noise_gain(const PreprocessOptions& options, double sample_rate_
   impulse[half] = 1.0;
   const std::vector<double> f = filtfilt(
       butterworth_lowpass(options.filter_order, options.cutoff_hz, sample_rate_hz), impulse);
-  const std::vector<double> v = derivative(f, 1.0 / sample_rate_hz);
+  std::vector<double> v(f.size());
+  derivative(std::span<const double>(f), 1.0 / sample_rate_hz, std::span<double>(v));
   double sum = 0.0;
   for (double x : v) sum += x * x;
   return sum;

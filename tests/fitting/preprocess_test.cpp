@@ -63,6 +63,63 @@ TEST(Butterworth, FiltfiltIsZeroPhaseAndKeepsRampsAtTheEdges) {
   for (std::size_t i = 0; i < ramp.size(); ++i) EXPECT_NEAR(r[i], ramp[i], 1e-6) << i;
 }
 
+// The textbook filtfilt: the padded copy filtered section by section, reversed, filtered again.
+std::vector<double> padded_filtfilt(const std::vector<Biquad>& sections,
+                                    const std::vector<double>& x, std::size_t pad) {
+  const std::size_t n = x.size();
+  std::vector<double> y;
+  for (std::size_t i = pad; i >= 1; --i) y.push_back(2.0 * x[0] - x[i]);
+  y.insert(y.end(), x.begin(), x.end());
+  for (std::size_t i = 1; i <= pad; ++i) y.push_back(2.0 * x[n - 1] - x[n - 1 - i]);
+  for (int pass = 0; pass < 2; ++pass) {
+    for (const Biquad& s : sections) {
+      double z2 = (s.b2 - s.a2) * y[0];
+      double z1 = (s.b1 - s.a1) * y[0] + z2;
+      for (double& v : y) {
+        const double in = v, out = s.b0 * in + z1;
+        z1 = s.b1 * in - s.a1 * out + z2;
+        z2 = s.b2 * in - s.a2 * out;
+        v = out;
+      }
+    }
+    std::reverse(y.begin(), y.end());
+  }
+  return {y.begin() + static_cast<std::ptrdiff_t>(pad),
+          y.begin() + static_cast<std::ptrdiff_t>(pad + n)};
+}
+
+TEST(Butterworth, FiltfiltWithoutAPaddedCopyGivesThePaddedCopysValues) {
+  const auto sections = butterworth_lowpass(4, 10.0, 240.0);
+  // The pad for 10 Hz at 240 Hz: the slowest pole's decay to 1e-4, plus 8.
+  const double slowest = std::max(std::sqrt(sections[0].a2), std::sqrt(sections[1].a2));
+  const auto pad = static_cast<std::size_t>(9.2 / -std::log(slowest)) + 8;
+  Rng rng(3);
+  for (const std::size_t n :
+       {std::size_t{2}, std::size_t{3}, std::size_t{17}, pad, pad + 1, std::size_t{1000}}) {
+    std::vector<Vec3> x(n);
+    std::array<std::vector<double>, 3> axis;
+    for (std::size_t i = 0; i < n; ++i) {
+      for (std::size_t k = 0; k < 3; ++k) {
+        x[i][k] = rng.normal(0.0, 1.0) + 0.01 * static_cast<double>(i * (k + 1));
+        axis[k].push_back(x[i][k]);
+      }
+    }
+    std::vector<Vec3> out(n);
+    filtfilt(sections, std::span<const Vec3>(x), std::span<Vec3>(out));
+    for (std::size_t k = 0; k < 3; ++k) {
+      const std::vector<double> want = padded_filtfilt(sections, axis[k], std::min(n - 1, pad));
+      const std::vector<double> one = filtfilt(sections, axis[k]);
+      for (std::size_t i = 0; i < n; ++i) {
+        ASSERT_EQ(out[i][k], want[i]) << "n " << n << " sample " << i << " axis " << k;
+        ASSERT_EQ(one[i], want[i]) << "n " << n << " sample " << i << " axis " << k;
+      }
+    }
+  }
+  std::vector<Vec3> x(5), out(4);
+  EXPECT_THROW(filtfilt(sections, std::span<const Vec3>(x), std::span<Vec3>(out)),
+               std::invalid_argument);
+}
+
 TEST(Preprocess, ResamplesIrregularTimesToTheirMeanRate) {
   RawTrajectory r = line(501, 250.0, 0.2);  // first and last sample on time
   for (std::size_t i = 1; i < r.t_s.size(); i += 2) r.t_s[i] += 0.0004;  // jitter
