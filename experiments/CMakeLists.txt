@@ -86,8 +86,14 @@ target_link_libraries(chaserig-full PRIVATE chaserig_experiments chaserig_warnin
 set(CHASERIG_FULL_DIR ${CMAKE_INSTALL_LIBEXECDIR}/chaserig)
 file(RELATIVE_PATH CHASERIG_FULL_FROM_BIN ${CMAKE_INSTALL_PREFIX}/${CMAKE_INSTALL_BINDIR}
   ${CMAKE_INSTALL_PREFIX}/${CHASERIG_FULL_DIR}/chaserig-full)
+# The executable's allocation policy (allocation_policy.hpp): a replacement operator new, so its
+# own target, linked into chaserig and its test, never into a library.
+add_library(chaserig_allocation_policy OBJECT allocation_policy.cpp)
+target_include_directories(chaserig_allocation_policy PUBLIC ${CHASERIG_SOURCE_ROOT})
+target_link_libraries(chaserig_allocation_policy PRIVATE chaserig_warnings)
 add_executable(chaserig main.cpp)
-target_link_libraries(chaserig PRIVATE chaserig_experiments chaserig_warnings)
+target_link_libraries(chaserig PRIVATE chaserig_allocation_policy chaserig_experiments
+  chaserig_warnings)
 target_link_options(chaserig PRIVATE LINKER:--as-needed)
 target_compile_definitions(chaserig PRIVATE CHASERIG_FULL_FROM_BIN="${CHASERIG_FULL_FROM_BIN}")
 add_dependencies(chaserig chaserig-full)

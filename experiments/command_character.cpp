@@ -79,11 +79,11 @@ void add_character_command(CLI::App& app) {
         options.schedule.push_back({e.onset_s, {e.x_m, e.y_m}});
       }
       if (!replay->empty()) {
-        const auto rec = acquisition::read_motion(motion);
+        auto rec = acquisition::read_motion(motion);
         stimulus::CharacterPath path;
-        path.t_s = rec.latency_s;
-        path.valid = rec.valid;
-        for (const auto& p : rec.finger_m) path.position_m.push_back({p[0], p[1], p[2]});
+        path.t_s = std::move(rec.latency_s);
+        path.valid = std::move(rec.valid);
+        path.position_m = std::move(rec.finger_m);
         options.path = std::move(path);
       }
     }

@@ -30,7 +30,7 @@ bool overlaps(const TimeWindow& w, double from_s, double to_s) {
 fitting::RawTrajectory raw_of(const acquisition::MotionRecording& rec) {
   fitting::RawTrajectory raw;
   raw.t_s = rec.latency_s;
-  for (const auto& p : rec.finger_m) raw.position_m.push_back({p[0], p[1], p[2]});
+  raw.position_m = rec.finger_m;
   raw.valid = rec.valid;
   return raw;
 }

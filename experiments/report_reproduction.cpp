@@ -54,7 +54,7 @@ std::string path_rows(const SessionAnalysis& s, const TimeWindow& w) {
 std::string speed_rows(const SessionAnalysis& s, const TimeWindow& w) {
   fitting::RawTrajectory raw;
   raw.t_s = s.recording.latency_s;
-  for (const auto& p : s.recording.finger_m) raw.position_m.push_back({p[0], p[1], p[2]});
+  raw.position_m = s.recording.finger_m;
   raw.valid = s.recording.valid;
   std::ostringstream out;
   out.precision(7);

@@ -26,7 +26,7 @@ ResampledPath resample_path(const acquisition::MotionRecording& rec, double rate
     bool valid = false;
     if (j < t.size() && std::abs(t[j] - tk) <= kOnFrame_s) {
       valid = rec.valid[j];
-      p = {rec.finger_m[j][0], rec.finger_m[j][1], rec.finger_m[j][2]};
+      p = rec.finger_m[j];
     } else if (j > 0 && j < t.size() && rec.valid[j - 1] && rec.valid[j] &&
                t[j] - t[j - 1] <= 2.5 * period) {
       const double w = (tk - t[j - 1]) / (t[j] - t[j - 1]);

@@ -7,7 +7,6 @@
 #include "acquisition/dataset/bids_paths.hpp"
 #include "acquisition/dataset/session_reader.hpp"
 #include "fitting/core/errors.hpp"
-#include "fitting/core/huge_pages.hpp"
 #include "fitting/core/json_file.hpp"
 #include "fitting/fit_file.hpp"
 
@@ -23,9 +22,7 @@ namespace {
 fitting::RawTrajectory take_trajectory(acq::MotionRecording& rec) {
   fitting::RawTrajectory raw;
   raw.t_s = std::move(rec.latency_s);
-  reserve_on_huge_pages(raw.position_m, rec.finger_m.size());
-  for (const auto& p : rec.finger_m) raw.position_m.push_back({p[0], p[1], p[2]});
-  std::vector<std::array<double, 3>>().swap(rec.finger_m);
+  raw.position_m = std::move(rec.finger_m);
   raw.valid = std::move(rec.valid);
   return raw;
 }

@@ -9,7 +9,6 @@
 #include <stdexcept>
 
 #include "fitting/butterworth.hpp"
-#include "fitting/core/huge_pages.hpp"
 #include "fitting/core/sample_rate.hpp"
 #include "fitting/core/statistics.hpp"
 #include "fitting/drift.hpp"
@@ -47,11 +46,7 @@ Segment make_segment(std::span<const TimedPosition> run, double dt_s,
   seg.t0_s = run.front().t_s;
   seg.dt_s = dt_s;
   const auto n = static_cast<std::size_t>(std::floor((run.back().t_s - seg.t0_s) / dt_s)) + 1;
-  const auto size_column = [n](auto& column) {
-    reserve_on_huge_pages(column, n);
-    column.resize(n);
-  };
-  size_column(seg.position_m);
+  seg.position_m.resize(n);
   std::size_t j = 0;
   for (std::size_t i = 0; i < n; ++i) {
     const double t = seg.time_at(i);
@@ -62,9 +57,9 @@ Segment make_segment(std::span<const TimedPosition> run, double dt_s,
     const double w = span > 0.0 ? std::clamp((t - a.t_s) / span, 0.0, 1.0) : 0.0;
     seg.position_m[i] = a.p + w * (b.p - a.p);
   }
-  size_column(seg.filtered_position_m);
-  size_column(seg.velocity_mps);
-  size_column(seg.speed_mps);
+  seg.filtered_position_m.resize(n);
+  seg.velocity_mps.resize(n);
+  seg.speed_mps.resize(n);
   filtfilt(filter, std::span<const Vec3>(seg.position_m), std::span<Vec3>(seg.filtered_position_m));
   derivative(std::span<const Vec3>(seg.filtered_position_m), dt_s,
              std::span<Vec3>(seg.velocity_mps));
@@ -90,7 +85,7 @@ Preprocessed preprocess(const RawTrajectory& raw, const PreprocessOptions& optio
   }
   Preprocessed out;
   std::vector<TimedPosition> samples;
-  reserve_on_huge_pages(samples, n);
+  samples.reserve(n);
   std::size_t non_finite = 0, duplicates = 0;
   for (std::size_t i = 0; i < n; ++i) {
     const double t = raw.t_s[i];

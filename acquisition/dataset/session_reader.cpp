@@ -9,7 +9,6 @@
 
 #include "acquisition/dataset/file_io.hpp"
 #include "fitting/core/delimited_text.hpp"
-#include "fitting/core/huge_pages.hpp"
 
 namespace chaserig::acquisition {
 
@@ -147,10 +146,10 @@ MotionRecording read_motion(const fs::path& motion_tsv) {
       std::error_code ec;
       const auto bytes = fs::file_size(motion_tsv, ec);
       const std::size_t rows = ec ? 0 : static_cast<std::size_t>(bytes / (line.size() + 1)) * 9 / 8;
-      reserve_on_huge_pages(rec.latency_s, rows);
-      reserve_on_huge_pages(rec.finger_m, rows);
+      rec.latency_s.reserve(rows);
+      rec.finger_m.reserve(rows);
       rec.valid.reserve(rows);
-      for (auto& column : extra_columns) reserve_on_huge_pages(*column.second, rows);
+      for (auto& column : extra_columns) column.second->reserve(rows);
     }
     split_fields(line, Delimiter::kTab, f);
     try {
@@ -167,7 +166,7 @@ MotionRecording read_motion(const fs::path& motion_tsv) {
         why += " after " + std::to_string(rec.latency_s.back()) + ")";
         fail(motion_tsv, file.line_number(), why);
       }
-      std::array<double, 3> p{};
+      Vec3 p{};
       bool valid = true;
       for (std::size_t k = 0; k < 3; ++k) {
         const std::string_view v = f[pos[k]];
@@ -188,7 +187,7 @@ MotionRecording read_motion(const fs::path& motion_tsv) {
         extra_columns[k].second->push_back(extras[k]);
       }
       rec.latency_s.push_back(t);
-      rec.finger_m.push_back(valid ? p : std::array<double, 3>{});
+      rec.finger_m.push_back(valid ? p : Vec3{});
       rec.valid.push_back(valid);
     } catch (const std::runtime_error& e) {
       if (!file.torn()) throw;

@@ -14,6 +14,7 @@
 #include "acquisition/dataset/position_frame.hpp"
 #include "acquisition/dataset/session_format.hpp"
 #include "acquisition/dataset/target_event.hpp"
+#include "fitting/core/vec3.hpp"
 
 namespace chaserig::acquisition {
 
@@ -22,7 +23,7 @@ struct MotionRecording {
   std::vector<Channel> channels;
   nlohmann::json sidecar;  // _motion.json, or null when missing
   std::vector<double> latency_s;
-  std::vector<std::array<double, 3>> finger_m;
+  std::vector<Vec3> finger_m;  // a fitting::RawTrajectory's type: moved there, not copied
   std::vector<bool> valid;
   // The frame channels.tsv states for finger_x/y/z; nullopt when it does not say (a session
   // written by another tool with only the required columns).

@@ -41,7 +41,8 @@ std::vector<std::array<double, 3>> subject_path(const fs::path& dir, const fs::p
   sim.duration_s = seconds;
   sim.seed = seed;
   sim.display_file = display;
-  return acquisition::read_motion(experiments::run_session(sim).paths.motion_tsv()).finger_m;
+  const auto path = acquisition::read_motion(experiments::run_session(sim).paths.motion_tsv());
+  return {path.finger_m.begin(), path.finger_m.end()};
 }
 
 }  // namespace

@@ -47,3 +47,8 @@ add_dependencies(test_experiments_study chaserig)
 target_compile_definitions(test_experiments_study PRIVATE
   CHASERIG_EXE="$<TARGET_FILE:chaserig>"
   CHASERIG_TOOLS="$ENV{CHASERIG_TOOLS}")
+# The chaserig executable's allocation policy, linked into a test program of its own: it replaces
+# the program's operator new.
+chaserig_test(allocation_policy
+  SOURCES allocation_policy_test.cpp
+  LIBS chaserig_allocation_policy)
