@@ -5,12 +5,14 @@
 #include <algorithm>
 #include <cstdio>
 #include <ostream>
+#include <utility>
 #include <vector>
 
 #include "acquisition/dataset/bids_paths.hpp"
 #include "experiments/session_fit.hpp"
 #include "experiments/study_dataset.hpp"
 #include "fitting/core/json_file.hpp"
+#include "fitting/core/statistics.hpp"
 
 namespace chaserig::experiments {
 
@@ -47,13 +49,6 @@ std::vector<RunFacts> runs_of(const fs::path& session_dir) {
   }
   std::sort(runs.begin(), runs.end(), [](const auto& a, const auto& b) { return a.run < b.run; });
   return runs;
-}
-
-double median(std::vector<double> v) {
-  if (v.empty()) return 0.0;
-  std::sort(v.begin(), v.end());
-  const std::size_t n = v.size();
-  return n % 2 ? v[n / 2] : 0.5 * (v[n / 2 - 1] + v[n / 2]);
 }
 
 void print_model_line(const char* what, const std::vector<fs::path>& fits, std::ostream& out,
@@ -112,7 +107,7 @@ void summarize_session(const fs::path& dataset, const std::string& subject,
       for (const auto& s : fit["stimuli"]) {
         if (s["reaction_time"].is_number()) rts.push_back(s["reaction_time"].get<double>());
       }
-      rt_ms = 1000.0 * median(rts);
+      rt_ms = rts.empty() ? 0.0 : 1000.0 * median(std::move(rts));
       if (!r.practice && r.finished) session_fits.push_back(r.fit);
     } catch (const std::exception& e) {
       note += note.empty() ? "" : "; ";

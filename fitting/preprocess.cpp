@@ -246,7 +246,7 @@ double estimate_position_noise_m(const Segment& segment) {
       d3[i] = std::abs(p[i + 3][k] - 3.0 * p[i + 2][k] + 3.0 * p[i + 1][k] - p[i][k]);
     }
     // A third difference of white noise has variance 20 sigma^2; MAD / 0.6745 is its sigma.
-    const double sigma = median(d3) / 0.6745 / std::sqrt(20.0);
+    const double sigma = median(std::move(d3)) / 0.6745 / std::sqrt(20.0);
     sum_var += sigma * sigma;
   }
   return std::sqrt(sum_var / 3.0);
