@@ -6,6 +6,7 @@
 #include <cmath>
 #include <sstream>
 #include <stdexcept>
+#include <utility>
 
 #include "fitting/core/parallel_for.hpp"
 #include "fitting/min_jerk.hpp"
@@ -152,12 +153,8 @@ Decomposition decompose_pass(const Preprocessed& pre, const std::vector<double>&
   return d;
 }
 
-}  // namespace
-
-Decomposition decompose(const RawTrajectory& raw, const DecomposeOptions& options) {
-  check(options);
-  // The passes differ only in their noise test, so they share one preprocessing.
-  Preprocessed pre = preprocess(raw, options.preprocess);
+// The passes differ only in their noise test, so they share one preprocessing.
+Decomposition decompose_preprocessed(Preprocessed pre, const DecomposeOptions& options) {
   std::vector<double> noise_m;
   for (const Segment& s : pre.segments) noise_m.push_back(estimate_position_noise_m(s));
   Decomposition best = decompose_pass(pre, noise_m, options);
@@ -175,6 +172,18 @@ Decomposition decompose(const RawTrajectory& raw, const DecomposeOptions& option
   }
   best.segments = std::move(pre.segments);
   return best;
+}
+
+}  // namespace
+
+Decomposition decompose(const RawTrajectory& raw, const DecomposeOptions& options) {
+  check(options);
+  return decompose_preprocessed(preprocess(raw, options.preprocess), options);
+}
+
+Decomposition decompose(RawTrajectory&& raw, const DecomposeOptions& options) {
+  check(options);
+  return decompose_preprocessed(preprocess(std::move(raw), options.preprocess), options);
 }
 
 std::size_t velocity_fit_stride(const DecomposeOptions& o, double rate_hz) {

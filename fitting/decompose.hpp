@@ -114,6 +114,8 @@ std::size_t velocity_fit_stride(const DecomposeOptions& o, double rate_hz);
 
 // Throws what preprocess() throws, and std::runtime_error when no segment shows movement.
 Decomposition decompose(const RawTrajectory& raw, const DecomposeOptions& options = {});
+// The same, freeing raw's samples once preprocessing has copied them.
+Decomposition decompose(RawTrajectory&& raw, const DecomposeOptions& options = {});
 
 struct BatchItem {
   Decomposition result;

@@ -67,9 +67,10 @@ Segment make_segment(std::span<const TimedPosition> run, double dt_s,
   return seg;
 }
 
-}  // namespace
-
-Preprocessed preprocess(const RawTrajectory& raw, const PreprocessOptions& options) {
+// preprocess() of raw; where `release` is given (raw itself), its samples are freed once copied,
+// before the segments' columns are allocated, which then reuse their memory.
+Preprocessed preprocess_releasing(const RawTrajectory& raw, RawTrajectory* release,
+                                  const PreprocessOptions& options) {
   const std::size_t n = raw.t_s.size();
   if (n == 0) throw std::invalid_argument("preprocess: the trajectory has no samples");
   if (raw.position_m.size() != n || (!raw.valid.empty() && raw.valid.size() != n)) {
@@ -108,6 +109,7 @@ Preprocessed preprocess(const RawTrajectory& raw, const PreprocessOptions& optio
     }
     samples.push_back({t, raw.position_m[i]});
   }
+  if (release != nullptr) *release = RawTrajectory{};
   if (non_finite > 0) {
     out.warnings.push_back(std::to_string(non_finite) +
                            " samples with non-finite positions treated as missing");
@@ -233,6 +235,16 @@ Preprocessed preprocess(const RawTrajectory& raw, const PreprocessOptions& optio
                            " m/s: are they in metres?");
   }
   return out;
+}
+
+}  // namespace
+
+Preprocessed preprocess(const RawTrajectory& raw, const PreprocessOptions& options) {
+  return preprocess_releasing(raw, nullptr, options);
+}
+
+Preprocessed preprocess(RawTrajectory&& raw, const PreprocessOptions& options) {
+  return preprocess_releasing(raw, &raw, options);
 }
 
 double estimate_position_noise_m(const Segment& segment) {

@@ -68,6 +68,9 @@ struct Preprocessed {
 // time, unusable options) and std::runtime_error when no segment of usable length remains.
 // Non-finite positions are treated as missing samples and reported in `warnings`.
 Preprocessed preprocess(const RawTrajectory& raw, const PreprocessOptions& options = {});
+// The same, freeing raw's samples as soon as they are copied (an hour's recording is then held
+// once during preprocessing, not twice).
+Preprocessed preprocess(RawTrajectory&& raw, const PreprocessOptions& options = {});
 
 // Standard deviation of white position noise per axis, estimated robustly from third differences
 // (the median absolute deviation; motion at these rates hardly reaches a third difference).

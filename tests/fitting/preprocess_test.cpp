@@ -120,6 +120,23 @@ TEST(Butterworth, FiltfiltWithoutAPaddedCopyGivesThePaddedCopysValues) {
                std::invalid_argument);
 }
 
+TEST(Preprocess, ARecordingHandedOverIsFreedAndGivesTheSameSegments) {
+  RawTrajectory r = line(2001, 240.0, 0.3);
+  for (std::size_t i = 0; i < r.t_s.size(); ++i) r.position_m[i][1] = std::sin(r.t_s[i]);
+  r.valid.assign(r.t_s.size(), true);
+  r.valid[700] = false;
+  const Preprocessed kept = preprocess(r);
+  RawTrajectory handed = r;
+  const Preprocessed freed = preprocess(std::move(handed));
+  EXPECT_TRUE(handed.t_s.empty() && handed.position_m.empty() && handed.valid.empty());
+  ASSERT_EQ(freed.segments.size(), kept.segments.size());
+  EXPECT_EQ(freed.warnings, kept.warnings);
+  for (std::size_t k = 0; k < kept.segments.size(); ++k) {
+    EXPECT_EQ(freed.segments[k].position_m, kept.segments[k].position_m);
+    EXPECT_EQ(freed.segments[k].velocity_mps, kept.segments[k].velocity_mps);
+  }
+}
+
 TEST(Preprocess, ResamplesIrregularTimesToTheirMeanRate) {
   RawTrajectory r = line(501, 250.0, 0.2);  // first and last sample on time
   for (std::size_t i = 1; i < r.t_s.size(); i += 2) r.t_s[i] += 0.0004;  // jitter
