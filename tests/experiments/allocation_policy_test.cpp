@@ -20,10 +20,11 @@ namespace {
 
 constexpr std::uintptr_t kHuge = std::uintptr_t{1} << 21;
 
+// The sanitizers keep their own operator new and allocator: neither half of the policy applies.
 #if defined(__SANITIZE_ADDRESS__) || defined(__SANITIZE_THREAD__)
-constexpr bool kReplaced = false;  // the sanitizers keep their own operator new
+constexpr bool kSanitized = true;
 #else
-constexpr bool kReplaced = true;
+constexpr bool kSanitized = false;
 #endif
 
 // The VmFlags line of /proc/self/smaps for the mapping holding p ("" when not found).
@@ -45,7 +46,7 @@ std::string vm_flags_at(const void* p) {
 }
 
 TEST(AllocationPolicy, LargeBlocksStartOnAHugePageAdvisedForHugePages) {
-  if (!kReplaced) GTEST_SKIP() << "built with a sanitizer: operator new is the sanitizer's";
+  if (kSanitized) GTEST_SKIP() << "built with a sanitizer: operator new is the sanitizer's";
   std::vector<double> column(300'000, 1.5);  // 2.4 MB, as a 20-minute column at 240 Hz
   EXPECT_EQ(reinterpret_cast<std::uintptr_t>(column.data()) % kHuge, 0u);
   EXPECT_EQ(column.back(), 1.5);
@@ -69,6 +70,7 @@ TEST(AllocationPolicy, SmallBlocksAndNothrowNewStillWork) {
 
 #if defined(__GLIBC__)
 TEST(AllocationPolicy, FreedBlocksStayInTheHeap) {
+  if (kSanitized) GTEST_SKIP() << "built with a sanitizer: the allocator is the sanitizer's";
   reuse_freed_memory();
   const std::size_t before = mallinfo2().fordblks;
   {
