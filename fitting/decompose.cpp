@@ -80,8 +80,8 @@ Decomposition decompose_pass(const Preprocessed& pre, const std::vector<double>&
   const double gain = velocity_noise_gain(options.preprocess, pre.sample_rate_hz);
   // Fitting m parameters to low-passed noise removes about m correlation lengths of its energy,
   // counted in samples of the velocity fits' grid.
-  d.velocity_fit_rate_hz =
-      pre.sample_rate_hz / static_cast<double>(velocity_fit_stride(options, pre.sample_rate_hz));
+  const std::size_t stride = velocity_fit_stride(options, pre.sample_rate_hz);
+  d.velocity_fit_rate_hz = pre.sample_rate_hz / static_cast<double>(stride);
   const double correlation = d.velocity_fit_rate_hz / (2.0 * options.preprocess.cutoff_hz);
   const int params = options.method == Method::Vector ? 5 : 3;
 
@@ -104,7 +104,7 @@ Decomposition decompose_pass(const Preprocessed& pre, const std::vector<double>&
     }
     ++moving;
     const double min_gain = options.noise_gain_factor * params * sigma * sigma * gain * correlation;
-    SegmentFit fit = fit_segment(s, options, peak, min_gain, sigma, sigma * sigma * gain);
+    SegmentFit fit = fit_segment(s, options, stride, peak, min_gain, sigma, sigma * sigma * gain);
     error += fit.error;
     oversized += fit.oversized_dropped;
     oversized_kept += fit.oversized_kept;

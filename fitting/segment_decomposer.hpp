@@ -39,8 +39,8 @@ double movement_diameter(const std::vector<Vec3>& x);
 
 class SegmentDecomposer {
  public:
-  SegmentDecomposer(const Segment& seg, const DecomposeOptions& o, double peak_speed,
-                    double min_gain, double sigma, double noise_var)
+  SegmentDecomposer(const Segment& seg, const DecomposeOptions& o, std::size_t velocity_stride,
+                    double peak_speed, double min_gain, double sigma, double noise_var)
       : seg_(seg),
         o_(o),
         vector_(o.method == Method::Vector),
@@ -51,7 +51,7 @@ class SegmentDecomposer {
         noise_var_(noise_var),
         cancellation_weight_(o.cancellation_weight),
         movement_diameter_(movement_diameter(seg.filtered_position_m)),
-        stride_(velocity_fit_stride(o, 1.0 / seg.dt_s)) {}
+        stride_(std::max<std::size_t>(1, velocity_stride)) {}
 
   SegmentFit run();
 

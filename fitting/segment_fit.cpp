@@ -555,9 +555,9 @@ double SegmentDecomposer::total_error(std::vector<FitPulse> pulses,
   return sum * seg_.dt_s;
 }
 
-SegmentFit fit_segment(const Segment& seg, const DecomposeOptions& o, double peak_speed,
-                       double min_gain, double sigma, double noise_var) {
-  return SegmentDecomposer(seg, o, peak_speed, min_gain, sigma, noise_var).run();
+SegmentFit fit_segment(const Segment& seg, const DecomposeOptions& o, std::size_t velocity_stride,
+                       double peak_speed, double min_gain, double sigma, double noise_var) {
+  return SegmentDecomposer(seg, o, velocity_stride, peak_speed, min_gain, sigma, noise_var).run();
 }
 
 }  // namespace chaserig::fitting

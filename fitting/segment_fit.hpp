@@ -25,10 +25,11 @@ struct SegmentFit {
   int oversized_kept = 0;     // windows that cannot be fitted to the threshold without one
 };
 
-// Fits one segment. `peak_speed` is the session's (E_normalized's scale), `min_gain` the drop in
+// Fits one segment. `velocity_stride` is the velocity fits' grid step in samples
+// (velocity_fit_stride), `peak_speed` the session's (E_normalized's scale), `min_gain` the drop in
 // squared error a new pulse must give, `sigma` the segment's position noise and `noise_var` the
 // variance it puts on the velocity.
-SegmentFit fit_segment(const Segment& seg, const DecomposeOptions& o, double peak_speed,
-                       double min_gain, double sigma, double noise_var);
+SegmentFit fit_segment(const Segment& seg, const DecomposeOptions& o, std::size_t velocity_stride,
+                       double peak_speed, double min_gain, double sigma, double noise_var);
 
 }  // namespace chaserig::fitting
