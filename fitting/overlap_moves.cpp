@@ -29,6 +29,14 @@ constexpr double kSplitMin_s = 0.6;
 // kept (seeds short of the floors over seeds 1-100: 83 with two, 82 with three or the better).
 constexpr int kSplitSeeds = 3;
 
+// Two pulses touching (overlapping by less than half the shorter) are tried merged when their
+// directions are within this cosine: one reach split into two collinear pieces end to end
+// (fast seed 10 at 120 Hz: a 2.1 cm reach of 0.31 s at 42.62 s fitted as 0.9 and 1.1 cm pieces
+// of 0.17 and 0.13 s overlapping by 0.05 s).
+constexpr double kCollinear = 0.9;
+// A pulse's parameters: onset, duration and a displacement on each axis.
+constexpr double kPulseParameters = 5.0;
+
 // Whether `host` holds `q` nested in it: kNestedRatio times q's amplitude, covering half of q.
 bool nests(const Pulse& host, const Pulse& q) {
   return amplitude(host) >= kNestedRatio * amplitude(q) && overlap_s(host, q) >= 0.5 * q.duration_s;
@@ -49,7 +57,9 @@ double SegmentDecomposer::merge_overlapping(PulseFit& fit, std::vector<Pulse>& p
     const Pulse& b = pulses[k + 1];
     const double a_end = a.onset_s + a.duration_s, b_end = b.onset_s + b.duration_s;
     const double along = coef_dot(a, b);
-    if (!overlaps_next(a, b) || along <= 0.0) {
+    const bool collinear_touching =
+        overlap_s(a, b) > 0.0 && along > kCollinear * amplitude(a) * amplitude(b);
+    if (!(overlaps_next(a, b) || collinear_touching) || along <= 0.0) {
       ++k;
       continue;
     }
@@ -61,7 +71,19 @@ double SegmentDecomposer::merge_overlapping(PulseFit& fit, std::vector<Pulse>& p
     const double to = std::max(a_end, b_end) + o_.local_refine_s;
     const Cost c = penalised_cost(fit, cand, refine(fit, cand, from, to));
     tried = true;
-    if (lower(c, cost)) {
+    // Within one pulse's noise gain the velocities hardly tell one reach from two pieces of it;
+    // the positions do (see position_error), where each pulse pays its parameters' noise gain.
+    std::optional<bool> positions_prefer;
+    const auto accept = [&](double cand_cost, double cost_now) {
+      if (cand_cost < cost_now || cand_cost - cost_now >= min_gain_) return cand_cost < cost_now;
+      if (!positions_prefer) {
+        const double pulse_gain = o_.noise_gain_factor * kPulseParameters * sigma_ * sigma_;
+        positions_prefer =
+            position_error(cand, from, to) < position_error(pulses, from, to) + pulse_gain;
+      }
+      return *positions_prefer;
+    };
+    if (decide(accept(c.with_term, cost.with_term), accept(c.without_term, cost.without_term))) {
       cost = c;
       pulses = std::move(cand);
     } else {

@@ -217,6 +217,16 @@ TEST(OverlappingReaches, AStaggeredPairIsTriedNested) {
   EXPECT_EQ(expect_reaches_recovered(slow, 20, 8.7, 9.1, 0.03, 0.05), 2);
 }
 
+// A fast subject (the benchmark's: a 0.30 s/m, b 0.25 s) at 120 Hz and 1 mm, seed 10: a 2.1 cm
+// reach of 0.31 s at 42.62 s settled as two collinear pieces end to end (0.9 cm of 0.17 s and
+// 1.1 cm of 0.13 s, overlapping by 0.05 s), one pulse's noise gain below the single pulse in the
+// velocities. Touching collinear pulses are now tried merged, and where the velocities cannot
+// tell them apart the positions decide.
+TEST(OverlappingReaches, ACollinearReachSplitEndToEndIsMerged) {
+  const ModelParams fast = synthetic::model_params(0.12, 0.30, 0.25, 0.06, 0.3, 0.03, 0.05);
+  EXPECT_EQ(expect_reaches_recovered(fast, 10, 42.3, 43.0, 0.03, 0.005, 120.0, 1e-3), 3);
+}
+
 // The paper's subject at 250 Hz and 0.3 mm, seed 79: reaches of 0.58 and 0.50 s in similar
 // directions at 55.79 and 56.10 s, after a 5 cm one at 55.59 s. Every fit, with the cancellation
 // term or without, settled them as a 1.03 s pulse from 55.59 s over the first two and four
