@@ -91,6 +91,9 @@ file(RELATIVE_PATH CHASERIG_FULL_FROM_BIN ${CMAKE_INSTALL_PREFIX}/${CMAKE_INSTAL
 add_library(chaserig_allocation_policy OBJECT allocation_policy.cpp)
 target_include_directories(chaserig_allocation_policy PUBLIC ${CHASERIG_SOURCE_ROOT})
 target_link_libraries(chaserig_allocation_policy PRIVATE chaserig_warnings)
+if(NOT CHASERIG_SANITIZE STREQUAL "")
+  target_compile_definitions(chaserig_allocation_policy PUBLIC CHASERIG_SANITIZED)
+endif()
 add_executable(chaserig main.cpp)
 target_link_libraries(chaserig PRIVATE chaserig_allocation_policy chaserig_experiments
   chaserig_warnings)

@@ -26,8 +26,7 @@ void reuse_freed_memory() {
 
 }  // namespace chaserig::experiments
 
-#if defined(__linux__) && defined(MADV_HUGEPAGE) && !defined(__SANITIZE_ADDRESS__) && \
-    !defined(__SANITIZE_THREAD__)
+#if defined(__linux__) && defined(MADV_HUGEPAGE) && !defined(CHASERIG_SANITIZER_ALLOCATOR)
 // The kernels' default THP policy ("madvise") gives huge pages only to ranges advised, and only
 // where a whole aligned 2 MiB lies inside one: a block from malloc seldom holds more than one.
 // Aligned and rounded up to whole huge pages, a column of an hour's recording takes 12 faults

@@ -21,11 +21,7 @@ namespace {
 constexpr std::uintptr_t kHuge = std::uintptr_t{1} << 21;
 
 // The sanitizers keep their own operator new and allocator: neither half of the policy applies.
-#if defined(__SANITIZE_ADDRESS__) || defined(__SANITIZE_THREAD__)
-constexpr bool kSanitized = true;
-#else
-constexpr bool kSanitized = false;
-#endif
+constexpr bool kSanitized = kSanitizerAllocator;
 
 // The VmFlags line of /proc/self/smaps for the mapping holding p ("" when not found).
 std::string vm_flags_at(const void* p) {
