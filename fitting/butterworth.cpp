@@ -49,18 +49,12 @@ std::vector<Biquad> butterworth_lowpass(int order, double cutoff_hz, double samp
 
 namespace {
 
-double channel(double v, std::size_t) { return v; }
-double channel(const Vec3& v, std::size_t k) { return v[k]; }
-void set_channel(double& v, std::size_t, double x) { v = x; }
-void set_channel(Vec3& v, std::size_t k, double x) { v[k] = x; }
-
-// The cascade's state per section and channel (direct form II transposed), each section started
-// in the steady state of its first input (unit DC gain, so every section sees that input at rest).
+// The cascade's state per section (direct form II transposed; T a double or a Vec3, whose
+// operators act on each channel as the double's do), each section started in the steady state of
+// its first input (unit DC gain, so every section sees that input at rest).
 template <typename T>
 class Cascade {
  public:
-  static constexpr std::size_t kChannels = sizeof(T) / sizeof(double);
-
   explicit Cascade(const std::vector<Biquad>& sections) : sections_(sections) {
     if (sections.size() > kMaxSections) {
       throw std::invalid_argument("filtfilt: more than " + std::to_string(kMaxSections) +
@@ -72,10 +66,8 @@ class Cascade {
   T start(T v) {
     for (std::size_t s = 0; s < sections_.size(); ++s) {
       const Biquad& q = sections_[s];
-      for (std::size_t k = 0; k < kChannels; ++k) {
-        z2_[s][k] = (q.b2 - q.a2) * channel(v, k);
-        z1_[s][k] = (q.b1 - q.a1) * channel(v, k) + z2_[s][k];
-      }
+      z2_[s] = (q.b2 - q.a2) * v;
+      z1_[s] = (q.b1 - q.a1) * v + z2_[s];
       v = step(s, v);
     }
     return v;
@@ -91,20 +83,16 @@ class Cascade {
  private:
   static constexpr std::size_t kMaxSections = 8;  // order 16
 
-  T step(std::size_t s, T v) {
+  T step(std::size_t s, const T& in) {
     const Biquad& q = sections_[s];
-    for (std::size_t k = 0; k < kChannels; ++k) {
-      const double in = channel(v, k);
-      const double out = q.b0 * in + z1_[s][k];
-      z1_[s][k] = q.b1 * in - q.a1 * out + z2_[s][k];
-      z2_[s][k] = q.b2 * in - q.a2 * out;
-      set_channel(v, k, out);
-    }
-    return v;
+    const T out = q.b0 * in + z1_[s];
+    z1_[s] = q.b1 * in - q.a1 * out + z2_[s];
+    z2_[s] = q.b2 * in - q.a2 * out;
+    return out;
   }
 
   const std::vector<Biquad>& sections_;
-  std::array<std::array<double, kChannels>, kMaxSections> z1_{}, z2_{};
+  std::array<T, kMaxSections> z1_{}, z2_{};
 };
 
 // Forward then backward over x padded at both ends by odd reflection, without a padded copy: the
@@ -128,13 +116,7 @@ void filtfilt_into(const std::vector<Biquad>& sections, std::span<const T> x, st
   }
   const double settle = 9.2 / std::max(1e-6, -std::log(std::min(slowest, 1.0 - 1e-9)));
   const std::size_t pad = std::min<std::size_t>(n - 1, static_cast<std::size_t>(settle) + 8);
-  const auto reflect = [](const T& edge, const T& v) {
-    T r = edge;
-    for (std::size_t k = 0; k < Cascade<T>::kChannels; ++k) {
-      set_channel(r, k, 2.0 * channel(edge, k) - channel(v, k));
-    }
-    return r;
-  };
+  const auto reflect = [](const T& edge, const T& v) { return 2.0 * edge - v; };
   Cascade<T> cascade(sections);
   cascade.start(reflect(x[0], x[pad]));
   for (std::size_t i = pad - 1; i >= 1; --i) cascade.next(reflect(x[0], x[i]));
