@@ -4,7 +4,6 @@
 #include "acquisition/hid/hid_source.hpp"
 
 #include <gtest/gtest.h>
-#include <unistd.h>
 
 #include <filesystem>
 #include <fstream>
@@ -19,6 +18,7 @@
 #include "fitting/core/errors.hpp"
 #include "fitting/core/json_file.hpp"
 #include "hid_test_support.hpp"
+#include "tests/temp_dir.hpp"
 
 namespace chaserig::acquisition::hid {
 namespace {
@@ -26,20 +26,7 @@ namespace {
 namespace fs = std::filesystem;
 using testing::put;
 
-class TempDir {
- public:
-  explicit TempDir(const std::string& name)
-      : path_(fs::temp_directory_path() /
-              ("chaserig_hid_" + name + "_" + std::to_string(::getpid()))) {
-    fs::remove_all(path_);
-    fs::create_directories(path_);
-  }
-  ~TempDir() { fs::remove_all(path_); }
-  const fs::path& path() const { return path_; }
-
- private:
-  fs::path path_;
-};
+using testing_support::TempDir;
 
 // A scripted device on the rig clock: reports at their times after the origin; a report with
 // `unplug` set makes the read fail once (the device left) and the stream goes on after it. While
@@ -193,7 +180,7 @@ TEST(HidSource, SamplesAtKnownPositionsAndMalformedReportsSkipped) {
 }
 
 TEST(HidRecording, RoundTripAndMalformedFilesNameFileAndLine) {
-  TempDir dir("rec");
+  TempDir dir("hid_rec");
   const fs::path file = dir.path() / "pen.hid";
   {
     RecordingWriter w(file, xppen(), {{"usage", "pen"}});
@@ -233,7 +220,7 @@ TEST(HidRecording, RoundTripAndMalformedFilesNameFileAndLine) {
 }
 
 TEST(HidSource, ARecordedDescriptorThatIsMalformedIsRefusedOnReplay) {
-  TempDir dir("badrdesc");
+  TempDir dir("hid_badrdesc");
   const fs::path file = dir.path() / "broken.hid";
   std::ofstream(file) << "N: broken\nI: 3 1 2\nR: 2 a1 01\n";
   ManualClock clock;
@@ -325,7 +312,7 @@ TEST(HidSource, ADeviceBackButRefusingToOpenIsTriedAgainEachSecond) {
 // `hid:` runs over a scripted transport write their raw capture; `replay:` of it gives the same
 // motion.tsv and events.tsv, byte for byte.
 TEST(HidSource, RecordThenReplayGivesIdenticalSessionFiles) {
-  TempDir dir("session");
+  TempDir dir("hid_session");
   const auto script = pen_script(circle(1200));
   set_transport_for_tests(
       [&](Clock& clock) { return std::make_unique<FakeTransport>(xppen(), script, clock); }, false);
@@ -357,7 +344,7 @@ TEST(HidSource, RecordThenReplayGivesIdenticalSessionFiles) {
 }
 
 TEST(HidSource, AStandaloneRecordingRunsUnderTheRunsOwnSchedule) {
-  TempDir dir("standalone");
+  TempDir dir("hid_standalone");
   const fs::path file = dir.path() / "tablet.hid";
   {
     RecordingWriter w(file, xppen(), {});

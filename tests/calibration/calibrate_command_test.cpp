@@ -2,7 +2,6 @@
 // exit codes and errors as the operator sees them.
 #include <gtest/gtest.h>
 #include <png.h>
-#include <unistd.h>
 
 #include <CLI/CLI.hpp>
 #include <Eigen/Dense>
@@ -21,18 +20,17 @@
 #include "experiments/commands.hpp"
 #include "experiments/paper_fit.hpp"
 #include "synthetic_camera.hpp"
+#include "tests/temp_dir.hpp"
 
 namespace chaserig::calibration {
 namespace {
 namespace fs = std::filesystem;
 
 // One per process: ctest runs these tests as parallel processes, which must not rewrite each
-// other's scene files while one reads them.
-fs::path work_dir() {
-  const fs::path dir =
-      fs::temp_directory_path() / ("chaserig_calibrate_command_test_" + std::to_string(::getpid()));
-  fs::create_directories(dir);
-  return dir;
+// other's scene files while one reads them. Removed when the process exits.
+const fs::path& work_dir() {
+  static const testing_support::TempDir dir("calibrate_command_test");
+  return dir.path();
 }
 
 // Runs one chaserig command line; returns the exit code main() would give, mapped as main maps.

@@ -1,9 +1,8 @@
-// Test helpers for the experiments tests: a temporary folder removed afterwards, running a
-// command and capturing its output and exit code, and locating the BIDS validator.
+// Test helpers for the experiments tests: running a command and capturing its output and exit
+// code, and locating the BIDS validator (the temporary folder is tests/temp_dir.hpp).
 #pragma once
 
 #include <sys/wait.h>
-#include <unistd.h>
 
 #include <array>
 #include <cstdio>
@@ -12,27 +11,14 @@
 #include <nlohmann/json.hpp>
 #include <string>
 
+#include "tests/temp_dir.hpp"
+
 namespace chaserig::testing_support {
 
 #ifdef CHASERIG_EXE
 // The chaserig program under test: each test program that runs it defines CHASERIG_EXE.
 inline const std::string kExe = CHASERIG_EXE;
 #endif
-
-class TempDir {
- public:
-  explicit TempDir(const std::string& name)
-      : path_(std::filesystem::temp_directory_path() /
-              ("chaserig_" + name + "_" + std::to_string(::getpid()))) {
-    std::filesystem::remove_all(path_);
-    std::filesystem::create_directories(path_);
-  }
-  ~TempDir() { std::filesystem::remove_all(path_); }
-  const std::filesystem::path& path() const { return path_; }
-
- private:
-  std::filesystem::path path_;
-};
 
 // "k0", "s1": a label and a number. Appended, not "k" + std::to_string(n): GCC 12 at -O3 raises a
 // -Wrestrict false positive on operator+(const char*, std::string&&), which breaks a Release
