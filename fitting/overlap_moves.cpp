@@ -213,14 +213,18 @@ double SegmentDecomposer::stretch_overlapping(PulseFit& fit, std::vector<Pulse>&
 // A correction just before a larger reach, or before one in the opposite direction, can settle
 // too long: its tail runs under the successor and trades displacement with it, an equally good
 // fit (or a local minimum: sluggish seed 10 at 100 Hz, a 1.5 cm correction of 0.45 s fitted as
-// 3.7 cm over 0.8 s against an opposite pulse). Each pulse longer than its successor and
-// covering more than half of it, smaller than it or opposed to it, is tried 1 / kStretch as
-// long, its neighbourhood refitted, and where they are opposed also without the successor (flat
-// seed 7: reaches of 0.6 and 0.5 s at 10.41 and 10.75 s fitted as a 0.87 s pulse of twice the
-// first's amplitude, cancelled by an opposite one between them). The better stands when it
-// lowers the penalised cost without raising the error by more than one pulse's noise gain: the
-// shorter fit explains the data as well and cancels less; one that only trades error for less
-// cancellation would break up true reversals.
+// 3.7 cm over 0.8 s against an opposite pulse). So can the first of two reaches in nearly one
+// direction, larger than the second: stretched over both, it takes the second's share along
+// their common direction and leaves it small and turned aside (paper seed 75 at 120 Hz: reaches
+// of 0.45 and 0.46 s, 6 and 12 cm, 0.2 s apart at 6.88 s fitted as 0.71 s and 13 cm, then 6.5 cm
+// turned by 25 degrees; fast seed 59: 0.35 s and 25 cm, 0.33 s and 33 cm, 0.14 s apart, fitted as
+// 0.50 s and 46 cm, then 15 cm). Each pulse longer than its successor and covering more than half
+// of it is tried 1 / kStretch as long, its neighbourhood refitted, and where they are opposed also
+// without the successor (flat seed 7: reaches of 0.6 and 0.5 s at 10.41 and 10.75 s fitted as a
+// 0.87 s pulse of twice the first's amplitude, cancelled by an opposite one between them). The
+// better stands when it lowers the penalised cost without raising the error by more than one
+// pulse's noise gain: the shorter fit explains the data as well and cancels less; one that only
+// trades error for less cancellation would break up true reversals.
 double SegmentDecomposer::shrink_overlapping(PulseFit& fit, std::vector<Pulse>& pulses,
                                              double sse) {
   Cost cost = cost_of(fit, sse, pulses.size());
@@ -229,10 +233,8 @@ double SegmentDecomposer::shrink_overlapping(PulseFit& fit, std::vector<Pulse>& 
     const Pulse& a = pulses[k];
     const Pulse& b = pulses[k + 1];
     const double along = coef_dot(a, b);
-    const double a2 = coef_dot(a, a), b2 = coef_dot(b, b);
     if (a.onset_s + a.duration_s - b.onset_s <= 0.5 * b.duration_s ||
-        a.duration_s <= b.duration_s || a.duration_s / kStretch < o_.min_duration_s ||
-        (a2 >= b2 && along >= 0.0)) {
+        a.duration_s <= b.duration_s || a.duration_s / kStretch < o_.min_duration_s) {
       continue;
     }
     const double from = a.onset_s - o_.local_refine_s;

@@ -227,6 +227,17 @@ TEST(OverlappingReaches, ACollinearReachSplitEndToEndIsMerged) {
   EXPECT_EQ(expect_reaches_recovered(fast, 10, 42.3, 43.0, 0.03, 0.005, 120.0, 1e-3), 3);
 }
 
+// Two reaches in nearly one direction, the first stretched over both and the second left small
+// and turned aside (fitting/overlap_moves.cpp, shrink_overlapping): the paper's subject at 120 Hz
+// and 1 mm, seed 75, reaches of 0.45 and 0.46 s 0.2 s apart at 6.88 s fitted as 0.71 s and 13 cm,
+// then 6.5 cm; the fast subject, seed 59, reaches of 25 and 33 cm 0.14 s apart at 26.05 s fitted
+// as 0.50 s and 46 cm, then 15 cm. The first is now tried shorter whatever the sizes.
+TEST(OverlappingReaches, AReachStretchedOverTheNextInItsDirectionIsShortened) {
+  EXPECT_EQ(expect_reaches_recovered(ModelParams{}, 75, 6.8, 7.6, 0.03, 0.01, 120.0, 1e-3), 3);
+  const ModelParams fast = synthetic::model_params(0.12, 0.30, 0.25, 0.06, 0.3, 0.03, 0.05);
+  EXPECT_EQ(expect_reaches_recovered(fast, 59, 26.0, 26.3, 0.03, 0.01, 120.0, 1e-3), 2);
+}
+
 // The paper's subject at 250 Hz and 0.3 mm, seed 79: reaches of 0.58 and 0.50 s in similar
 // directions at 55.79 and 56.10 s, after a 5 cm one at 55.59 s. Every fit, with the cancellation
 // term or without, settled them as a 1.03 s pulse from 55.59 s over the first two and four
