@@ -317,6 +317,63 @@ double SegmentDecomposer::split_long(PulseFit& fit, std::vector<Pulse>& pulses, 
   return tried ? fit.solve(pulses) : sse;  // the fit last solved a candidate
 }
 
+// A reversal's two reaches can each settle as pieces in its direction, strongly overlapping, the
+// pieces cancelling less than the pair would (sluggish seed 17 at 240 Hz: reaches of 0.35 m out
+// and 0.54 m back 0.21 s apart at 44.83 s fitted as two pulses of 4.5 and 8 cm out, then 5 and 27
+// cm back). In the fit without the cancellation term, wherever a run of pulses each overlapping
+// the next by more than half the shorter turns back, the pulses on each side of the turn that run
+// in one direction are tried merged, each group into one pulse from its first onset to the end of
+// both groups (a reversal's first reach runs on under the second: merged over its own pieces'
+// span alone it settled as 0.39 s where the reach lasts 0.76 s), the run refitted; it stands when
+// it lowers the penalised cost (the greedy's acceptance test). Under the term the move changed
+// no session of the benchmark, so it runs without it alone.
+double SegmentDecomposer::merge_reversal_pieces(PulseFit& fit, std::vector<Pulse>& pulses,
+                                                double sse) {
+  if (cancellation_weight_ > 0.0) return sse;
+  Cost cost = cost_of(fit, sse, pulses.size());
+  bool tried = false;
+  // Where the group of pulses in one direction that holds pulse k begins and ends ([first, last)).
+  const auto group_from = [&](std::size_t k) {
+    while (k > 0 && overlaps_next(pulses[k - 1], pulses[k]) &&
+           coef_dot(pulses[k - 1], pulses[k]) > 0.0)
+      --k;
+    return k;
+  };
+  const auto group_to = [&](std::size_t k) {
+    while (k + 1 < pulses.size() && overlaps_next(pulses[k], pulses[k + 1]) &&
+           coef_dot(pulses[k], pulses[k + 1]) > 0.0) {
+      ++k;
+    }
+    return k + 1;
+  };
+  for (std::size_t k = 0; k + 1 < pulses.size(); ++k) {
+    if (!overlaps_next(pulses[k], pulses[k + 1]) || coef_dot(pulses[k], pulses[k + 1]) >= 0.0) {
+      continue;  // not a turn inside a run
+    }
+    const std::size_t a0 = group_from(k), b1 = group_to(k + 1);
+    if (b1 - a0 < 3) continue;  // one pulse each way: nothing to merge
+    double end = -1e300;
+    for (std::size_t j = a0; j < b1; ++j)
+      end = std::max(end, pulses[j].onset_s + pulses[j].duration_s);
+    std::vector<Pulse> cand(pulses.begin(), pulses.begin() + static_cast<std::ptrdiff_t>(a0));
+    for (const std::size_t g0 : {a0, k + 1}) {
+      Pulse merged = pulses[g0];
+      merged.duration_s = std::clamp(end - merged.onset_s, o_.min_duration_s, o_.max_duration_s);
+      cand.push_back(merged);
+    }
+    cand.insert(cand.end(), pulses.begin() + static_cast<std::ptrdiff_t>(b1), pulses.end());
+    const double from = pulses[a0].onset_s - o_.local_refine_s, to = end + o_.local_refine_s;
+    const Cost c = penalised_cost(fit, cand, refine(fit, cand, from, to));
+    tried = true;
+    if (lower(c, cost)) {
+      cost = c;
+      pulses = std::move(cand);
+      k = a0;  // the merged pair sits at a0 and a0 + 1; go on after it
+    }
+  }
+  return tried ? fit.solve(pulses) : sse;  // the fit last solved a candidate
+}
+
 // Whether kMinRun consecutive pulses each overlap the next by more than half the shorter one:
 // the patchwork a penalised fit puts where the data want a cancelling pair.
 bool SegmentDecomposer::has_overlapping_run(const std::vector<Pulse>& pulses) {

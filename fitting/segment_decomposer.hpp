@@ -126,6 +126,7 @@ class SegmentDecomposer {
   double unpin(PulseFit& fit, std::vector<Pulse>& pulses, double sse);
   double stretch_overlapping(PulseFit& fit, std::vector<Pulse>& pulses, double sse);
   double split_long(PulseFit& fit, std::vector<Pulse>& pulses, double sse);
+  double merge_reversal_pieces(PulseFit& fit, std::vector<Pulse>& pulses, double sse);
   double shrink_overlapping(PulseFit& fit, std::vector<Pulse>& pulses, double sse);
   static bool has_overlapping_run(const std::vector<Pulse>& pulses);
   double simplify(PulseFit& fit, std::vector<Pulse>& pulses, double sse);

@@ -289,7 +289,7 @@ double SegmentDecomposer::finish(PulseFit& fit, std::vector<Pulse>& pulses, doub
     sse = stretch_overlapping(fit, pulses, unpin(fit, pulses, sse));
     sse = shrink_overlapping(fit, pulses, sse);
     sse = nest_overlapping(fit, pulses, merge_overlapping(fit, pulses, sse));
-    sse = split_long(fit, pulses, sse);
+    sse = merge_reversal_pieces(fit, pulses, split_long(fit, pulses, sse));
     if (pulses.size() == before) break;
   }
   return sse;

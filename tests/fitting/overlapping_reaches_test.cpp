@@ -238,6 +238,14 @@ TEST(OverlappingReaches, AReachStretchedOverTheNextInItsDirectionIsShortened) {
   EXPECT_EQ(expect_reaches_recovered(fast, 59, 26.0, 26.3, 0.03, 0.01, 120.0, 1e-3), 2);
 }
 
+// A sluggish subject (a 0.60 s/m, b 0.45 s) at 240 Hz and 0.5 mm, seed 17: reaches of 0.35 m
+// out and 0.54 m back 0.21 s apart at 44.83 s, each fitted as two overlapping pieces in its
+// direction (4.5 and 8 cm out, 5 and 27 cm back), are merged into the pair.
+TEST(OverlappingReaches, AReversalFittedAsPiecesIsMergedIntoItsPair) {
+  const ModelParams sluggish = synthetic::model_params(0.20, 0.60, 0.45, 0.15, 0.4, 0.05, 0.08);
+  EXPECT_EQ(expect_reaches_recovered(sluggish, 17, 44.8, 45.1, 0.02, 0.01), 2);
+}
+
 // The paper's subject at 250 Hz and 0.3 mm, seed 79: reaches of 0.58 and 0.50 s in similar
 // directions at 55.79 and 56.10 s, after a 5 cm one at 55.59 s. Every fit, with the cancellation
 // term or without, settled them as a 1.03 s pulse from 55.59 s over the first two and four
