@@ -317,47 +317,42 @@ double SegmentDecomposer::split_long(PulseFit& fit, std::vector<Pulse>& pulses, 
   return tried ? fit.solve(pulses) : sse;  // the fit last solved a candidate
 }
 
-// A reversal's two reaches can each settle as pieces in its direction, strongly overlapping, the
-// pieces cancelling less than the pair would (sluggish seed 17 at 240 Hz: reaches of 0.35 m out
-// and 0.54 m back 0.21 s apart at 44.83 s fitted as two pulses of 4.5 and 8 cm out, then 5 and 27
-// cm back). In the fit without the cancellation term, wherever a run of pulses each overlapping
-// the next by more than half the shorter turns back, the pulses on each side of the turn that run
-// in one direction are tried merged, each group into one pulse from its first onset to the end of
-// both groups (a reversal's first reach runs on under the second: merged over its own pieces'
-// span alone it settled as 0.39 s where the reach lasts 0.76 s), the run refitted; it stands when
-// it lowers the penalised cost (the greedy's acceptance test). Under the term the move changed
-// no session of the benchmark, so it runs without it alone.
+// A reversal's two reaches can each settle as pieces in its direction, the pieces cancelling less
+// than the pair would (sluggish seed 17 at 240 Hz: reaches of 0.35 m out and 0.54 m back 0.21 s
+// apart at 44.83 s fitted as two pulses of 4.5 and 8 cm out, then 5 and 27 cm back; slow seed 19:
+// 0.64 m out and 0.59 m back 0.29 s apart at 50.40 s fitted as 0.33 m out and three pieces of 0.7,
+// 9 and 18 cm back). In the fit without the cancellation term, wherever a pulse runs into an
+// opposed successor by more than half the shorter, the pieces of each reach are tried merged: the
+// pulses before in the first one's direction that run on past the successor's onset, and those
+// after in the successor's direction that start before the first one ends, each group as one
+// pulse from its first onset to the end of both groups (a reversal's first reach runs on under
+// the second: merged over its own pieces' span alone it settled as 0.39 s where the reach lasts
+// 0.76 s), the span refitted; it stands when it lowers the penalised cost (the greedy's acceptance
+// test). Under the term the move changed no session of the benchmark, so it runs without it alone.
 double SegmentDecomposer::merge_reversal_pieces(PulseFit& fit, std::vector<Pulse>& pulses,
                                                 double sse) {
   if (cancellation_weight_ > 0.0) return sse;
   Cost cost = cost_of(fit, sse, pulses.size());
   bool tried = false;
-  // Where the group of pulses in one direction that holds pulse k begins and ends ([first, last)).
-  const auto group_from = [&](std::size_t k) {
-    while (k > 0 && overlaps_next(pulses[k - 1], pulses[k]) &&
-           coef_dot(pulses[k - 1], pulses[k]) > 0.0)
-      --k;
-    return k;
-  };
-  const auto group_to = [&](std::size_t k) {
-    while (k + 1 < pulses.size() && overlaps_next(pulses[k], pulses[k + 1]) &&
-           coef_dot(pulses[k], pulses[k + 1]) > 0.0) {
-      ++k;
-    }
-    return k + 1;
-  };
+  const auto end_of = [](const Pulse& p) { return p.onset_s + p.duration_s; };
   for (std::size_t k = 0; k + 1 < pulses.size(); ++k) {
-    if (!overlaps_next(pulses[k], pulses[k + 1]) || coef_dot(pulses[k], pulses[k + 1]) >= 0.0) {
-      continue;  // not a turn inside a run
+    const Pulse& out = pulses[k];
+    const Pulse& back = pulses[k + 1];
+    if (!overlaps_next(out, back) || coef_dot(out, back) >= 0.0) continue;
+    std::size_t a0 = k, b1 = k + 2;
+    while (a0 > 0 && coef_dot(pulses[a0 - 1], out) > 0.0 && end_of(pulses[a0 - 1]) > back.onset_s) {
+      --a0;
     }
-    const std::size_t a0 = group_from(k), b1 = group_to(k + 1);
+    while (b1 < pulses.size() && coef_dot(pulses[b1], back) > 0.0 &&
+           pulses[b1].onset_s < end_of(out)) {
+      ++b1;
+    }
     if (b1 - a0 < 3) continue;  // one pulse each way: nothing to merge
     double end = -1e300;
-    for (std::size_t j = a0; j < b1; ++j)
-      end = std::max(end, pulses[j].onset_s + pulses[j].duration_s);
+    for (std::size_t j = a0; j < b1; ++j) end = std::max(end, end_of(pulses[j]));
     std::vector<Pulse> cand(pulses.begin(), pulses.begin() + static_cast<std::ptrdiff_t>(a0));
-    for (const std::size_t g0 : {a0, k + 1}) {
-      Pulse merged = pulses[g0];
+    for (const std::size_t first : {a0, k + 1}) {
+      Pulse merged = pulses[first];
       merged.duration_s = std::clamp(end - merged.onset_s, o_.min_duration_s, o_.max_duration_s);
       cand.push_back(merged);
     }

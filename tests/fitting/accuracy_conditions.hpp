@@ -18,19 +18,28 @@ struct Condition {
   double rate_hz, noise_m;
 };
 
-// The four parameter sets at four trackers, and corners of the range labs report (a 0.2-0.6 s/m,
-// b 0.2-0.45 s, eps_reach 0.05-0.15 s): quick and sluggish subjects, the two mixed corners, and
-// quick at 360 Hz, sluggish at 100 Hz.
+// The benchmarks' subjects (order t_reaction, a, b, eps_reach, h, c, d): the paper's, three
+// others, and corners of the range labs report (a 0.2-0.6 s/m, b 0.2-0.45 s, eps_reach 0.05-0.15
+// s): quick and sluggish subjects and the two mixed corners, steep and flat.
+namespace subjects {
+using synthetic::model_params;
+inline ModelParams paper() { return {}; }
+inline ModelParams fast() { return model_params(0.12, 0.30, 0.25, 0.06, 0.3, 0.03, 0.05); }
+inline ModelParams slow() { return model_params(0.22, 0.60, 0.45, 0.20, 0.6, 0.08, 0.10); }
+inline ModelParams precise() { return model_params(0.18, 0.45, 0.30, 0.10, 0.2, 0.02, 0.04); }
+inline ModelParams quick() { return model_params(0.15, 0.20, 0.20, 0.05, 0.3, 0.03, 0.05); }
+inline ModelParams sluggish() { return model_params(0.20, 0.60, 0.45, 0.15, 0.4, 0.05, 0.08); }
+inline ModelParams steep() { return model_params(0.18, 0.60, 0.20, 0.05, 0.3, 0.03, 0.05); }
+inline ModelParams flat() { return model_params(0.18, 0.20, 0.45, 0.15, 0.4, 0.05, 0.08); }
+}  // namespace subjects
+
+// The four parameter sets at four trackers, and the corners at 240 Hz, with quick also at 360 Hz
+// and sluggish at 100 Hz.
 inline std::vector<Condition> accuracy_conditions() {
-  using synthetic::model_params;
-  const ModelParams paper;
-  const ModelParams fast = model_params(0.12, 0.30, 0.25, 0.06, 0.3, 0.03, 0.05);
-  const ModelParams slow = model_params(0.22, 0.60, 0.45, 0.20, 0.6, 0.08, 0.10);
-  const ModelParams precise = model_params(0.18, 0.45, 0.30, 0.10, 0.2, 0.02, 0.04);
-  const ModelParams quick = model_params(0.15, 0.20, 0.20, 0.05, 0.3, 0.03, 0.05);
-  const ModelParams sluggish = model_params(0.20, 0.60, 0.45, 0.15, 0.4, 0.05, 0.08);
-  const ModelParams steep = model_params(0.18, 0.60, 0.20, 0.05, 0.3, 0.03, 0.05);
-  const ModelParams flat = model_params(0.18, 0.20, 0.45, 0.15, 0.4, 0.05, 0.08);
+  const ModelParams paper = subjects::paper(), fast = subjects::fast(), slow = subjects::slow(),
+                    precise = subjects::precise(), quick = subjects::quick(),
+                    sluggish = subjects::sluggish(), steep = subjects::steep(),
+                    flat = subjects::flat();
   return {
       {"paper 240Hz 0.5mm", paper, 240, 0.5e-3}, {"fast 240Hz 0.5mm", fast, 240, 0.5e-3},
       {"slow 240Hz 0.5mm", slow, 240, 0.5e-3},   {"precise 240Hz 0.5mm", precise, 240, 0.5e-3},

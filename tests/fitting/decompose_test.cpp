@@ -9,6 +9,7 @@
 
 #include "fitting/core/random.hpp"
 #include "fitting/min_jerk.hpp"
+#include "tests/fitting/accuracy_conditions.hpp"
 #include "tests/fitting/decomposition_score.hpp"
 #include "tests/fitting/parameter_sets.hpp"
 #include "tests/fitting/synthetic_chasing.hpp"
@@ -171,9 +172,7 @@ TEST(Decompose, VelocityFitsRunOnAGridOfAtLeastTheirRate) {
 TEST(Decompose, ThinnedVelocityGridFitsAsEverySampleDoes) {
   constexpr double kDuration_s = 60.0;
   const std::vector<std::pair<ModelParams, std::uint64_t>> subjects = {
-      {ModelParams{}, 3},
-      {ModelParams{}, 11},
-      {synthetic::model_params(0.18, 0.60, 0.20, 0.05, 0.3, 0.03, 0.05), 4}};
+      {ModelParams{}, 3}, {ModelParams{}, 11}, {testing::subjects::steep(), 4}};
   for (const auto& [params, seed] : subjects) {
     const synthetic::SyntheticSession s =
         synthetic::simulate_session(params, seed, {.duration_s = kDuration_s});

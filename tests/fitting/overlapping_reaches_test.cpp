@@ -6,6 +6,7 @@
 #include <cstdio>
 
 #include "fitting/decompose.hpp"
+#include "tests/fitting/accuracy_conditions.hpp"
 #include "tests/fitting/decomposition_score.hpp"
 #include "tests/fitting/parameter_sets.hpp"
 #include "tests/fitting/synthetic_chasing.hpp"
@@ -84,7 +85,7 @@ int expect_reaches_recovered(const ModelParams& params, std::uint64_t seed, doub
 // pulses each way at the noise (0.13 m out for 0.35), a failure of the search the benchmark
 // counts among those short of the floors (README: The ceiling).
 TEST(OverlappingReaches, RunsOfLongReachesAreNotSplit) {
-  const ModelParams sluggish = synthetic::model_params(0.20, 0.60, 0.45, 0.15, 0.4, 0.05, 0.08);
+  const ModelParams sluggish = testing::subjects::sluggish();
   DecomposeOptions every_sample;
   every_sample.velocity_fit_rate_hz = 0.0;
   EXPECT_EQ(
@@ -98,7 +99,7 @@ TEST(OverlappingReaches, RunsOfLongReachesAreNotSplit) {
 // fit patched it with six pulses (0.33 s for the reach); the bound now allows what a reversed
 // reach hides.
 TEST(OverlappingReaches, AReachReversedBeforeItEndsKeepsItsAmplitude) {
-  const ModelParams steep = synthetic::model_params(0.18, 0.60, 0.20, 0.05, 0.3, 0.03, 0.05);
+  const ModelParams steep = testing::subjects::steep();
   EXPECT_EQ(expect_reaches_recovered(steep, 12, 45.3, 46.0, 0.03, 0.01), 3);
 }
 
@@ -109,9 +110,9 @@ TEST(OverlappingReaches, AReachReversedBeforeItEndsKeepsItsAmplitude) {
 // 5e-3. A sluggish subject at 100 Hz, seed 10: a 1.5 cm correction of 0.45 s at 4.23 s, followed
 // by a 0.8 cm one, was fitted as 3.7 cm over 0.8 s against a pulse in the opposite direction.
 TEST(OverlappingReaches, CorrectionsBeforeALargerOrOppositeReachAreNotStretched) {
-  const ModelParams flat = synthetic::model_params(0.18, 0.20, 0.45, 0.15, 0.4, 0.05, 0.08);
+  const ModelParams flat = testing::subjects::flat();
   EXPECT_EQ(expect_reaches_recovered(flat, 18, 31.0, 31.5, 0.05, 0.003), 2);
-  const ModelParams sluggish = synthetic::model_params(0.20, 0.60, 0.45, 0.15, 0.4, 0.05, 0.08);
+  const ModelParams sluggish = testing::subjects::sluggish();
   EXPECT_EQ(expect_reaches_recovered(sluggish, 10, 4.1, 4.3, 0.08, 0.003, 100.0), 1);
   // Seed 7: reaches of 0.6 and 0.5 s at 10.41 and 10.75 s, the first fitted as 0.87 s and twice
   // its amplitude, cancelled by an opposite pulse between them.
@@ -123,7 +124,7 @@ TEST(OverlappingReaches, CorrectionsBeforeALargerOrOppositeReachAreNotStretched)
 // noise's error (a 0.14 m pulse of 0.72 s patching three reaches); the fit without the term, at
 // 3.8 times the noise, was refused for not reaching twice the noise.
 TEST(OverlappingReaches, ARunOfReversalsFarFromTheNoiseIsRefitted) {
-  const ModelParams quick = synthetic::model_params(0.15, 0.20, 0.20, 0.05, 0.3, 0.03, 0.05);
+  const ModelParams quick = testing::subjects::quick();
   EXPECT_EQ(expect_reaches_recovered(quick, 34, 26.5, 27.0, 0.02, 0.003, 360.0), 3);
 }
 
@@ -140,7 +141,7 @@ TEST(OverlappingReaches, AReversalFoundUnderTheCancellationTermIsKept) {
 // larger than the movement around it and the bound refused it; the penalised fit, at twice the
 // noise, split the first. The bound now gives way to a fit at the noise where the other is not.
 TEST(OverlappingReaches, ABoundedFitFarFromTheNoiseGivesWayToOneAtIt) {
-  const ModelParams sluggish = synthetic::model_params(0.20, 0.60, 0.45, 0.15, 0.4, 0.05, 0.08);
+  const ModelParams sluggish = testing::subjects::sluggish();
   EXPECT_EQ(expect_reaches_recovered(sluggish, 20, 37.3, 37.8, 0.02, 0.01), 2);
 }
 
@@ -152,7 +153,7 @@ TEST(OverlappingReaches, ABoundedFitFarFromTheNoiseGivesWayToOneAtIt) {
 // needs its stretch, which gains as little (0.001 where min_gain is 0.005).
 TEST(OverlappingReaches, CloseStretchesAreDecidedByThePositions) {
   EXPECT_EQ(expect_reaches_recovered(ModelParams{}, 15, 18.8, 18.9, 0.05, 0.005, 120.0, 1e-3), 1);
-  const ModelParams sluggish = synthetic::model_params(0.20, 0.60, 0.45, 0.15, 0.4, 0.05, 0.08);
+  const ModelParams sluggish = testing::subjects::sluggish();
   EXPECT_EQ(expect_reaches_recovered(sluggish, 20, 18.3, 18.4, 0.03, 0.005), 1);
 }
 
@@ -163,7 +164,7 @@ TEST(OverlappingReaches, CloseStretchesAreDecidedByThePositions) {
 // patched them at 7 times the noise (the first 0.47 s long, the middle one 0.58 m). The segment's
 // bound now allows what a reversed reach hides, as the local one does.
 TEST(OverlappingReaches, AReversedReachLargerThanTheWholeMovementIsKept) {
-  const ModelParams sluggish = synthetic::model_params(0.20, 0.60, 0.45, 0.15, 0.4, 0.05, 0.08);
+  const ModelParams sluggish = testing::subjects::sluggish();
   EXPECT_EQ(expect_reaches_recovered(sluggish, 22, 47.2, 48.1, 0.02, 0.01), 3);
 }
 
@@ -174,7 +175,7 @@ TEST(OverlappingReaches, AReversedReachLargerThanTheWholeMovementIsKept) {
 // movement around them held. A fit at the noise with the lower noise-penalised error now keeps
 // its pair wherever the penalised fit is.
 TEST(OverlappingReaches, APairAtTheNoiseBeatsAPatchworkNearIt) {
-  const ModelParams slow = synthetic::model_params(0.22, 0.60, 0.45, 0.20, 0.6, 0.08, 0.10);
+  const ModelParams slow = testing::subjects::slow();
   EXPECT_EQ(expect_reaches_recovered(slow, 33, 29.3, 29.7, 0.02, 0.01), 2);
 }
 
@@ -185,7 +186,7 @@ TEST(OverlappingReaches, APairAtTheNoiseBeatsAPatchworkNearIt) {
 // pulses, reached the noise but with a 0.26 m pulse of 1 s cancelled by a 10 cm one at 13.5 s.
 // The penalised fit, continued without the term, adds the correction and keeps the rest.
 TEST(OverlappingReaches, APenalisedFitStoppedShortIsContinuedWithoutTheTerm) {
-  const ModelParams sluggish = synthetic::model_params(0.20, 0.60, 0.45, 0.15, 0.4, 0.05, 0.08);
+  const ModelParams sluggish = testing::subjects::sluggish();
   EXPECT_EQ(expect_reaches_recovered(sluggish, 22, 13.5, 15.4, 0.02, 0.01), 6);
 }
 
@@ -213,7 +214,7 @@ TEST(OverlappingReaches, APulseCutByTheEndApartFromThePairDoesNotRefuseTheRefit)
 // nested, the long one spanning both and the short one ending where the long one did, they are
 // the pair, one pulse's noise gain lower.
 TEST(OverlappingReaches, AStaggeredPairIsTriedNested) {
-  const ModelParams slow = synthetic::model_params(0.22, 0.60, 0.45, 0.20, 0.6, 0.08, 0.10);
+  const ModelParams slow = testing::subjects::slow();
   EXPECT_EQ(expect_reaches_recovered(slow, 20, 8.7, 9.1, 0.03, 0.05), 2);
 }
 
@@ -223,7 +224,7 @@ TEST(OverlappingReaches, AStaggeredPairIsTriedNested) {
 // velocities. Touching collinear pulses are now tried merged, and where the velocities cannot
 // tell them apart the positions decide.
 TEST(OverlappingReaches, ACollinearReachSplitEndToEndIsMerged) {
-  const ModelParams fast = synthetic::model_params(0.12, 0.30, 0.25, 0.06, 0.3, 0.03, 0.05);
+  const ModelParams fast = testing::subjects::fast();
   EXPECT_EQ(expect_reaches_recovered(fast, 10, 42.3, 43.0, 0.03, 0.005, 120.0, 1e-3), 3);
 }
 
@@ -234,16 +235,19 @@ TEST(OverlappingReaches, ACollinearReachSplitEndToEndIsMerged) {
 // as 0.50 s and 46 cm, then 15 cm. The first is now tried shorter whatever the sizes.
 TEST(OverlappingReaches, AReachStretchedOverTheNextInItsDirectionIsShortened) {
   EXPECT_EQ(expect_reaches_recovered(ModelParams{}, 75, 6.8, 7.6, 0.03, 0.01, 120.0, 1e-3), 3);
-  const ModelParams fast = synthetic::model_params(0.12, 0.30, 0.25, 0.06, 0.3, 0.03, 0.05);
+  const ModelParams fast = testing::subjects::fast();
   EXPECT_EQ(expect_reaches_recovered(fast, 59, 26.0, 26.3, 0.03, 0.01, 120.0, 1e-3), 2);
 }
 
-// A sluggish subject (a 0.60 s/m, b 0.45 s) at 240 Hz and 0.5 mm, seed 17: reaches of 0.35 m
-// out and 0.54 m back 0.21 s apart at 44.83 s, each fitted as two overlapping pieces in its
-// direction (4.5 and 8 cm out, 5 and 27 cm back), are merged into the pair.
+// Reversals fitted as pieces in each reach's direction are merged into their pairs: a sluggish
+// subject (a 0.60 s/m, b 0.45 s) at 240 Hz and 0.5 mm, seed 17, reaches of 0.35 m out and 0.54 m
+// back 0.21 s apart at 44.83 s (pieces of 4.5 and 8 cm out, 5 and 27 cm back); the slow subject,
+// seed 19, 0.64 m out and 0.59 m back 0.29 s apart at 50.40 s (0.33 m out, three pieces back).
 TEST(OverlappingReaches, AReversalFittedAsPiecesIsMergedIntoItsPair) {
-  const ModelParams sluggish = synthetic::model_params(0.20, 0.60, 0.45, 0.15, 0.4, 0.05, 0.08);
+  const ModelParams sluggish = testing::subjects::sluggish();
   EXPECT_EQ(expect_reaches_recovered(sluggish, 17, 44.8, 45.1, 0.02, 0.01), 2);
+  const ModelParams slow = testing::subjects::slow();
+  EXPECT_EQ(expect_reaches_recovered(slow, 19, 50.3, 50.7, 0.02, 0.01), 2);
 }
 
 // The paper's subject at 250 Hz and 0.3 mm, seed 79: reaches of 0.58 and 0.50 s in similar
