@@ -67,10 +67,14 @@ Segment make_segment(std::span<const TimedPosition> run, double dt_s,
   return seg;
 }
 
-// preprocess() of raw; where `release` is given (raw itself), its samples are freed once copied,
-// before the segments' columns are allocated, which then reuse their memory.
-Preprocessed preprocess_releasing(const RawTrajectory& raw, RawTrajectory* release,
-                                  const PreprocessOptions& options) {
+// The recording's valid samples with their times, after the checks that name a bad sample, and
+// the warnings about what was left out.
+struct Collected {
+  std::vector<TimedPosition> samples;
+  std::vector<std::string> warnings;
+};
+
+Collected collect_samples(const RawTrajectory& raw, const PreprocessOptions& options) {
   const std::size_t n = raw.t_s.size();
   if (n == 0) throw std::invalid_argument("preprocess: the trajectory has no samples");
   if (raw.position_m.size() != n || (!raw.valid.empty() && raw.valid.size() != n)) {
@@ -84,8 +88,8 @@ Preprocessed preprocess_releasing(const RawTrajectory& raw, RawTrajectory* relea
         "preprocess: max_gap_s must be > 0, min_segment_s and "
         "sample_rate_hz >= 0 and finite");
   }
-  Preprocessed out;
-  std::vector<TimedPosition> samples;
+  Collected out;
+  std::vector<TimedPosition>& samples = out.samples;
   samples.reserve(n);
   std::size_t non_finite = 0, duplicates = 0;
   for (std::size_t i = 0; i < n; ++i) {
@@ -109,7 +113,6 @@ Preprocessed preprocess_releasing(const RawTrajectory& raw, RawTrajectory* relea
     }
     samples.push_back({t, raw.position_m[i]});
   }
-  if (release != nullptr) *release = RawTrajectory{};
   if (non_finite > 0) {
     out.warnings.push_back(std::to_string(non_finite) +
                            " samples with non-finite positions treated as missing");
@@ -118,6 +121,14 @@ Preprocessed preprocess_releasing(const RawTrajectory& raw, RawTrajectory* relea
     out.warnings.push_back(std::to_string(duplicates) +
                            " samples repeating the previous time dropped");
   }
+  return out;
+}
+
+// Preprocessing of the collected samples: the grid, spikes, segments, filtering and drift.
+Preprocessed preprocess_samples(Collected collected, const PreprocessOptions& options) {
+  Preprocessed out;
+  out.warnings = std::move(collected.warnings);
+  std::vector<TimedPosition>& samples = collected.samples;
   if (samples.size() < 2) {
     throw std::runtime_error("preprocess: too short: " + std::to_string(samples.size()) +
                              " valid samples (need at least 2)");
@@ -240,11 +251,13 @@ Preprocessed preprocess_releasing(const RawTrajectory& raw, RawTrajectory* relea
 }  // namespace
 
 Preprocessed preprocess(const RawTrajectory& raw, const PreprocessOptions& options) {
-  return preprocess_releasing(raw, nullptr, options);
+  return preprocess_samples(collect_samples(raw, options), options);
 }
 
 Preprocessed preprocess(RawTrajectory&& raw, const PreprocessOptions& options) {
-  return preprocess_releasing(raw, &raw, options);
+  Collected collected = collect_samples(raw, options);
+  raw = RawTrajectory{};  // freed before the segments' columns are allocated, which reuse it
+  return preprocess_samples(std::move(collected), options);
 }
 
 double estimate_position_noise_m(const Segment& segment) {
