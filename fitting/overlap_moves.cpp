@@ -73,6 +73,8 @@ double SegmentDecomposer::merge_overlapping(PulseFit& fit, std::vector<Pulse>& p
     tried = true;
     // Within one pulse's noise gain the velocities hardly tell one reach from two pieces of it;
     // the positions do (see position_error), where each pulse pays its parameters' noise gain.
+    // A merged candidate of lower cost stands outright, having a pulse fewer as well; the
+    // stretch, which keeps the count, lets the positions decide on either side of the fit.
     std::optional<bool> positions_prefer;
     const auto accept = [&](double cand_cost, double cost_now) {
       if (cand_cost < cost_now || cand_cost - cost_now >= min_gain_) return cand_cost < cost_now;
