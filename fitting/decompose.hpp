@@ -74,13 +74,13 @@ struct DecomposeOptions {
   double cancellation_weight = 0.05;
   // Vector method: where pulses overlap strongly (by more than half the shorter), a window is
   // also fitted without the cancellation term, a long pulse is tried half as long again, one
-  // running under a larger or opposite successor two thirds as long, of
-  // two pulses pressed together at min_onset_spacing one is tried away, and two in similar
-  // directions are tried merged into one; each stands only when it lowers the noise-penalised
-  // error. This recovers overlapping reaches after target jumps
-  // (bench_decompose_accuracy 20 60 1, 240 Hz / 0.5 mm, worst of seeds 1-20: duration R^2 0.79 ->
-  // 0.91 for the paper set, 0.74 -> 0.96 for quick subjects, 0.76 -> 0.96 for sluggish ones) for
-  // 1.4-2.3x the CPU.
+  // running under a shorter successor two thirds as long, of two pulses pressed together at
+  // min_onset_spacing one is tried away, two in similar directions are tried merged into one,
+  // and (without the term) a reversal's pieces are tried as its two reaches; each stands only
+  // when it lowers the noise-penalised error (README: The ceiling). This recovers overlapping
+  // reaches after target jumps (bench_decompose_accuracy 20 60 1, 240 Hz / 0.5 mm, worst of seeds
+  // 1-20: duration R^2 0.79 -> 0.91 for the paper set, 0.74 -> 0.96 for quick subjects, 0.76 ->
+  // 0.96 for sluggish ones) for 1.4-2.3x the CPU.
   bool refit_overlaps = true;
   bool refine_positions = true;  // vector method: last refinement against the unfiltered positions
   double min_peak_speed_mps = 0.02;  // a segment slower than this everywhere has no movement
