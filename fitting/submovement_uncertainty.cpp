@@ -100,41 +100,40 @@ std::vector<StandardErrors> standard_errors(const Segment& seg,
     }
     std::vector<Shapes> sh;
     for (std::size_t j : local) sh.push_back(shapes(seg, lo, hi, subs[j]));
-    // Parameters: per local pulse (onset, duration, ax, ay, az), then the offset (cx, cy, cz).
-    const auto np = static_cast<Eigen::Index>(5 * local.size() + 3);
-    Eigen::MatrixXd info = Eigen::MatrixXd::Zero(np, np);
-    const auto n = static_cast<double>(hi - lo);
-    const auto c0 = static_cast<Eigen::Index>(5 * local.size());
-    for (std::size_t a = 0; a < local.size(); ++a) {
+    // The displacements and the offset enter the positions linearly, each axis alike: their
+    // information is I3 (x) P, P over the L local steps and the constant. They are projected out
+    // (the Schur complement S of that block), so the factorisations are of L + 1 and 2 L rows
+    // instead of 5 L + 3: S = T - (M P^-1 M') .* (d_a . d_b), T the timings' information, M the
+    // products of the timing derivatives' shapes with the steps.
+    const std::size_t L = local.size();
+    const auto ix = [](std::size_t i) { return static_cast<Eigen::Index>(i); };
+    Eigen::MatrixXd p(ix(L + 1), ix(L + 1)), m(ix(2 * L), ix(L + 1)), t(ix(2 * L), ix(2 * L)),
+        aa(ix(2 * L), ix(2 * L));
+    for (std::size_t a = 0; a < L; ++a) {
       const Vec3& da = subs[local[a]].displacement_m;
-      const auto ia = static_cast<Eigen::Index>(5 * a);
-      for (std::size_t b = a; b < local.size(); ++b) {
-        const Vec3& db = subs[local[b]].displacement_m;
-        const auto ib = static_cast<Eigen::Index>(5 * b);
-        const double aa = dot(da, db);
+      for (std::size_t b = a; b < L; ++b) {
+        const double d = dot(da, subs[local[b]].displacement_m);
         const auto [uu, uw, wu, ww, pp, up, wp, pu, pw] = products(sh[a], sh[b]);
-        info(ia, ib) = aa * uu;
-        info(ia, ib + 1) = aa * uw;
-        info(ia + 1, ib) = aa * wu;
-        info(ia + 1, ib + 1) = aa * ww;
-        for (int c = 0; c < 3; ++c) {
-          info(ia + 2 + c, ib + 2 + c) = pp;
-          info(ia, ib + 2 + c) = -da[static_cast<std::size_t>(c)] * up;
-          info(ia + 1, ib + 2 + c) = -da[static_cast<std::size_t>(c)] * wp;
-          info(ia + 2 + c, ib) = -db[static_cast<std::size_t>(c)] * pu;
-          info(ia + 2 + c, ib + 1) = -db[static_cast<std::size_t>(c)] * pw;
+        p(ix(a), ix(b)) = p(ix(b), ix(a)) = pp;
+        m(ix(2 * a), ix(b)) = up;
+        m(ix(2 * a + 1), ix(b)) = wp;
+        m(ix(2 * b), ix(a)) = pu;
+        m(ix(2 * b + 1), ix(a)) = pw;
+        const double g[2][2] = {{uu, uw}, {wu, ww}};
+        for (std::size_t x = 0; x < 2; ++x) {
+          for (std::size_t y = 0; y < 2; ++y) {
+            t(ix(2 * a + x), ix(2 * b + y)) = t(ix(2 * b + y), ix(2 * a + x)) = d * g[x][y];
+            aa(ix(2 * a + x), ix(2 * b + y)) = aa(ix(2 * b + y), ix(2 * a + x)) = d;
+          }
         }
       }
-      const double su = sum(sh[a].u), sw = sum(sh[a].w), sp = sum(sh[a].p);
-      for (int c = 0; c < 3; ++c) {
-        info(ia, c0 + c) = -da[static_cast<std::size_t>(c)] * su;
-        info(ia + 1, c0 + c) = -da[static_cast<std::size_t>(c)] * sw;
-        info(ia + 2 + c, c0 + c) = sp;
-      }
+      p(ix(a), ix(L)) = p(ix(L), ix(a)) = sum(sh[a].p);
+      m(ix(2 * a), ix(L)) = sum(sh[a].u);
+      m(ix(2 * a + 1), ix(L)) = sum(sh[a].w);
     }
-    for (int c = 0; c < 3; ++c) info(c0 + c, c0 + c) = n;
-    info = info.selfadjointView<Eigen::Upper>();
-
+    p(ix(L), ix(L)) = static_cast<double>(hi - lo);
+    const auto n = static_cast<double>(hi - lo);
+    const auto np = static_cast<Eigen::Index>(5 * L + 3);
     double sigma = sigma_m;
     if (from_residual) {  // the positions' misfit over the span, per axis
       double rss = 0.0;
@@ -152,20 +151,32 @@ std::vector<StandardErrors> standard_errors(const Segment& seg,
       const double dof = 3.0 * n - static_cast<double>(np);
       if (dof > 0.0) sigma = std::max(sigma, std::sqrt(rss / dof));
     }
-    const Eigen::LDLT<Eigen::MatrixXd> ldlt(info);
-    const auto self = static_cast<Eigen::Index>(
-        5 * static_cast<std::size_t>(std::find(local.begin(), local.end(), k) - local.begin()));
-    Eigen::MatrixXd unit = Eigen::MatrixXd::Zero(np, 5);
-    for (int q = 0; q < 5; ++q) unit(self + q, q) = 1.0;
-    const Eigen::MatrixXd cov = ldlt.solve(unit).middleRows(self, 5);  // (J'J)^-1, this pulse
+    const Eigen::LDLT<Eigen::MatrixXd> p_ldlt(p);
+    const Eigen::MatrixXd p_inv_mt = p_ldlt.solve(m.transpose());  // P^-1 M'
+    const Eigen::MatrixXd schur = t - (m * p_inv_mt).cwiseProduct(aa);
+    const Eigen::LDLT<Eigen::MatrixXd> s_ldlt(schur);
+    const auto self =
+        static_cast<std::size_t>(std::find(local.begin(), local.end(), k) - local.begin());
+    // The timings' covariance is S^-1; the displacements' is P^-1 + P^-1 C' S^-1 C P^-1, C the
+    // cross information, so along the unit direction g of this step's displacement the
+    // amplitude's variance is P^-1(self, self) |g|^2 + v' S^-1 v, v = (M P^-1 e_self) .* (d . g).
+    Eigen::MatrixXd unit = Eigen::MatrixXd::Zero(ix(2 * L), 2);
+    unit(ix(2 * self), 0) = 1.0;
+    unit(ix(2 * self + 1), 1) = 1.0;
+    const Eigen::MatrixXd timing = s_ldlt.solve(unit);
     const Vec3& a = subs[k].displacement_m;
     const double amp = norm(a);
-    Eigen::Vector3d g(a[0], a[1], a[2]);
-    if (amp > 0.0) g /= amp;
-    const double var_amp = g.dot(cov.block(2, 2, 3, 3) * g);
-    const bool ok = ldlt.info() == Eigen::Success && cov(0, 0) > 0.0 && cov(1, 1) > 0.0 &&
-                    var_amp > 0.0 && std::isfinite(cov.sum());
-    out[k] = ok ? StandardErrors{sigma * std::sqrt(cov(0, 0)), sigma * std::sqrt(cov(1, 1)),
+    const Vec3 g = amp > 0.0 ? a / amp : Vec3{};
+    Eigen::VectorXd v = p_inv_mt.row(ix(self)).transpose();
+    for (std::size_t q = 0; q < 2 * L; ++q) v(ix(q)) *= dot(subs[local[q / 2]].displacement_m, g);
+    const double var_onset = timing(ix(2 * self), 0), var_duration = timing(ix(2 * self + 1), 1);
+    const double var_amp =
+        p_ldlt.solve(Eigen::VectorXd::Unit(ix(L + 1), ix(self)))(ix(self)) * dot(g, g) +
+        v.dot(s_ldlt.solve(v));
+    const bool ok = p_ldlt.info() == Eigen::Success && s_ldlt.info() == Eigen::Success &&
+                    var_onset > 0.0 && var_duration > 0.0 && var_amp > 0.0 &&
+                    std::isfinite(var_onset + var_duration + var_amp);
+    out[k] = ok ? StandardErrors{sigma * std::sqrt(var_onset), sigma * std::sqrt(var_duration),
                                  sigma * std::sqrt(var_amp)}
                 : StandardErrors{kInf, kInf, kInf};
   }
