@@ -107,8 +107,7 @@ std::vector<StandardErrors> standard_errors(const Segment& seg,
     // products of the timing derivatives' shapes with the steps.
     const std::size_t L = local.size();
     const auto ix = [](std::size_t i) { return static_cast<Eigen::Index>(i); };
-    Eigen::MatrixXd p(ix(L + 1), ix(L + 1)), m(ix(2 * L), ix(L + 1)), t(ix(2 * L), ix(2 * L)),
-        aa(ix(2 * L), ix(2 * L));
+    Eigen::MatrixXd p(ix(L + 1), ix(L + 1)), m(ix(2 * L), ix(L + 1)), t(ix(2 * L), ix(2 * L));
     for (std::size_t a = 0; a < L; ++a) {
       const Vec3& da = subs[local[a]].displacement_m;
       for (std::size_t b = a; b < L; ++b) {
@@ -123,7 +122,6 @@ std::vector<StandardErrors> standard_errors(const Segment& seg,
         for (std::size_t x = 0; x < 2; ++x) {
           for (std::size_t y = 0; y < 2; ++y) {
             t(ix(2 * a + x), ix(2 * b + y)) = t(ix(2 * b + y), ix(2 * a + x)) = d * g[x][y];
-            aa(ix(2 * a + x), ix(2 * b + y)) = aa(ix(2 * b + y), ix(2 * a + x)) = d;
           }
         }
       }
@@ -153,7 +151,14 @@ std::vector<StandardErrors> standard_errors(const Segment& seg,
     }
     const Eigen::LDLT<Eigen::MatrixXd> p_ldlt(p);
     const Eigen::MatrixXd p_inv_mt = p_ldlt.solve(m.transpose());  // P^-1 M'
-    const Eigen::MatrixXd schur = t - (m * p_inv_mt).cwiseProduct(aa);
+    const Eigen::MatrixXd projected = m * p_inv_mt;                // M P^-1 M'
+    Eigen::MatrixXd schur = t;
+    for (std::size_t i = 0; i < 2 * L; ++i) {
+      for (std::size_t j = 0; j < 2 * L; ++j) {
+        schur(ix(i), ix(j)) -= projected(ix(i), ix(j)) * dot(subs[local[i / 2]].displacement_m,
+                                                             subs[local[j / 2]].displacement_m);
+      }
+    }
     const Eigen::LDLT<Eigen::MatrixXd> s_ldlt(schur);
     const auto self =
         static_cast<std::size_t>(std::find(local.begin(), local.end(), k) - local.begin());
