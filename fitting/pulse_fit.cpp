@@ -39,19 +39,28 @@ double dot_over(const std::vector<double>& a, std::size_t a_lo, const std::vecto
 // In-place Cholesky A = L L' of the n x n column-major a (lower triangle read and written);
 // false where a pivot is not positive (then a is spoilt). The fits' systems have tens of rows at
 // most, where a plain loop beats a general library's blocking and pivoting several times over.
-bool cholesky(double* a, std::size_t n) {
+// Pulses overlap only their neighbours, so the velocity fits' systems are banded and L keeps
+// their band: end[j] is one past the last row where column j of L is not zero, and the zeros
+// outside the band are skipped here and in the solves below (exact zeros: the same factor).
+bool cholesky(double* a, std::size_t n, std::size_t* end) {
   for (std::size_t j = 0; j < n; ++j) {
     double* col = a + j * n;
     for (std::size_t k = 0; k < j; ++k) {
       const double ljk = a[k * n + j];
+      if (ljk == 0.0) continue;
       const double* lk = a + k * n;
-      for (std::size_t i = j; i < n; ++i) col[i] -= ljk * lk[i];
+      for (std::size_t i = j; i < end[k]; ++i) col[i] -= ljk * lk[i];
     }
     if (!(col[j] > 0.0)) return false;
     const double d = std::sqrt(col[j]);
     col[j] = d;
     const double inv = 1.0 / d;
-    for (std::size_t i = j + 1; i < n; ++i) col[i] *= inv;
+    std::size_t e = j + 1;
+    for (std::size_t i = j + 1; i < n; ++i) {
+      col[i] *= inv;
+      if (col[i] != 0.0) e = i + 1;
+    }
+    end[j] = e;
   }
   return true;
 }
@@ -59,25 +68,25 @@ bool cholesky(double* a, std::size_t n) {
 // x <- L^-1 x for the m right-hand sides in the columns of x (n x m, column-major).
 // The right-hand sides interleave: each one's divisions wait on its previous updates, and
 // another's fill that wait (every value sees the same operations in the same order).
-void forward(const double* l, std::size_t n, double* x, std::size_t m) {
+void forward(const double* l, const std::size_t* end, std::size_t n, double* x, std::size_t m) {
   for (std::size_t j = 0; j < n; ++j) {
     const double* lj = l + j * n;
     for (std::size_t r = 0; r < m; ++r) {
       double* v = x + r * n;
       const double vj = v[j] /= lj[j];
       if (vj != 0.0) {
-        for (std::size_t i = j + 1; i < n; ++i) v[i] -= vj * lj[i];
+        for (std::size_t i = j + 1; i < end[j]; ++i) v[i] -= vj * lj[i];
       }
     }
   }
 }
 
-// x <- L'^-1 x for one right-hand side (L from cholesky above).
-void backward(const double* l, std::size_t n, double* x) {
+// x <- L'^-1 x for one right-hand side (L and end from cholesky above).
+void backward(const double* l, const std::size_t* end, std::size_t n, double* x) {
   for (std::size_t j = n; j-- > 0;) {
     const double* lj = l + j * n;
     double v = x[j];
-    for (std::size_t i = j + 1; i < n; ++i) v -= lj[i] * x[i];
+    for (std::size_t i = j + 1; i < end[j]; ++i) v -= lj[i] * x[i];
     x[j] = v / lj[j];
   }
 }
@@ -276,10 +285,18 @@ void PulseFit::sample(const std::vector<Pulse>& pulses) {
     sample_column(cols_[k], pulses[k].onset_s, pulses[k].duration_s);
   }
   if (config_.constant_term) {
-    Column& col = cols_.back();
-    col = Column{};
-    col.prefix = {0.0};
+    Column& col = cols_.back();  // emptied in place: its storage is kept
+    col.y_dot = {};
+    col.lo = col.dlo = 0;
+    col.value.clear();
+    col.prefix.assign(1, 0.0);
+    col.d_onset.clear();
+    col.d_duration.clear();
+    col.d_onset_prefix.clear();
+    col.d_duration_prefix.clear();
+    col.has_derivatives = false;
     col.tail = 1.0;
+    col.onset_s = 0.0;
     col.duration_s = -2.0;  // never a pulse's timing
     for (int ch = 0; ch < c_; ++ch) col.y_dot[static_cast<std::size_t>(ch)] = dot_y(col, ch);
   }
@@ -317,11 +334,13 @@ double PulseFit::solve_sampled(std::vector<Pulse>& pulses) {
   // A plain Cholesky, kept for refine's step; the pivoting LDLT only where a pivot fails (columns
   // so nearly collinear that rounding outweighs the ridge).
   gram_chol_ = gram_;
-  gram_is_cholesky_ = b > 0 && cholesky(gram_chol_.data(), b);
+  gram_chol_end_.resize(b);
+  gram_is_cholesky_ = b > 0 && cholesky(gram_chol_.data(), b, gram_chol_end_.data());
   coef_ = rhs_;
   if (gram_is_cholesky_) {
-    forward(gram_chol_.data(), b, coef_.data(), static_cast<std::size_t>(c_));
-    for (int c = 0; c < c_; ++c) backward(gram_chol_.data(), b, coef_.col(c).data());
+    const std::size_t* end = gram_chol_end_.data();
+    forward(gram_chol_.data(), end, b, coef_.data(), static_cast<std::size_t>(c_));
+    for (int c = 0; c < c_; ++c) backward(gram_chol_.data(), end, b, coef_.col(c).data());
   } else if (b > 0) {
     gram_ldlt_.compute(gram_);
     coef_ = gram_ldlt_.solve(rhs_);
@@ -471,15 +490,19 @@ double PulseFit::refine(std::vector<Pulse>& pulses, double free_from_s, double f
     }
     // Kaufman's Jacobian J_j = -P_perp g_j a_k': J'J = (Q - H' G^-1 H) .* (a_k . a_l), and since
     // the residual is orthogonal to the columns, J'r_j = -a_k . (g_j' y - H_j' coef).
-    const Eigen::MatrixXd gr = gy - h.transpose() * coef_;
+    // The products below are plain loops over contiguous columns: at these sizes (tens of rows)
+    // a general matrix product's packing and blocking cost more than the arithmetic.
     Eigen::MatrixXd& jtj = lm_.jtj;
     if (gram_is_cholesky_) {  // H' G^-1 H = W'W with W = L^-1 H
       Eigen::MatrixXd& w = lm_.w;
       w = h;
-      forward(gram_chol_.data(), b, w.data(), static_cast<std::size_t>(np));
-      jtj = q;
-      jtj.selfadjointView<Eigen::Lower>().rankUpdate(w.transpose(), -1.0);
-      jtj.triangularView<Eigen::StrictlyUpper>() = jtj.transpose();
+      forward(gram_chol_.data(), gram_chol_end_.data(), b, w.data(), static_cast<std::size_t>(np));
+      jtj.resize(np, np);
+      for (Eigen::Index i = 0; i < np; ++i) {
+        for (Eigen::Index j = 0; j <= i; ++j) {
+          jtj(i, j) = jtj(j, i) = q(i, j) - dot_n(w.col(i).data(), w.col(j).data(), b);
+        }
+      }
     } else {
       jtj = q - h.transpose() * gram_ldlt_.solve(h);
     }
@@ -488,13 +511,19 @@ double PulseFit::refine(std::vector<Pulse>& pulses, double free_from_s, double f
     const auto row = [&](Eigen::Index i) {
       return coef_.row(ix(free[static_cast<std::size_t>(i / 2)]));
     };
+    // g_j' r for each derivative and channel: g_j' y - H_j' coef.
+    const auto gr = [&](Eigen::Index i, int c) {
+      return gy(i, c) - dot_n(h.col(i).data(), coef_.col(c).data(), b);
+    };
     Eigen::MatrixXd& ab = lm_.ab;  // a_k . a_l, once per pair of pulses
     ab.resize(ix(k), ix(k));
     for (Eigen::Index i = 0; i < ix(k); ++i) {
       for (Eigen::Index j = 0; j <= i; ++j) ab(i, j) = ab(j, i) = row(2 * i).dot(row(2 * j));
     }
     for (Eigen::Index i = 0; i < np; ++i) {
-      jtr(i) = -row(i).dot(gr.row(i));
+      double r = 0.0;
+      for (int c = 0; c < c_; ++c) r += row(i)(c) * gr(i, c);
+      jtr(i) = -r;
       for (Eigen::Index j = 0; j < np; ++j) jtj(i, j) *= ab(i / 2, j / 2);
     }
     std::vector<Pulse>& current = lm_.current;
@@ -506,6 +535,7 @@ double PulseFit::refine(std::vector<Pulse>& pulses, double free_from_s, double f
     Eigen::VectorXd& scale = lm_.scale;
     scale = jtj.diagonal().cwiseMax(floor);
     Eigen::MatrixXd& aug = lm_.aug;
+    lm_.aug_end.resize(static_cast<std::size_t>(np));
     const auto damped = [&] {  // J'J + mu D into aug
       aug = jtj;
       aug.diagonal() += mu * scale;
@@ -516,9 +546,10 @@ double PulseFit::refine(std::vector<Pulse>& pulses, double free_from_s, double f
       delta = -jtr;
       // The damped system is positive definite: a plain Cholesky, where the pivoting LDLT of a
       // general library costs several times as much on these few rows.
-      if (cholesky(aug.data(), static_cast<std::size_t>(np))) {
-        forward(aug.data(), static_cast<std::size_t>(np), delta.data(), 1);
-        backward(aug.data(), static_cast<std::size_t>(np), delta.data());
+      std::size_t* end = lm_.aug_end.data();
+      if (cholesky(aug.data(), static_cast<std::size_t>(np), end)) {
+        forward(aug.data(), end, static_cast<std::size_t>(np), delta.data(), 1);
+        backward(aug.data(), end, static_cast<std::size_t>(np), delta.data());
       } else {
         damped();  // the failed factorisation spoilt it
         lm_.aug_ldlt.compute(aug);

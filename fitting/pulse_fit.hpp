@@ -111,12 +111,14 @@ class PulseFit {
   Eigen::MatrixXd rhs_;
   Eigen::MatrixXd coef_;  // one row per column, one column per channel
   Eigen::LDLT<Eigen::MatrixXd> gram_ldlt_;
-  Eigen::MatrixXd gram_chol_;      // the last solve's Cholesky factor L of gram_ (lower), if any
-  bool gram_is_cholesky_ = false;  // else gram_ldlt_ holds its factorisation
+  Eigen::MatrixXd gram_chol_;  // the last solve's Cholesky factor L of gram_ (lower), if any
+  std::vector<std::size_t> gram_chol_end_;  // per column of L, one past its last non-zero row
+  bool gram_is_cholesky_ = false;           // else gram_ldlt_ holds its factorisation
   std::array<double, 3> constant_{};
   // refine's working storage, kept so that its iterations and trial steps do not allocate.
   struct Workspace {
     std::vector<std::size_t> free;
+    std::vector<std::size_t> aug_end;  // the damped system's band (see gram_chol_end_)
     Eigen::MatrixXd h, q, gy, w, jtj, ab, aug;
     Eigen::VectorXd jtr, delta, scale;
     Eigen::LDLT<Eigen::MatrixXd> aug_ldlt;
