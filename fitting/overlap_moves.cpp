@@ -273,9 +273,10 @@ double SegmentDecomposer::shrink_overlapping(PulseFit& fit, std::vector<Pulse>& 
 // without the cancellation term, too, settles at 1.4 times the noise). In the fit without the
 // term, each pulse longer than any seed with a pulse nested in it (kNestedRatio times smaller,
 // half inside it) is tried regrown: it and the pulses nested in it removed, pulses seeded in turn
-// where the residual over its span is largest (the greedy's own seeds), each refitted there; the
-// better of two and three seeds stands when it lowers the penalised cost (the greedy's
-// acceptance test). Under the term a long pulse and its patches may be what keeps a cancelling
+// where the residual over its span is largest (the greedy's own seeds), each refitted there, and
+// two and three pulses spread evenly over its span instead; the best stands when it lowers the
+// penalised cost (the greedy's acceptance test), an even spread with no fewer pulses by one
+// pulse's noise gain. Under the term a long pulse and its patches may be what keeps a cancelling
 // pair out, and the refit without it then decides (seeds short of the floors over seeds 1-100:
 // 84 with the move in both searches, 82 in the one without the term).
 double SegmentDecomposer::split_long(PulseFit& fit, std::vector<Pulse>& pulses, double sse) {
@@ -292,16 +293,21 @@ double SegmentDecomposer::split_long(PulseFit& fit, std::vector<Pulse>& pulses, 
     const Pulse p = pulses[k];
     if (p.duration_s <= kSplitMin_s) continue;
     const double p_end = p.onset_s + p.duration_s;
-    std::vector<Pulse> cand;
+    std::vector<Pulse> rest;  // the pulses but p and those nested in it
     for (std::size_t j = 0; j < pulses.size(); ++j) {
-      if (j != k && !nests(p, pulses[j])) cand.push_back(pulses[j]);
+      if (j != k && !nests(p, pulses[j])) rest.push_back(pulses[j]);
     }
-    if (cand.size() + 1 == pulses.size()) continue;  // no patch
+    if (rest.size() + 1 == pulses.size()) continue;  // no patch
     std::vector<bool> excluded(n, true);
     for (std::size_t i = index(p.onset_s); i < index(p_end); ++i) excluded[i] = false;
     const double from = p.onset_s - o_.local_refine_s, to = p_end + o_.local_refine_s;
-    fit.solve(cand);
     std::vector<Pulse> chosen;
+    const auto try_candidate = [&](const std::vector<Pulse>& cand, double cand_sse, double margin) {
+      const Cost c = penalised_cost(fit, cand, cand_sse);
+      if (lower({c.with_term + margin, c.without_term + margin}, cost)) cost = c, chosen = cand;
+    };
+    std::vector<Pulse> cand = rest;
+    fit.solve(cand);
     for (int added = 0; added < kSplitSeeds; ++added) {
       Pulse s;
       s.onset_min_s = p.onset_min_s;
@@ -310,9 +316,28 @@ double SegmentDecomposer::split_long(PulseFit& fit, std::vector<Pulse>& pulses, 
       cand.push_back(s);
       const double cand_sse = refine(fit, cand, from, to);
       tried = true;
-      if (added == 0) continue;
-      const Cost c = penalised_cost(fit, cand, cand_sse);
-      if (lower(c, cost)) cost = c, chosen = cand;
+      if (added > 0) try_candidate(cand, cand_sse, 0.0);
+    }
+    // The same numbers of pulses spread evenly over p's span, each overlapping the next by half:
+    // reaches in a row each a fraction of the one before (paper seed 79 at 120 Hz: 5, 28 and
+    // 24 cm reaches of 0.5-0.6 s at 55.59-56.10 s fitted as one 1.13 s pulse and three
+    // patches), whose residual's largest bump, once p is removed, is their sum, so that a seed
+    // there grows into one long pulse again. With no fewer pulses such a spread must win by one
+    // pulse's noise gain: it also re-times pulses that are no patches (sluggish seed 43 at
+    // 100 Hz: a 0.68 s reach split into three that came back as itself, moving a 1.8 cm
+    // correction before it from 0.49 to 0.78 s for 5e-5 of error).
+    for (int pieces = 2; pieces <= kSplitSeeds; ++pieces) {
+      cand = rest;
+      const double step = p.duration_s / (pieces + 1);
+      for (int i = 0; i < pieces; ++i) {
+        Pulse q = p;
+        q.onset_s = p.onset_s + i * step;
+        q.duration_s = std::max(o_.min_duration_s, 2.0 * step);
+        cand.push_back(q);
+      }
+      const double cand_sse = refine(fit, cand, from, to);
+      tried = true;
+      try_candidate(cand, cand_sse, cand.size() < pulses.size() ? 0.0 : min_gain_);
     }
     if (!chosen.empty()) pulses = std::move(chosen);
   }

@@ -261,6 +261,18 @@ TEST(OverlappingReaches, ALongPulsePatchedByNestedOnesIsRegrown) {
   EXPECT_EQ(expect_reaches_recovered(ModelParams{}, 35, 20.8, 21.2, 0.02, 0.01), 3);
 }
 
+// The paper's subject at 120 Hz and 1 mm, seed 79: reaches of 5, 28 and 24 cm of 0.5-0.6 s in
+// one direction at 55.59-56.10 s, and of 47 and 14 cm 0.29 s apart at 52.29 s, each run fitted
+// as one long pulse (1.13 and 0.75 s) and its patches. Regrown from seeds the run grew into one
+// long pulse again; spread evenly over the long pulse's span, as many pulses find the reaches.
+TEST(OverlappingReaches, ARunOfReachesFittedAsOneLongPulseIsSplitEvenly) {
+  const double rate_hz = 120.0, noise_m = 1e-3;
+  EXPECT_EQ(expect_reaches_recovered(ModelParams{}, 79, 55.5, 56.2, 0.06, 0.025, rate_hz, noise_m),
+            3);
+  EXPECT_EQ(expect_reaches_recovered(ModelParams{}, 79, 52.2, 52.6, 0.06, 0.025, rate_hz, noise_m),
+            2);
+}
+
 // The paper's subject, seed 36: reaches of 0.43 and 0.47 s in one direction 0.18 s apart at
 // 23.37 s, fitted by the penalised search as one 0.69 s pulse with a patch at 23.90 s, its window
 // a few times the noise's error from it: too close to be refitted without the cancellation term
