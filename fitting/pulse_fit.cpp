@@ -30,6 +30,28 @@ double dot_n(const double* a, const double* b, std::size_t n) {
   return (s0 + s1) + (s2 + s3);
 }
 
+// a . b and a . c over n values at once (a read once), each summed as dot_n sums it.
+std::pair<double, double> dot2_n(const double* a, const double* b, const double* c, std::size_t n) {
+  double s0 = 0.0, s1 = 0.0, s2 = 0.0, s3 = 0.0;
+  double t0 = 0.0, t1 = 0.0, t2 = 0.0, t3 = 0.0;
+  std::size_t i = 0;
+  for (; i + 4 <= n; i += 4) {
+    s0 += a[i] * b[i];
+    s1 += a[i + 1] * b[i + 1];
+    s2 += a[i + 2] * b[i + 2];
+    s3 += a[i + 3] * b[i + 3];
+    t0 += a[i] * c[i];
+    t1 += a[i + 1] * c[i + 1];
+    t2 += a[i + 2] * c[i + 2];
+    t3 += a[i + 3] * c[i + 3];
+  }
+  for (; i < n; ++i) {
+    s0 += a[i] * b[i];
+    t0 += a[i] * c[i];
+  }
+  return {(s0 + s1) + (s2 + s3), (t0 + t1) + (t2 + t3)};
+}
+
 // Both columns' values over samples [from, to) (empty when to <= from).
 double dot_over(const std::vector<double>& a, std::size_t a_lo, const std::vector<double>& b,
                 std::size_t b_lo, std::size_t from, std::size_t to) {
@@ -124,12 +146,18 @@ double PulseFit::dot(const Column& a, const Column& b) const {
   return s;
 }
 
-double PulseFit::dot(const Column& a, std::size_t lo, const std::vector<double>& g,
-                     const std::vector<double>& g_prefix) const {
-  const std::size_t ea = a.end(), eg = lo + g.size();
-  double s = dot_over(a.value, a.lo, g, lo, std::max(a.lo, lo), std::min(ea, eg));
+std::pair<double, double> PulseFit::dot_derivatives(const Column& a, const Column& g) const {
+  const std::size_t lo = g.dlo, eg = lo + g.d_onset.size(), ea = a.end();
+  const std::size_t from = std::max(a.lo, lo), to = std::min(ea, eg);
+  std::pair<double, double> s{0.0, 0.0};
+  if (to > from) {
+    s = dot2_n(a.value.data() + (from - a.lo), g.d_onset.data() + (from - lo),
+               g.d_duration.data() + (from - lo), to - from);
+  }
   if (a.tail != 0.0 && std::max(ea, lo) < eg) {
-    s += a.tail * (g_prefix[g.size()] - g_prefix[std::max(ea, lo) - lo]);
+    const std::size_t past = std::max(ea, lo) - lo, m = g.d_onset.size();
+    s.first += a.tail * (g.d_onset_prefix[m] - g.d_onset_prefix[past]);
+    s.second += a.tail * (g.d_duration_prefix[m] - g.d_duration_prefix[past]);
   }
   return s;
 }
@@ -438,10 +466,13 @@ double PulseFit::refine(std::vector<Pulse>& pulses, double free_from_s, double f
     for (std::size_t j = 0; j < k; ++j) {
       const Column& g = cols_[free[j]];
       const std::vector<double>* gj[2] = {&g.d_onset, &g.d_duration};
-      const std::vector<double>* gp[2] = {&g.d_onset_prefix, &g.d_duration_prefix};
+      for (std::size_t i = 0; i < b; ++i) {
+        const auto [on, dur] = dot_derivatives(cols_[i], g);
+        h(ix(i), ix(2 * j)) = on;
+        h(ix(i), ix(2 * j) + 1) = dur;
+      }
       for (int u = 0; u < 2; ++u) {
         const Eigen::Index pj = ix(2 * j) + u;
-        for (std::size_t i = 0; i < b; ++i) h(ix(i), pj) = dot(cols_[i], g.dlo, *gj[u], *gp[u]);
         for (std::size_t i = j; i < k; ++i) {
           const Column& o = cols_[free[i]];
           if (o.dlo >= g.dlo + g.d_onset.size()) break;  // sorted: later pulses start later

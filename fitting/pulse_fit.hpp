@@ -4,6 +4,7 @@
 
 #include <Eigen/Dense>
 #include <array>
+#include <utility>
 #include <vector>
 
 namespace chaserig::fitting {
@@ -87,8 +88,8 @@ class PulseFit {
   double solve_sampled(std::vector<Pulse>& pulses);
   void project(std::vector<Pulse>& pulses) const;
   double dot(const Column& a, const Column& b) const;
-  double dot(const Column& a, std::size_t lo, const std::vector<double>& g,
-             const std::vector<double>& g_prefix) const;
+  // a's products with both timing derivatives of g (sampled).
+  std::pair<double, double> dot_derivatives(const Column& a, const Column& g) const;
   double dot_y(const Column& a, int channel) const;
 
   double t0_s_, dt_s_;
