@@ -20,7 +20,9 @@ struct Condition {
 
 // The benchmarks' subjects (order t_reaction, a, b, eps_reach, h, c, d): the paper's, three
 // others, and corners of the range labs report (a 0.2-0.6 s/m, b 0.2-0.45 s, eps_reach 0.05-0.15
-// s): quick and sluggish subjects and the two mixed corners, steep and flat.
+// s): quick and sluggish subjects and the two mixed corners, steep and flat. They are not the
+// model-recovery tests' sets (parameter_sets.hpp: "fast-precise" there is another subject than
+// fast here), which are chosen so that every model parameter can be recovered.
 namespace subjects {
 using synthetic::model_params;
 inline ModelParams paper() { return {}; }

@@ -1,5 +1,4 @@
 // Fuzzes CSV import: the input is a recording imported into a fresh session each time.
-#include <unistd.h>
 
 #include <cstdint>
 #include <filesystem>
@@ -7,12 +6,14 @@
 #include <stdexcept>
 
 #include "acquisition/dataset/csv_import.hpp"
+#include "tests/temp_dir.hpp"
 
 namespace fs = std::filesystem;
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
-  static const fs::path dir =
-      fs::temp_directory_path() / ("chaserig_fuzz_csv_" + std::to_string(::getpid()));
+  // Removed when libFuzzer exits (static destructors run on its exit(); a crash leaves it).
+  static const chaserig::testing_support::TempDir scratch("fuzz_csv");
+  const fs::path& dir = scratch.path();
   fs::remove_all(dir);
   fs::create_directories(dir);
   const fs::path csv = dir / "in.csv";

@@ -1,6 +1,5 @@
 // Fuzzes the session sidecars as `chaserig recover` reads them: the input becomes the _events.json
 // and the _motion.json of an interrupted session with a valid motion file, which is then closed.
-#include <unistd.h>
 
 #include <cstdint>
 #include <filesystem>
@@ -9,13 +8,14 @@
 
 #include "acquisition/dataset/session_format.hpp"
 #include "acquisition/dataset/session_recovery.hpp"
+#include "tests/temp_dir.hpp"
 
 namespace fs = std::filesystem;
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
-  static const fs::path session = fs::temp_directory_path() /
-                                  ("chaserig_fuzz_json_" + std::to_string(::getpid())) /
-                                  "sub-1/ses-1";
+  // Removed when libFuzzer exits (static destructors run on its exit(); a crash leaves it).
+  static const chaserig::testing_support::TempDir scratch("fuzz_json");
+  static const fs::path session = scratch.path() / "sub-1/ses-1";
   const fs::path motion = session / "motion";
   fs::remove_all(session);
   fs::create_directories(motion);
