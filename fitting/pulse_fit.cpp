@@ -15,41 +15,42 @@ namespace {
 
 Eigen::Index ix(std::size_t i) { return static_cast<Eigen::Index>(i); }
 
-// a . b over n values in four partial sums: the additions of one sum wait on each other, so a
+// A product a . b summed in four partial sums: the additions of one sum wait on each other, so a
 // single one leaves the fits' products bound by the adder's latency.
-double dot_n(const double* a, const double* b, std::size_t n) {
+struct PartialSums {
   double s0 = 0.0, s1 = 0.0, s2 = 0.0, s3 = 0.0;
-  std::size_t i = 0;
-  for (; i + 4 <= n; i += 4) {
+  void add4(const double* a, const double* b, std::size_t i) {
     s0 += a[i] * b[i];
     s1 += a[i + 1] * b[i + 1];
     s2 += a[i + 2] * b[i + 2];
     s3 += a[i + 3] * b[i + 3];
   }
-  for (; i < n; ++i) s0 += a[i] * b[i];
-  return (s0 + s1) + (s2 + s3);
+  void add1(const double* a, const double* b, std::size_t i) { s0 += a[i] * b[i]; }
+  double total() const { return (s0 + s1) + (s2 + s3); }
+};
+
+// a . b over n values.
+double dot_n(const double* a, const double* b, std::size_t n) {
+  PartialSums s;
+  std::size_t i = 0;
+  for (; i + 4 <= n; i += 4) s.add4(a, b, i);
+  for (; i < n; ++i) s.add1(a, b, i);
+  return s.total();
 }
 
 // a . b and a . c over n values at once (a read once), each summed as dot_n sums it.
 std::pair<double, double> dot2_n(const double* a, const double* b, const double* c, std::size_t n) {
-  double s0 = 0.0, s1 = 0.0, s2 = 0.0, s3 = 0.0;
-  double t0 = 0.0, t1 = 0.0, t2 = 0.0, t3 = 0.0;
+  PartialSums s, t;
   std::size_t i = 0;
   for (; i + 4 <= n; i += 4) {
-    s0 += a[i] * b[i];
-    s1 += a[i + 1] * b[i + 1];
-    s2 += a[i + 2] * b[i + 2];
-    s3 += a[i + 3] * b[i + 3];
-    t0 += a[i] * c[i];
-    t1 += a[i + 1] * c[i + 1];
-    t2 += a[i + 2] * c[i + 2];
-    t3 += a[i + 3] * c[i + 3];
+    s.add4(a, b, i);
+    t.add4(a, c, i);
   }
   for (; i < n; ++i) {
-    s0 += a[i] * b[i];
-    t0 += a[i] * c[i];
+    s.add1(a, b, i);
+    t.add1(a, c, i);
   }
-  return {(s0 + s1) + (s2 + s3), (t0 + t1) + (t2 + t3)};
+  return {s.total(), t.total()};
 }
 
 // Both columns' values over samples [from, to) (empty when to <= from).
