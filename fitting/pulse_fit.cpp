@@ -266,7 +266,8 @@ void PulseFit::sample_derivatives(Column& col) const {
       d_duration[j] = -(s + tau * ds) * inv_d2;
     }
   }
-  if (position) {
+  // Their prefix sums serve products with a constant tail, as the values' do (sample_column).
+  if (position || config_.constant_term) {
     for (auto [g, prefix] : {std::pair{&col.d_onset, &col.d_onset_prefix},
                              std::pair{&col.d_duration, &col.d_duration_prefix}}) {
       prefix->resize(g->size() + 1);

@@ -73,8 +73,8 @@ class PulseFit {
     std::size_t end() const { return lo + value.size(); }
     std::size_t dlo = 0;
     std::vector<double> d_onset, d_duration;  // filled on demand: a rejected trial needs none
-    // Prefix sums of the two (position steps only): a finished step's product with a derivative
-    // is the derivative's sum past the step's end.
+    // Prefix sums of the two (position steps, or beside a constant column): a finished step's
+    // or the constant's product with a derivative is the derivative's sum past the step's end.
     std::vector<double> d_onset_prefix, d_duration_prefix;
     bool has_derivatives = false;
     std::array<double, 3> y_dot{};            // value . y per channel (y never changes)

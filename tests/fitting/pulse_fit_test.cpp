@@ -1,5 +1,6 @@
 // PulseFit's refinement on a signal with a known answer: run to convergence it recovers the
-// pulses' timings, and its converged_gain test stops it as soon as a step gains less than that.
+// pulses' timings (beside an offset too), and its converged_gain test stops it as soon as a step
+// gains less than that.
 #include "fitting/pulse_fit.hpp"
 
 #include <gtest/gtest.h>
@@ -50,6 +51,24 @@ TEST(PulseFit, RefineRecoversTheTimingsOfOverlappingPulses) {
   EXPECT_NEAR(p[1].onset_s, 0.7, 1e-4);
   EXPECT_NEAR(p[1].duration_s, 0.6, 1e-4);
   EXPECT_NEAR(p[0].coef[0], 0.3, 1e-4);
+}
+
+// A velocity fit may carry a constant column too (a signal's offset): the derivatives' products
+// with its constant tail come from their own prefix sums, which such a fit must keep.
+TEST(PulseFit, RefineRecoversTheTimingsBesideAConstantOffset) {
+  TwoReaches r;
+  for (double& v : r.y) v += 0.05;
+  r.config.constant_term = true;
+  PulseFit fit(0.0, TwoReaches::kDt, r.y, r.config);
+  std::vector<Pulse> p = r.start;
+  const double sse = fit.refine(p);
+  double energy = 0.0;
+  for (double v : r.y) energy += v * v;
+  EXPECT_LT(sse, 1e-9 * energy);
+  ASSERT_EQ(p.size(), 2u);
+  EXPECT_NEAR(p[0].onset_s, 0.4, 1e-4);
+  EXPECT_NEAR(p[1].duration_s, 0.6, 1e-4);
+  EXPECT_NEAR(fit.constant()[0], 0.05, 1e-6);
 }
 
 TEST(PulseFit, RefineStopsWhenAStepGainsLessThanTheConvergedGain) {
