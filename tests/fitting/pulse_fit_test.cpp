@@ -37,19 +37,29 @@ struct TwoReaches {
   }
 };
 
-TEST(PulseFit, RefineRecoversTheTimingsOfOverlappingPulses) {
-  const TwoReaches r;
-  PulseFit fit(0.0, TwoReaches::kDt, r.y, r.config);
+// Refines the two reaches on `fit` from their start and checks it finds their timings.
+std::vector<Pulse> expect_timings_recovered(const TwoReaches& r, PulseFit& fit) {
   std::vector<Pulse> p = r.start;
   const double sse = fit.refine(p);
   double energy = 0.0;
   for (double v : r.y) energy += v * v;
   EXPECT_LT(sse, 1e-9 * energy);
-  ASSERT_EQ(p.size(), 2u);
+  if (p.size() != 2) {
+    ADD_FAILURE() << p.size() << " pulses, not 2";
+    return p;
+  }
   EXPECT_NEAR(p[0].onset_s, 0.4, 1e-4);
   EXPECT_NEAR(p[0].duration_s, 0.5, 1e-4);
   EXPECT_NEAR(p[1].onset_s, 0.7, 1e-4);
   EXPECT_NEAR(p[1].duration_s, 0.6, 1e-4);
+  return p;
+}
+
+TEST(PulseFit, RefineRecoversTheTimingsOfOverlappingPulses) {
+  const TwoReaches r;
+  PulseFit fit(0.0, TwoReaches::kDt, r.y, r.config);
+  const std::vector<Pulse> p = expect_timings_recovered(r, fit);
+  ASSERT_EQ(p.size(), 2u);
   EXPECT_NEAR(p[0].coef[0], 0.3, 1e-4);
 }
 
@@ -60,14 +70,7 @@ TEST(PulseFit, RefineRecoversTheTimingsBesideAConstantOffset) {
   for (double& v : r.y) v += 0.05;
   r.config.constant_term = true;
   PulseFit fit(0.0, TwoReaches::kDt, r.y, r.config);
-  std::vector<Pulse> p = r.start;
-  const double sse = fit.refine(p);
-  double energy = 0.0;
-  for (double v : r.y) energy += v * v;
-  EXPECT_LT(sse, 1e-9 * energy);
-  ASSERT_EQ(p.size(), 2u);
-  EXPECT_NEAR(p[0].onset_s, 0.4, 1e-4);
-  EXPECT_NEAR(p[1].duration_s, 0.6, 1e-4);
+  expect_timings_recovered(r, fit);
   EXPECT_NEAR(fit.constant()[0], 0.05, 1e-6);
 }
 
